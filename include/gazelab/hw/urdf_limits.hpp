@@ -1,0 +1,21 @@
+#pragma once
+// Joint limits from a head's URDF (the hardware description), read with urdfdom.
+
+#include <filesystem>
+#include <map>
+
+#include "gazelab/core/joint.hpp"
+
+namespace gazelab {
+
+struct JointLimits {
+  double lower = 0.0;     // rad
+  double upper = 0.0;     // rad
+  double velocity = 0.0;  // rad/s
+  double effort = 0.0;    // N m
+};
+
+// Limits of every joint named by a role; throws ConfigError for an unreadable file or a joint without limits.
+std::map<JointRole, JointLimits> read_urdf_limits(const std::filesystem::path& urdf);
+
+}  // namespace gazelab

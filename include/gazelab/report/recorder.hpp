@@ -1,0 +1,56 @@
+#pragma once
+// Writes what happened in a run, frame by frame: log.csv and the side-by-side video of the eyes.
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gazelab/core/camera.hpp"
+#include "gazelab/core/joint.hpp"
+
+namespace cv {
+class VideoWriter;
+}
+
+namespace gazelab {
+
+struct LogRow {
+  double t = 0.0;
+  std::vector<double> command;   // per role, rad (NaN: never commanded)
+  std::vector<double> position;  // per role, rad
+  std::vector<std::optional<Eigen::Vector2d>> truth;     // per camera, pixels
+  std::vector<std::optional<Eigen::Vector2d>> estimate;  // per camera, pixels
+};
+
+class Recorder {
+ public:
+  // cameras: camera names; a trailing "_eye" is dropped for the column prefix (left_eye -> left_truth_x).
+  Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
+           double fps, bool video);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  void write(const LogRow& row);
+  // Adds the eyes side by side: blue cross at the image centre, green at the truth, red at the estimate.
+  void video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates);
+  void finish();  // flushes and closes; throws std::runtime_error when a write failed
+
+  static std::string column_prefix(const std::string& camera);
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<JointRole> roles_;
+  size_t cameras_;
+  double fps_;
+  bool video_;
+  std::FILE* csv_ = nullptr;
+  std::unique_ptr<cv::VideoWriter> writer_;
+  std::string line_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,64 @@
+#pragma once
+// A scenario file (YAML) read into a validated Scenario: head, stimulus, cameras, timing, tracker, controller, rig.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gazelab/control/script_controller.hpp"
+#include "gazelab/sim/stimuli.hpp"
+#include "gazelab/vision/truth_tracker.hpp"
+
+namespace gazelab {
+
+// Where models/, scenarios/ and rigs/ live: $GAZELAB_DATA_DIR, else the source tree the program was built from.
+std::filesystem::path data_dir();
+
+struct CameraSpec {
+  int width = 160;
+  int height = 120;
+  double fps = 30.0;
+};
+
+struct TrackerSpec {
+  std::string type = "truth";
+  TruthTrackerOptions truth;
+};
+
+struct ControllerSpec {
+  std::string type = "none";
+  std::vector<ScriptStep> steps;
+  std::vector<ScriptSine> sines;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;
+  std::string head = "uc9";
+  std::filesystem::path head_file;
+  std::map<JointRole, double> initial_pose;  // rad
+  StimulusSpec stimulus;
+  CameraSpec cameras;
+  double timestep = 0.001;
+  double latency = 0.0;
+  double duration = 10.0;
+  std::uint64_t seed = 1;
+  TrackerSpec tracker;
+  ControllerSpec controller;
+  std::filesystem::path rig;
+  bool record_video = true;
+};
+
+// Reads and validates a scenario. overrides are "key.path=value" (value in YAML syntax), applied before checking.
+// Every problem throws ConfigError naming the file, the line and the key.
+Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// The resolved scenario, every default filled in, as YAML.
+std::string to_yaml(const Scenario& scenario);
+
+}  // namespace gazelab

@@ -1,0 +1,25 @@
+#pragma once
+// A headless desktop-GL context for MuJoCo's renderer: EGL device enumeration first, the surfaceless platform after.
+
+#include <string>
+
+namespace gazelab {
+
+class EglContext {
+ public:
+  EglContext();  // throws std::runtime_error naming each way tried when none gives a context
+  ~EglContext();
+  EglContext(const EglContext&) = delete;
+  EglContext& operator=(const EglContext&) = delete;
+
+  void make_current();
+  // How the display was found and who renders, e.g. "device 0 (Mesa Project)".
+  const std::string& description() const { return description_; }
+
+ private:
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+  std::string description_;
+};
+
+}  // namespace gazelab

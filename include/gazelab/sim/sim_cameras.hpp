@@ -1,0 +1,49 @@
+#pragma once
+// The head's eyes rendered off-screen (EGL) into BGR images, each with the target's ground truth.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "gazelab/core/camera.hpp"
+#include "gazelab/sim/egl_context.hpp"
+#include "gazelab/sim/world.hpp"
+
+namespace gazelab {
+
+class SimCameras : public Cameras {
+ public:
+  // Renders the named MJCF cameras at width x height; target gives the true target position (none: no truth).
+  SimCameras(World& world, std::vector<std::string> cameras, int width, int height,
+             std::function<std::optional<Eigen::Vector3d>()> target = {});
+  ~SimCameras() override;
+
+  std::vector<std::string> names() const override { return names_; }
+  std::vector<Frame> grab(double t) override;
+
+  // One camera's frame; index into names().
+  Frame render(size_t index, double t);
+  Intrinsics intrinsics(size_t index) const;
+  // Ground truth for a world point in one camera at the world's present pose.
+  GroundTruth truth_of(size_t index, const Eigen::Vector3d& point) const;
+  const std::string& context_description() const { return egl_->description(); }
+
+ private:
+  Frame draw(size_t index, double t, bool update_geoms);
+
+  World& world_;
+  std::vector<std::string> names_;
+  std::vector<int> ids_;
+  int width_;
+  int height_;
+  std::function<std::optional<Eigen::Vector3d>()> target_;
+  std::unique_ptr<EglContext> egl_;
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  std::vector<unsigned char> rgb_;
+};
+
+}  // namespace gazelab

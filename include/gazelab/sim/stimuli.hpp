@@ -1,0 +1,94 @@
+#pragma once
+// Targets and distractors in front of the head: pendulum ball, step ball, moving face, skin-coloured distractor.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "gazelab/core/camera.hpp"
+#include "gazelab/core/rng.hpp"
+#include "gazelab/sim/world.hpp"
+
+namespace gazelab {
+
+enum class StimulusType { none, pendulum, step, face };
+enum class PathType { line, circle, random_walk };
+
+// Positions are given where a person can check them: in pixels of the dominant (left) eye at the head's
+// initial pose, at a distance in metres along that eye's optical axis. Paths are in metres in the plane at that
+// distance, u to the image right and v up.
+struct PendulumSpec {
+  double length = 1.0;         // m, pivot to ball centre
+  double distance = 0.56;      // m
+  double amplitude_px = 40.0;  // initial lateral displacement, left-eye pixels
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // rest position, offset from the image centre
+};
+
+struct StepSpec {
+  double distance = 0.56;
+  Eigen::Vector2d offset_px = Eigen::Vector2d(75.0, 0.0);
+};
+
+struct FaceSpec {
+  double distance = 1.0;
+  PathType path = PathType::line;
+  Eigen::Vector2d from = Eigen::Vector2d(-0.25, 0.0);  // line end points (m)
+  Eigen::Vector2d to = Eigen::Vector2d(0.25, 0.0);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();    // circle / random-walk centre (m)
+  double radius = 0.2;                                 // circle radius, random-walk bound (m)
+  double period = 8.0;                                 // s, one there-and-back (line) or one turn (circle)
+  double speed = 0.15;                                 // random walk: rms speed (m/s)
+};
+
+struct DistractorSpec {
+  bool enabled = false;
+  double distance = 0.8;
+  double start = 1.0;   // s, when it sets off
+  double speed = 0.4;   // m/s along u
+  double from_u = -1.0;
+  double to_u = 1.0;
+  double v = 0.0;
+};
+
+struct StimulusSpec {
+  StimulusType type = StimulusType::pendulum;
+  PendulumSpec pendulum;
+  StepSpec step;
+  FaceSpec face;
+  DistractorSpec distractor;
+};
+
+class Stimuli {
+ public:
+  Stimuli(StimulusSpec spec, std::uint64_t seed);
+
+  // The MJCF (<asset> and <worldbody>) of the stimulus bodies; each target carries a site named "target".
+  static std::string mjcf(const StimulusSpec& spec);
+
+  // Places the bodies relative to the reference camera (the left eye at the initial pose); K gives pixel scale.
+  void place(World& world, const CameraPose& reference, const Intrinsics& K);
+  // Moves path-following bodies to time t; called before every physics step.
+  void update(World& world, double t);
+
+  bool has_target() const { return spec_.type != StimulusType::none; }
+  Eigen::Vector3d target_position(const World& world) const;
+  double target_radius() const;             // m, for ground-truth boxes
+  double pendulum_period_theory(const World& world) const;  // 2*pi*sqrt(L/g)
+
+ private:
+  Eigen::Vector3d plane_point(double distance, const Eigen::Vector2d& uv) const;
+  Eigen::Vector2d face_path(double t);
+
+  StimulusSpec spec_;
+  Rng rng_;
+  CameraPose reference_;
+  int target_site_ = -1;
+  int face_mocap_ = -1;
+  int distractor_mocap_ = -1;
+  Eigen::Vector2d walk_pos_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d walk_vel_ = Eigen::Vector2d::Zero();
+  double walk_t_ = 0.0;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,96 @@
+// gazelab: run, check (and later report, replay, hw) from the command line.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "gazelab/core/error.hpp"
+#include "gazelab/scenario/rig.hpp"
+#include "gazelab/scenario/runner.hpp"
+#include "gazelab/scenario/scenario.hpp"
+
+namespace fs = std::filesystem;
+using namespace gazelab;
+
+namespace {
+
+constexpr int kBadInput = 2;
+
+std::string default_run_dir(const std::string& name) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  fs::path dir = fs::path("runs") / (name + "-" + stamp);
+  for (int i = 2; fs::exists(dir); ++i) dir = fs::path("runs") / (name + "-" + stamp + "-" + std::to_string(i));
+  return dir.string();
+}
+
+struct Inputs {
+  std::string scenario;
+  std::string rig;
+  std::vector<std::string> sets;
+  long long seed = -1;
+};
+
+// Loads the scenario and its rig, with --seed and --rig applied.
+std::pair<Scenario, Rig> load(const Inputs& in) {
+  std::vector<std::string> sets = in.sets;
+  if (in.seed >= 0) sets.push_back("seed=" + std::to_string(in.seed));
+  Scenario s = load_scenario(in.scenario, sets);
+  if (!in.rig.empty()) s.rig = in.rig;
+  Rig rig = load_rig(s.rig);
+  return {s, rig};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gazelab: a headless testbed for active vision on robot heads"};
+  app.require_subcommand(1);
+
+  Inputs in;
+  std::string out;
+  auto add_inputs = [&](CLI::App* cmd) {
+    cmd->add_option("scenario", in.scenario, "scenario YAML file")->required();
+    cmd->add_option("--rig", in.rig, "rig file (default: the scenario's rig, else rigs/sim.yaml)");
+    cmd->add_option("--set", in.sets, "override a scenario key: key.path=value (repeatable)");
+    cmd->add_option("--seed", in.seed, "random seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+  };
+  CLI::App* run = app.add_subcommand("run", "run a scenario headless and write a run folder");
+  add_inputs(run);
+  run->add_option("--out", out, "run folder to create (default: runs/NAME-DATE-TIME)");
+  CLI::App* check = app.add_subcommand("check", "validate a scenario and its rig without running");
+  add_inputs(check);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kBadInput;
+  }
+
+  try {
+    auto [scenario, rig] = load(in);
+    if (check->parsed()) {
+      std::cout << in.scenario << ": ok (" << scenario.name << ", " << scenario.duration << " s, "
+                << scenario.cameras.width << "x" << scenario.cameras.height << " at " << scenario.cameras.fps
+                << " Hz, rig " << rig.file.string() << ")\n";
+      return 0;
+    }
+    if (out.empty()) out = default_run_dir(scenario.name);
+    if (fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
+    const RunSummary summary = run_scenario(scenario, rig, {.out_dir = out, .progress = true});
+    std::fprintf(stderr, "%ld frames, %.2f s simulated in %.2f s (%.1fx real time)\n", summary.frames,
+                 summary.sim_seconds, summary.wall_seconds, summary.real_time_factor);
+    std::cout << "run folder: " << out << "\n";
+    return 0;
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

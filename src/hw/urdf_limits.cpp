@@ -1,0 +1,29 @@
+#include "gazelab/hw/urdf_limits.hpp"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "gazelab/core/error.hpp"
+
+namespace gazelab {
+
+std::map<JointRole, JointLimits> read_urdf_limits(const std::filesystem::path& urdf) {
+  std::ifstream in(urdf);
+  if (!in) throw ConfigError(urdf.string(), 0, "", "cannot read the URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) throw ConfigError(urdf.string(), 0, "", "urdfdom could not parse the file");
+  std::map<JointRole, JointLimits> out;
+  for (const auto& [name, joint] : model->joints_) {
+    const auto role = parse_role(name);
+    if (!role) continue;
+    if (!joint->limits) throw ConfigError(urdf.string(), 0, name, "joint has no <limit>");
+    out[*role] = {joint->limits->lower, joint->limits->upper, joint->limits->velocity, joint->limits->effort};
+  }
+  return out;
+}
+
+}  // namespace gazelab

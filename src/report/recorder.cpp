@@ -1,0 +1,114 @@
+#include "gazelab/report/recorder.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <stdexcept>
+
+#include "gazelab/core/units.hpp"
+
+namespace gazelab {
+namespace {
+
+void append(std::string& line, double v, const char* format) {
+  line += ',';
+  if (std::isnan(v)) {
+    line += "nan";
+    return;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  line += buf;
+}
+
+void append_point(std::string& line, const std::optional<Eigen::Vector2d>& p) {
+  const double nan = std::nan("");
+  append(line, p ? p->x() : nan, "%.3f");
+  append(line, p ? p->y() : nan, "%.3f");
+}
+
+}  // namespace
+
+std::string Recorder::column_prefix(const std::string& camera) {
+  const std::string suffix = "_eye";
+  if (camera.size() > suffix.size() && camera.ends_with(suffix)) return camera.substr(0, camera.size() - suffix.size());
+  return camera;
+}
+
+Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
+                   double fps, bool video)
+    : dir_(dir), roles_(std::move(roles)), cameras_(cameras.size()), fps_(fps), video_(video) {
+  csv_ = std::fopen((dir_ / "log.csv").c_str(), "w");
+  if (!csv_) throw std::runtime_error("cannot write " + (dir_ / "log.csv").string());
+  std::string header = "t";
+  for (JointRole r : roles_) {
+    header += "," + std::string(role_name(r)) + "_cmd";
+    header += "," + std::string(role_name(r)) + "_pos";
+  }
+  for (const auto& c : cameras) {
+    const std::string p = column_prefix(c);
+    header += "," + p + "_truth_x," + p + "_truth_y," + p + "_est_x," + p + "_est_y";
+  }
+  std::fprintf(csv_, "%s\n", header.c_str());
+}
+
+Recorder::~Recorder() {
+  if (csv_) std::fclose(csv_);
+}
+
+void Recorder::write(const LogRow& row) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.4f", row.t);
+  line_ = t;
+  for (size_t i = 0; i < roles_.size(); ++i) {
+    append(line_, rad2deg(row.command[i]), "%.4f");
+    append(line_, rad2deg(row.position[i]), "%.4f");
+  }
+  for (size_t c = 0; c < cameras_; ++c) {
+    append_point(line_, row.truth[c]);
+    append_point(line_, row.estimate[c]);
+  }
+  line_ += '\n';
+  std::fputs(line_.c_str(), csv_);
+}
+
+void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates) {
+  if (!video_ || frames.empty()) return;
+  std::vector<cv::Mat> tiles;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    cv::Mat tile = frames[i].image.clone();
+    // Markers scale with the image so they read at 160x120 and at 640x480.
+    const int size = std::max(5, tile.cols / 20);
+    const auto& K = frames[i].K;
+    cv::drawMarker(tile, cv::Point(cvRound(K.cx), cvRound(K.cy)), {255, 0, 0}, cv::MARKER_CROSS, size, 1);
+    if (frames[i].truth && frames[i].truth->in_view) {
+      const auto& p = frames[i].truth->pixel;
+      cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 200, 0}, cv::MARKER_CROSS, size, 1);
+    }
+    if (i < estimates.size() && estimates[i].valid) {
+      const auto& p = estimates[i].pixel;
+      cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 0, 255}, cv::MARKER_TILTED_CROSS, size, 1);
+    }
+    tiles.push_back(tile);
+  }
+  cv::Mat side;
+  cv::hconcat(tiles, side);
+  if (!writer_) {
+    writer_ = std::make_unique<cv::VideoWriter>((dir_ / "video.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                                                fps_, side.size(), true);
+    if (!writer_->isOpened()) throw std::runtime_error("cannot write " + (dir_ / "video.avi").string());
+  }
+  writer_->write(side);
+}
+
+void Recorder::finish() {
+  if (writer_) writer_->release();
+  if (csv_) {
+    const bool bad = std::ferror(csv_) != 0;
+    const bool closed = std::fclose(csv_) == 0;
+    csv_ = nullptr;
+    if (bad || !closed) throw std::runtime_error("writing " + (dir_ / "log.csv").string() + " failed");
+  }
+}
+
+}  // namespace gazelab

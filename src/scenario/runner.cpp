@@ -1,0 +1,174 @@
+#include "gazelab/scenario/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gazelab/control/script_controller.hpp"
+#include "gazelab/report/recorder.hpp"
+#include "gazelab/sim/sim_actuators.hpp"
+#include "gazelab/sim/sim_cameras.hpp"
+#include "gazelab/sim/stimuli.hpp"
+#include "gazelab/sim/world.hpp"
+#include "gazelab/vision/truth_tracker.hpp"
+
+namespace gazelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<Tracker> make_tracker(const Scenario& s) {
+  if (s.tracker.type == "truth") return std::make_unique<TruthTracker>(s.tracker.truth, s.seed);
+  throw std::invalid_argument("unknown tracker " + s.tracker.type);
+}
+
+std::unique_ptr<GazeController> make_controller(const Scenario& s) {
+  if (s.controller.type == "script")
+    return std::make_unique<ScriptController>(s.controller.steps, s.controller.sines, s.initial_pose);
+  if (s.controller.type == "none") return std::make_unique<NoController>();
+  throw std::invalid_argument("unknown controller " + s.controller.type);
+}
+
+std::optional<Eigen::Vector2d> in_view_pixel(const Frame& f) {
+  if (f.truth && f.truth->in_view) return f.truth->pixel;
+  return std::nullopt;
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file);
+  out << text;
+  if (!out.flush()) throw std::runtime_error("writing " + file.string() + " failed");
+}
+
+RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  World world({.models_dir = data_dir() / "models",
+               .head_file = s.head_file,
+               .stimulus_mjcf = Stimuli::mjcf(s.stimulus),
+               .timestep = s.timestep});
+  for (const auto& [role, q] : s.initial_pose) world.set_joint_position(role, q);
+  world.forward();
+
+  Stimuli stimuli(s.stimulus, s.seed);
+  const std::vector<std::string> eyes{"left_eye", "right_eye"};
+  SimCameras cameras(world, eyes, s.cameras.width, s.cameras.height, [&]() -> std::optional<Eigen::Vector3d> {
+    if (!stimuli.has_target()) return std::nullopt;
+    return stimuli.target_position(world);
+  });
+  stimuli.place(world, world.camera_pose(world.camera_id(eyes[0])), cameras.intrinsics(0));
+  SimActuators actuators(world);
+  auto tracker = make_tracker(s);
+  auto controller = make_controller(s);
+  for (JointRole r : controller->required_roles())
+    if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
+
+  const auto roles = world.roles();
+  Recorder recorder(dir, roles, eyes, s.cameras.fps, s.record_video);
+
+  // Commands reach the actuators one processing latency after the frame that caused them.
+  struct Pending {
+    double due;
+    std::vector<JointCommand> commands;
+  };
+  std::deque<Pending> pending;
+  std::vector<double> commanded(std::size(kAllRoles), std::numeric_limits<double>::quiet_NaN());
+  for (JointRole r : roles) commanded[static_cast<size_t>(r)] = world.joint_position(r);
+
+  const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
+  const double dt = world.timestep();
+  long steps = 0;
+  std::vector<Intrinsics> intrinsics{cameras.intrinsics(0), cameras.intrinsics(1)};
+  LogRow row;
+  for (long k = 0; k < frames; ++k) {
+    const double t_frame = static_cast<double>(k) / s.cameras.fps;
+    while (world.time() < t_frame - 0.5 * dt) {
+      while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
+        actuators.write(pending.front().commands);
+        for (const auto& c : pending.front().commands) commanded[static_cast<size_t>(c.role)] = c.value;
+        pending.pop_front();
+      }
+      stimuli.update(world, world.time());
+      actuators.advance();
+      world.step();
+      ++steps;
+    }
+    world.forward();  // camera poses and sites at this instant
+    const double t = world.time();
+    std::vector<Frame> images = cameras.grab(t);
+    const Target left = tracker->track(images[0]);
+    std::vector<Target> targets{left, Target{}};
+    const auto states = actuators.read();
+    auto commands = controller->update({.t = t, .targets = targets, .cameras = intrinsics, .joints = states});
+    if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+
+    row.t = t;
+    row.command.clear();
+    row.position.clear();
+    for (JointRole r : roles) {
+      row.command.push_back(commanded[static_cast<size_t>(r)]);
+      row.position.push_back(world.joint_position(r));
+    }
+    row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
+    row.estimate.clear();
+    for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
+    recorder.write(row);
+    recorder.video_frame(images, targets);
+
+    if (progress && (k % 30 == 0 || k + 1 == frames)) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ", static_cast<int>(100 * (k + 1) / frames),
+                   t, s.duration, wall > 0 ? t / wall : 0.0);
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  recorder.finish();
+
+  RunSummary summary;
+  summary.sim_seconds = world.time();
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.frames = frames;
+  summary.physics_steps = steps;
+  summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
+  summary.renderer = cameras.context_description();
+  return summary;
+}
+
+}  // namespace
+
+RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
+  if (rig.actuators != "sim" || rig.cameras != "sim")
+    throw std::invalid_argument("only the sim rig is available in this build");
+  const fs::path out = options.out_dir;
+  if (fs::exists(out)) throw std::invalid_argument("run folder already exists: " + out.string());
+  const fs::path partial = out.string() + ".partial";
+  fs::remove_all(partial);
+  fs::create_directories(partial);
+  try {
+    write_text(partial / "scenario.yaml", to_yaml(scenario));
+    RunSummary summary = run_in(scenario, partial, options.progress);
+    nlohmann::ordered_json j;
+    j["scenario"] = scenario.name;
+    j["sim_seconds"] = summary.sim_seconds;
+    j["wall_seconds"] = summary.wall_seconds;
+    j["frames"] = summary.frames;
+    j["real_time_factor"] = summary.real_time_factor;
+    j["physics_steps"] = summary.physics_steps;
+    j["seed"] = scenario.seed;
+    j["cameras"] = {{"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
+    j["renderer"] = summary.renderer;
+    write_text(partial / "summary.json", j.dump(2) + "\n");
+    fs::rename(partial, out);
+    return summary;
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(partial, ec);
+    throw;
+  }
+}
+
+}  // namespace gazelab

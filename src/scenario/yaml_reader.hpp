@@ -1,0 +1,111 @@
+#pragma once
+// Reading YAML with the file, line and key of every problem: shared by scenario and rig files.
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gazelab/core/error.hpp"
+
+namespace gazelab::detail {
+
+class YamlReader {
+ public:
+  explicit YamlReader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  // Parses the whole file; a syntax error names its line.
+  YAML::Node load() const {
+    if (!std::filesystem::is_regular_file(file_)) throw ConfigError(file_.string(), 0, "", "file not found");
+    try {
+      YAML::Node root = YAML::LoadFile(file_.string());
+      if (!root.IsMap()) throw ConfigError(file_.string(), line(root), "", "expected a mapping of keys at the top");
+      return root;
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(file_.string(), e.mark.line + 1, "", "malformed YAML: " + e.msg);
+    } catch (const YAML::BadFile&) {
+      throw ConfigError(file_.string(), 0, "", "cannot read the file");
+    }
+  }
+
+  static int line(const YAML::Node& node) {
+    const YAML::Mark m = node.Mark();
+    return m.is_null() ? 0 : m.line + 1;
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) const {
+    const int l = line(node);
+    throw ConfigError(file_.string(), l, key, l == 0 ? message + " (set on the command line)" : message);
+  }
+
+  // Rejects keys outside the allowed set, at the offending key's own line.
+  void allow(const YAML::Node& map, const std::string& path, std::initializer_list<std::string_view> keys) const {
+    if (!map.IsMap()) fail(map, path, "expected a mapping");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      bool known = false;
+      for (auto k : keys) known = known || k == key;
+      if (!known) {
+        std::string list;
+        for (auto k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+        fail(it->first, join(path, key), "unknown key (known here: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  template <typename T>
+  T scalar(const YAML::Node& node, const std::string& key, const char* what) const {
+    if (!node.IsScalar()) fail(node, key, std::string("expected ") + what);
+    try {
+      return node.as<T>();
+    } catch (const YAML::BadConversion&) {
+      fail(node, key, std::string("expected ") + what + ", got '" + node.Scalar() + "'");
+    }
+  }
+
+  double number(const YAML::Node& map, const std::string& path, const char* key, double fallback,
+                std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt,
+                bool min_exclusive = false) const {
+    const YAML::Node n = map[key];
+    const std::string k = join(path, key);
+    if (!n) return fallback;
+    const double v = scalar<double>(n, k, "a number");
+    if (min && (v < *min || (min_exclusive && v == *min)))
+      fail(n, k, "must be " + std::string(min_exclusive ? "greater than " : "at least ") + fmt(*min) + ", got " + n.Scalar());
+    if (max && v > *max) fail(n, k, "must be at most " + fmt(*max) + ", got " + n.Scalar());
+    return v;
+  }
+
+  std::string text(const YAML::Node& map, const std::string& path, const char* key, const std::string& fallback) const {
+    const YAML::Node n = map[key];
+    if (!n) return fallback;
+    return scalar<std::string>(n, join(path, key), "a string");
+  }
+
+  bool flag(const YAML::Node& map, const std::string& path, const char* key, bool fallback) const {
+    const YAML::Node n = map[key];
+    if (!n) return fallback;
+    return scalar<bool>(n, join(path, key), "true or false");
+  }
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  static std::string fmt(double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  }
+
+  std::filesystem::path file_;
+};
+
+}  // namespace gazelab::detail

@@ -1,0 +1,135 @@
+#include "gazelab/sim/world.hpp"
+
+#include <cstring>
+#include <memory>
+#include <regex>
+#include <stdexcept>
+
+#include "gazelab/core/error.hpp"
+
+namespace gazelab {
+namespace {
+
+// MuJoCo reports "... Element 'geom', line 8" or "... Object name = x, id = 7, line = 12": pull out line and key.
+ConfigError model_error(const std::filesystem::path& file, const std::string& text) {
+  int line = 0;
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex(R"(line\s*=?\s*(\d+))"))) line = std::stoi(m[1]);
+  std::string key;
+  if (std::regex_search(text, m, std::regex(R"(attribute:?\s*'([^']+)')")))
+    key = m[1];
+  else if (std::regex_search(text, m, std::regex(R"(Element '([^']+)')")))
+    key = m[1];
+  else if (std::regex_search(text, m, std::regex(R"(Object name = ([^,]+))")))
+    key = m[1];
+  std::string first = text.substr(0, text.find('\n'));
+  return ConfigError(file.string(), line, key, "bad model: " + first);
+}
+
+mjModel* load_file(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw ConfigError(file.string(), 0, "", "model file not found");
+  char err[2048] = "";
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, err, sizeof err);
+  if (!m) throw model_error(file, err);
+  return m;
+}
+
+}  // namespace
+
+void World::check_head(const std::filesystem::path& head_file) { mj_deleteModel(load_file(head_file)); }
+
+std::pair<int, int> World::offscreen_size(const std::filesystem::path& head_file) {
+  mjModel* m = load_file(head_file);
+  std::pair<int, int> size{m->vis.global.offwidth, m->vis.global.offheight};
+  mj_deleteModel(m);
+  return size;
+}
+
+World::World(const SceneSpec& spec) {
+  check_head(spec.head_file);
+  // The scene is composed in memory: a main file that includes the head and the room and adds the stimuli. Its
+  // name places it in models_dir, so includes and textures resolve relative to that folder.
+  const auto head = std::filesystem::relative(std::filesystem::absolute(spec.head_file),
+                                              std::filesystem::absolute(spec.models_dir));
+  const std::string xml = "<mujoco model=\"gazelab_scene\">\n"
+                          "  <compiler texturedir=\"textures/\"/>\n"
+                          "  <include file=\"" + head.string() + "\"/>\n"
+                          "  <include file=\"scenes/room.xml\"/>\n" +
+                          spec.stimulus_mjcf + "</mujoco>\n";
+  const std::string main_name = (std::filesystem::absolute(spec.models_dir) / "gazelab_scene.xml").string();
+  auto vfs = std::make_unique<mjVFS>();  // about 2 MB: not for the stack
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), main_name.c_str(), static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("cannot create the in-memory scene file");
+  const int index = mj_findFileVFS(vfs.get(), main_name.c_str());
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char err[2048] = "";
+  model_ = mj_loadXML(main_name.c_str(), vfs.get(), err, sizeof err);
+  mj_deleteVFS(vfs.get());
+  if (!model_) throw model_error(spec.head_file, std::string("in the composed scene: ") + err);
+  model_->opt.timestep = spec.timestep;
+  data_ = mj_makeData(model_);
+
+  for (JointRole role : kAllRoles) {
+    const std::string name(role_name(role));
+    joint_of_role_.push_back(mj_name2id(model_, mjOBJ_JOINT, name.c_str()));
+    actuator_of_role_.push_back(mj_name2id(model_, mjOBJ_ACTUATOR, name.c_str()));
+  }
+  mj_forward(model_, data_);
+}
+
+World::~World() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+void World::step() { mj_step(model_, data_); }
+void World::forward() { mj_forward(model_, data_); }
+
+std::vector<JointRole> World::roles() const {
+  std::vector<JointRole> out;
+  for (JointRole role : kAllRoles)
+    if (has_role(role)) out.push_back(role);
+  return out;
+}
+
+int World::joint_id(JointRole role) const { return joint_of_role_[static_cast<size_t>(role)]; }
+int World::actuator_id(JointRole role) const { return actuator_of_role_[static_cast<size_t>(role)]; }
+
+double World::joint_position(JointRole role) const {
+  return data_->qpos[model_->jnt_qposadr[joint_id(role)]];
+}
+double World::joint_velocity(JointRole role) const {
+  return data_->qvel[model_->jnt_dofadr[joint_id(role)]];
+}
+void World::set_joint_position(JointRole role, double q) {
+  const int j = joint_id(role);
+  data_->qpos[model_->jnt_qposadr[j]] = q;
+  data_->qvel[model_->jnt_dofadr[j]] = 0.0;
+}
+
+int World::camera_id(const std::string& name) const { return mj_name2id(model_, mjOBJ_CAMERA, name.c_str()); }
+
+CameraPose World::camera_pose(int camera) const {
+  CameraPose pose;
+  const mjtNum* p = data_->cam_xpos + 3 * camera;
+  const mjtNum* r = data_->cam_xmat + 9 * camera;  // row-major; columns are MuJoCo camera axes (x right, y up, z back)
+  pose.position = {p[0], p[1], p[2]};
+  for (int i = 0; i < 3; ++i) {
+    pose.rotation(i, 0) = r[3 * i + 0];
+    pose.rotation(i, 1) = -r[3 * i + 1];
+    pose.rotation(i, 2) = -r[3 * i + 2];
+  }
+  return pose;
+}
+
+double World::camera_fovy(int camera) const { return model_->cam_fovy[camera] * mjPI / 180.0; }
+
+int World::body_id(const std::string& name) const { return mj_name2id(model_, mjOBJ_BODY, name.c_str()); }
+
+Eigen::Vector3d World::body_position(int body) const {
+  const mjtNum* p = data_->xpos + 3 * body;
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace gazelab

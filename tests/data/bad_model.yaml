@@ -1,0 +1,2 @@
+head: bad_head.xml
+duration: 1

@@ -1,0 +1,17 @@
+function(gazelab_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE gazelab_scenario GTest::gtest_main ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
+                                             GAZELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+include(GoogleTest)
+gazelab_test(test_camera_truth opencv_imgproc)
+gazelab_test(test_pendulum)
+gazelab_test(test_sim_actuators)
+gazelab_test(test_urdf_mjcf)
+gazelab_test(test_scenario_check)
+gazelab_test(test_determinism)
+gazelab_test(test_truth_tracker)

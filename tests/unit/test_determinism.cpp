@@ -1,0 +1,58 @@
+// Same scenario and seed, same bytes: two runs give an identical log.csv; another seed gives another.
+
+#include <gtest/gtest.h>
+
+#include "gazelab/scenario/runner.hpp"
+#include "test_support.hpp"
+
+namespace gazelab {
+namespace {
+
+std::string run_log(const std::filesystem::path& out, std::uint64_t seed) {
+  const Scenario s = load_scenario(std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml",
+                                   {"seed=" + std::to_string(seed)});
+  run_scenario(s, load_rig(s.rig), {.out_dir = out});
+  return test::read_file(out / "log.csv");
+}
+
+TEST(Determinism, SameSeedGivesByteIdenticalLog) {
+  const auto dir = test::scratch_dir("determinism");
+  const std::string a = run_log(dir / "a", 7);
+  const std::string b = run_log(dir / "b", 7);
+  const std::string c = run_log(dir / "c", 8);
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 45);  // header + 1.5 s at 30 Hz
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);  // the noisy truth tracker draws from the seed
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
+  const auto dir = test::scratch_dir("runfolder");
+  const auto out = dir / "run";
+  const auto p = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --set record.video=true --out " +
+                                   out.string());
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.output.find("run folder: " + out.string()), std::string::npos) << p.output;
+  for (const char* f : {"scenario.yaml", "log.csv", "video.avi", "summary.json"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / f)) << f;
+  EXPECT_GT(std::filesystem::file_size(out / "video.avi"), 10000u);
+  const std::string summary = test::read_file(out / "summary.json");
+  for (const char* key : {"\"sim_seconds\"", "\"wall_seconds\"", "\"frames\": 45", "\"real_time_factor\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
+  // The resolved scenario reloads to the same scenario.
+  const Scenario again = load_scenario(out / "scenario.yaml");
+  EXPECT_EQ(again.seed, 7u);
+  EXPECT_DOUBLE_EQ(again.tracker.truth.noise_px, 1.5);
+  ASSERT_EQ(again.controller.steps.size(), 1u);
+  EXPECT_NEAR(again.controller.steps[0].angle, 8.0 * M_PI / 180.0, 1e-9);
+  // A second run into the same folder is refused and leaves the first one alone.
+  const auto before = test::read_file(out / "log.csv");
+  const auto q = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --out " + out.string());
+  EXPECT_EQ(q.exit_code, 2) << q.output;
+  EXPECT_EQ(test::read_file(out / "log.csv"), before);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gazelab

@@ -1,0 +1,99 @@
+// `gazelab check` and `gazelab run` reject bad scenarios and models with one message naming file, line and key,
+// exit code 2, and no run folder.
+
+#include <gtest/gtest.h>
+
+#include "gazelab/core/error.hpp"
+#include "test_support.hpp"
+
+namespace gazelab {
+namespace {
+
+const std::string kData = GAZELAB_TEST_DATA;
+
+struct Case {
+  const char* file;
+  int line;
+  const char* key;
+  const char* words;  // part of the message
+};
+
+class BadScenario : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadScenario, CheckNamesFileLineAndKey) {
+  const Case c = GetParam();
+  const std::string path = kData + "/" + c.file;
+  const auto p = test::run_gazelab("check " + path);
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  std::string where = path + ":" + std::to_string(c.line) + ": ";
+  if (*c.key) where += std::string(c.key) + ": ";
+  EXPECT_NE(p.output.find(where), std::string::npos) << "expected '" << where << "' in: " << p.output;
+  EXPECT_NE(p.output.find(c.words), std::string::npos) << p.output;
+  // One message: a single line of output.
+  EXPECT_EQ(std::count(p.output.begin(), p.output.end(), '\n'), 1) << p.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rejections, BadScenario,
+    ::testing::Values(Case{"bad_missing_head.yaml", 2, "head", "head model not found"},
+                      Case{"bad_unknown_key.yaml", 5, "cameras.hieght", "unknown key"},
+                      Case{"bad_negative_duration.yaml", 3, "duration", "must be greater than 0"},
+                      Case{"bad_resolution.yaml", 4, "cameras.width", "larger than the off-screen buffer 640x480"},
+                      Case{"bad_malformed.yaml", 4, "", "malformed YAML"},
+                      Case{"bad_step_joint.yaml", 7, "controller.steps[1].joint", "unknown joint role 'tail_wag'"}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string name = info.param.file;
+      name = name.substr(0, name.find('.'));
+      return name;
+    });
+
+TEST(BadModel, NamesTheModelFileLineAndElement) {
+  const auto p = test::run_gazelab("check " + kData + "/bad_model.yaml");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  const std::string where = kData + "/bad_head.xml:5: colour: ";
+  EXPECT_NE(p.output.find(where), std::string::npos) << p.output;
+}
+
+TEST(BadScenarioRun, LeavesNoRunFolder) {
+  const auto dir = test::scratch_dir("badrun");
+  const auto out = dir / "run";
+  const auto p = test::run_gazelab("run " + kData + "/bad_negative_duration.yaml --out " + out.string());
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out.string() + ".partial"));
+}
+
+TEST(Overrides, SetIsCheckedLikeTheFile) {
+  const std::string path = data_dir().string() + "/scenarios/uc9_pendulum_watch.yaml";
+  auto p = test::run_gazelab("check " + path + " --set duration=-1");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("duration: must be greater than 0"), std::string::npos) << p.output;
+  p = test::run_gazelab("check " + path + " --set cameras.depth=3");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("cameras.depth: unknown key"), std::string::npos) << p.output;
+  const Scenario s = load_scenario(path, {"cameras.width=320", "cameras.height=240", "stimulus.length=0.5"});
+  EXPECT_EQ(s.cameras.width, 320);
+  EXPECT_EQ(s.cameras.height, 240);
+  EXPECT_DOUBLE_EQ(s.stimulus.pendulum.length, 0.5);
+}
+
+TEST(ShippedScenarios, AllPassCheck) {
+  for (const auto& entry : std::filesystem::directory_iterator(data_dir() / "scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const auto p = test::run_gazelab("check " + entry.path().string());
+    EXPECT_EQ(p.exit_code, 0) << entry.path() << ": " << p.output;
+  }
+}
+
+TEST(Rig, UnknownBackendIsNamed) {
+  const auto dir = test::scratch_dir("rig");
+  std::ofstream(dir / "rig.yaml") << "actuators: sim\ncameras: {type: webcam}\n";
+  const std::string path = data_dir().string() + "/scenarios/uc9_pendulum_watch.yaml";
+  const auto p = test::run_gazelab("check " + path + " --rig " + (dir / "rig.yaml").string());
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find((dir / "rig.yaml").string() + ":2: cameras: backend 'webcam'"), std::string::npos)
+      << p.output;
+}
+
+}  // namespace
+}  // namespace gazelab
