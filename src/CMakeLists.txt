@@ -17,7 +17,8 @@ add_library(gazelab_hw hw/urdf_limits.cpp)
 target_link_libraries(gazelab_hw PUBLIC gazelab_core PRIVATE urdfdom::urdfdom_model)
 
 add_library(gazelab_report report/recorder.cpp)
-target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_videoio Threads::Threads)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp)
 target_link_libraries(gazelab_scenario

@@ -6,10 +6,10 @@ namespace gazelab {
 namespace {
 std::string format(const std::string& file, int line, const std::string& key, const std::string& message) {
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out + message;
+  if (line > 0) out.append(":").append(std::to_string(line));
+  out.append(": ");
+  if (!key.empty()) out.append(key).append(": ");
+  return out.append(message);
 }
 }  // namespace
 

@@ -53,7 +53,35 @@ Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointRole> role
 }
 
 Recorder::~Recorder() {
+  if (encoder_.joinable()) {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    changed_.notify_all();
+    encoder_.join();
+  }
   if (csv_) std::fclose(csv_);
+}
+
+void Recorder::encode_loop() {
+  while (true) {
+    cv::Mat frame;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      frame = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    changed_.notify_all();
+    try {
+      writer_->write(frame);
+    } catch (const std::exception& e) {
+      std::lock_guard lock(mutex_);
+      video_error_ = e.what();
+    }
+  }
 }
 
 void Recorder::write(const LogRow& row) {
@@ -97,12 +125,26 @@ void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<T
     writer_ = std::make_unique<cv::VideoWriter>((dir_ / "video.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
                                                 fps_, side.size(), true);
     if (!writer_->isOpened()) throw std::runtime_error("cannot write " + (dir_ / "video.avi").string());
+    encoder_ = std::thread(&Recorder::encode_loop, this);
   }
-  writer_->write(side);
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < 8; });
+  queue_.push_back(std::move(side));
+  lock.unlock();
+  changed_.notify_all();
 }
 
 void Recorder::finish() {
+  if (encoder_.joinable()) {
+    {
+      std::lock_guard lock(mutex_);
+      closing_ = true;
+    }
+    changed_.notify_all();
+    encoder_.join();
+  }
   if (writer_) writer_->release();
+  if (!video_error_.empty()) throw std::runtime_error("writing video.avi failed: " + video_error_);
   if (csv_) {
     const bool bad = std::ferror(csv_) != 0;
     const bool closed = std::fclose(csv_) == 0;

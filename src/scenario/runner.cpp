@@ -1,5 +1,6 @@
 #include "gazelab/scenario/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -45,6 +46,24 @@ void write_text(const fs::path& file, const std::string& text) {
   if (!out.flush()) throw std::runtime_error("writing " + file.string() + " failed");
 }
 
+// Wall time per stage of the loop, so a slow run says where its time went.
+class StageClock {
+ public:
+  void start() { last_ = std::chrono::steady_clock::now(); }
+  void lap(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    auto it = std::find_if(totals_.begin(), totals_.end(), [&](const auto& e) { return e.first == stage; });
+    if (it == totals_.end()) it = totals_.insert(totals_.end(), {stage, 0.0});
+    it->second += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+  const std::vector<std::pair<std::string, double>>& totals() const { return totals_; }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+  std::vector<std::pair<std::string, double>> totals_;
+};
+
 RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
   const auto wall_start = std::chrono::steady_clock::now();
   World world({.models_dir = data_dir() / "models",
@@ -84,8 +103,11 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
   long steps = 0;
   std::vector<Intrinsics> intrinsics{cameras.intrinsics(0), cameras.intrinsics(1)};
   LogRow row;
+  StageClock clock;
+  const auto loop_start = std::chrono::steady_clock::now();
   for (long k = 0; k < frames; ++k) {
     const double t_frame = static_cast<double>(k) / s.cameras.fps;
+    clock.start();
     while (world.time() < t_frame - 0.5 * dt) {
       while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
         actuators.write(pending.front().commands);
@@ -98,13 +120,17 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
       ++steps;
     }
     world.forward();  // camera poses and sites at this instant
+    clock.lap("physics");
     const double t = world.time();
     std::vector<Frame> images = cameras.grab(t);
+    clock.lap("render");
     const Target left = tracker->track(images[0]);
     std::vector<Target> targets{left, Target{}};
+    clock.lap("track");
     const auto states = actuators.read();
     auto commands = controller->update({.t = t, .targets = targets, .cameras = intrinsics, .joints = states});
     if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+    clock.lap("control");
 
     row.t = t;
     row.command.clear();
@@ -117,7 +143,9 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
     row.estimate.clear();
     for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
     recorder.write(row);
+    clock.lap("log");
     recorder.video_frame(images, targets);
+    clock.lap("video");
 
     if (progress && (k % 30 == 0 || k + 1 == frames)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -129,12 +157,17 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
   recorder.finish();
 
   RunSummary summary;
+  const auto end = std::chrono::steady_clock::now();
   summary.sim_seconds = world.time();
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.wall_seconds = std::chrono::duration<double>(end - wall_start).count();
+  summary.setup_seconds = std::chrono::duration<double>(loop_start - wall_start).count();
+  const double loop_seconds = std::chrono::duration<double>(end - loop_start).count();
+  summary.loop_real_time_factor = loop_seconds > 0 ? summary.sim_seconds / loop_seconds : 0.0;
   summary.frames = frames;
   summary.physics_steps = steps;
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = cameras.context_description();
+  summary.stage_seconds = clock.totals();
   return summary;
 }
 
@@ -157,7 +190,10 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["wall_seconds"] = summary.wall_seconds;
     j["frames"] = summary.frames;
     j["real_time_factor"] = summary.real_time_factor;
+    j["setup_seconds"] = summary.setup_seconds;
+    j["loop_real_time_factor"] = summary.loop_real_time_factor;
     j["physics_steps"] = summary.physics_steps;
+    for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
     j["seed"] = scenario.seed;
     j["cameras"] = {{"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
     j["renderer"] = summary.renderer;

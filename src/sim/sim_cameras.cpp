@@ -42,7 +42,7 @@ SimCameras::SimCameras(World& world, std::vector<std::string> cameras, int width
   gl_->scene.flags[mjRND_REFLECTION] = 0;
   gl_->scene.flags[mjRND_SKYBOX] = 0;
   gl_->camera.type = mjCAMERA_FIXED;
-  rgb_.resize(static_cast<size_t>(width_) * height_ * 3);
+  rgb_.resize(static_cast<size_t>(width_) * height_ * 3 * names_.size());
 }
 
 SimCameras::~SimCameras() {
@@ -86,26 +86,52 @@ Frame SimCameras::draw(size_t index, double t, bool update_geoms) {
   mjr_render(viewport, &gl_->scene, &gl_->context);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_->context);
 
-  Frame frame;
-  frame.t = t;
-  frame.camera = names_[index];
-  frame.K = intrinsics(index);
   // GL rows run bottom-up and RGB; OpenCV wants top-down BGR.
   const cv::Mat rgb(height_, width_, CV_8UC3, rgb_.data());
   cv::Mat flipped;
   cv::flip(rgb, flipped, 0);
-  cv::cvtColor(flipped, frame.image, cv::COLOR_RGB2BGR);
-  if (target_) {
-    if (auto p = target_()) frame.truth = truth_of(index, *p);
-  }
-  return frame;
+  return to_frame(index, t, flipped);
 }
 
 std::vector<Frame> SimCameras::grab(double t) {
   std::vector<Frame> frames;
   frames.reserve(ids_.size());
-  for (size_t i = 0; i < ids_.size(); ++i) frames.push_back(draw(i, t, i == 0));
+  const mjModel* m = world_.model();
+  const int n = static_cast<int>(ids_.size());
+  if (n * width_ > m->vis.global.offwidth) {
+    for (size_t i = 0; i < ids_.size(); ++i) frames.push_back(draw(i, t, i == 0));
+    return frames;
+  }
+  // The eyes side by side in one off-screen buffer and one readback: on a software renderer the wait for the
+  // pixels costs about as much as drawing them, so one wait per instant instead of one per eye.
+  mjData* d = world_.data();
+  for (int i = 0; i < n; ++i) {
+    gl_->camera.fixedcamid = ids_[i];
+    if (i == 0)
+      mjv_updateScene(world_.model(), d, &gl_->option, nullptr, &gl_->camera, mjCAT_ALL, &gl_->scene);
+    else
+      mjv_updateCamera(world_.model(), d, &gl_->camera, &gl_->scene);
+    mjr_render(mjrRect{i * width_, 0, width_, height_}, &gl_->scene, &gl_->context);
+  }
+  const mjrRect all{0, 0, n * width_, height_};
+  mjr_readPixels(rgb_.data(), nullptr, all, &gl_->context);
+  const cv::Mat rgb(height_, n * width_, CV_8UC3, rgb_.data());
+  cv::Mat flipped;
+  cv::flip(rgb, flipped, 0);
+  for (int i = 0; i < n; ++i) frames.push_back(to_frame(i, t, flipped(cv::Rect(i * width_, 0, width_, height_))));
   return frames;
+}
+
+Frame SimCameras::to_frame(size_t index, double t, const cv::Mat& rgb_top_down) {
+  Frame frame;
+  frame.t = t;
+  frame.camera = names_[index];
+  frame.K = intrinsics(index);
+  cv::cvtColor(rgb_top_down, frame.image, cv::COLOR_RGB2BGR);
+  if (target_) {
+    if (auto p = target_()) frame.truth = truth_of(index, *p);
+  }
+  return frame;
 }
 
 }  // namespace gazelab

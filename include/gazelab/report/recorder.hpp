@@ -2,9 +2,13 @@
 // Writes what happened in a run, frame by frame: log.csv and the side-by-side video of the eyes.
 
 #include <Eigen/Core>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,8 +53,17 @@ class Recorder {
   double fps_;
   bool video_;
   std::FILE* csv_ = nullptr;
-  std::unique_ptr<cv::VideoWriter> writer_;
+  void encode_loop();
+
   std::string line_;
+  // Video frames are composed here and encoded on a worker thread, in order, with a short bounded queue.
+  std::unique_ptr<cv::VideoWriter> writer_;
+  std::thread encoder_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<cv::Mat> queue_;
+  bool closing_ = false;
+  std::string video_error_;
 };
 
 }  // namespace gazelab

@@ -2,7 +2,9 @@
 // The loop: stimuli, physics, cameras, tracker, controller and actuators in lockstep, recorded into a run folder.
 
 #include <filesystem>
-#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/scenario.hpp"
@@ -18,9 +20,12 @@ struct RunSummary {
   double sim_seconds = 0.0;
   double wall_seconds = 0.0;
   long frames = 0;
-  double real_time_factor = 0.0;
+  double real_time_factor = 0.0;       // sim_seconds / wall_seconds, set-up included
+  double setup_seconds = 0.0;          // model compile, GL context, stimuli: before the first frame
+  double loop_real_time_factor = 0.0;  // sim_seconds over the loop's own wall time
   long physics_steps = 0;
   std::string renderer;
+  std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
 };
 
 // Runs a scenario to its end. On any error the partial folder is removed and the error rethrown.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 
 #include "gazelab/core/camera.hpp"
 #include "gazelab/sim/egl_context.hpp"
@@ -33,6 +34,7 @@ class SimCameras : public Cameras {
 
  private:
   Frame draw(size_t index, double t, bool update_geoms);
+  Frame to_frame(size_t index, double t, const cv::Mat& rgb_top_down);
 
   World& world_;
   std::vector<std::string> names_;

@@ -1,0 +1,125 @@
+// Speed of the testbed core: render + readback per camera, physics steps, and the default scenario's real-time
+// factor beside the floor (a bare loop of mj_step, render and readback for the same cameras at the same rate).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "gazelab/scenario/runner.hpp"
+#include "gazelab/sim/sim_actuators.hpp"
+#include "gazelab/sim/sim_cameras.hpp"
+#include "gazelab/sim/stimuli.hpp"
+
+namespace gazelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+StimulusSpec pendulum() {
+  StimulusSpec s;
+  s.type = StimulusType::pendulum;
+  return s;
+}
+
+std::unique_ptr<World> pendulum_world() {
+  return std::make_unique<World>(SceneSpec{.models_dir = data_dir() / "models",
+                                           .head_file = data_dir() / "models/heads/uc9.xml",
+                                           .stimulus_mjcf = Stimuli::mjcf(pendulum()),
+                                           .timestep = 0.001});
+}
+
+void BM_RenderReadback(benchmark::State& state) {
+  auto world = pendulum_world();
+  SimCameras cameras(*world, {"left_eye"}, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    Frame f = cameras.render(0, 0.0);
+    benchmark::DoNotOptimize(f.image.data);
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+// Real time: llvmpipe renders on worker threads, so the calling thread's CPU time undercounts.
+BENCHMARK(BM_RenderReadback)->Args({160, 120})->Args({320, 240})->Args({640, 480})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+void BM_PhysicsStep(benchmark::State& state) {
+  auto world = pendulum_world();
+  SimActuators servos(*world);
+  for (auto _ : state) {
+    servos.advance();
+    world->step();
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PhysicsStep);
+
+// The floor: what any loop with these cameras must pay. Same scene, same step, both eyes at 30 Hz, raw readback.
+double floor_real_time_factor(double seconds, int width, int height, double fps) {
+  auto world = pendulum_world();
+  SimCameras cameras(*world, {"left_eye", "right_eye"}, width, height);  // owns the GL context and scene
+  mjModel* m = world->model();
+  mjData* d = world->data();
+  mjvScene scene;
+  mjvCamera cam;
+  mjvOption opt;
+  mjrContext con;
+  mjv_defaultScene(&scene);
+  mjv_defaultCamera(&cam);
+  mjv_defaultOption(&opt);
+  mjr_defaultContext(&con);
+  mjv_makeScene(m, &scene, 2000);
+  mjr_makeContext(m, &con, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  scene.flags[mjRND_SHADOW] = scene.flags[mjRND_REFLECTION] = scene.flags[mjRND_SKYBOX] = 0;
+  cam.type = mjCAMERA_FIXED;
+  std::vector<unsigned char> rgb(static_cast<size_t>(width) * height * 3);
+  const mjrRect viewport{0, 0, width, height};
+  const int eyes[] = {world->camera_id("left_eye"), world->camera_id("right_eye")};
+  const auto start = std::chrono::steady_clock::now();
+  const long frames = std::lround(seconds * fps);
+  for (long k = 0; k < frames; ++k) {
+    while (d->time < k / fps - 0.5 * m->opt.timestep) mj_step(m, d);
+    for (int e : eyes) {
+      cam.fixedcamid = e;
+      mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scene);
+      mjr_render(viewport, &scene, &con);
+      mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  mjr_freeContext(&con);
+  mjv_freeScene(&scene);
+  return d->time / wall;
+}
+
+RunSummary stack_run() {
+  const fs::path scenario = data_dir() / "scenarios/uc9_pendulum_watch.yaml";
+  const Scenario s = load_scenario(scenario);
+  const fs::path out = fs::temp_directory_path() / ("gazelab-bench-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const RunSummary summary = run_scenario(s, load_rig(s.rig), {.out_dir = out});
+  fs::remove_all(out);
+  return summary;
+}
+
+// One figure pair: uc9_pendulum_watch (two 160x120 eyes at 30 Hz, 10 s) through the whole stack (truth tracker,
+// servos, log.csv and video.avi) against the floor for the same cameras. Target: stack >= 5x, overhead <= 25%.
+void BM_DefaultScenarioVsFloor(benchmark::State& state) {
+  RunSummary stack;
+  double floor = 0;
+  for (auto _ : state) {
+    stack = stack_run();
+    floor = floor_real_time_factor(10.0, 160, 120, 30.0);
+  }
+  // rtf_stack counts the whole run, set-up included; the overhead compares loop with loop.
+  state.counters["rtf_stack"] = stack.real_time_factor;
+  state.counters["rtf_stack_loop"] = stack.loop_real_time_factor;
+  state.counters["setup_s"] = stack.setup_seconds;
+  state.counters["rtf_floor"] = floor;
+  state.counters["overhead_pct"] = 100.0 * (floor / stack.loop_real_time_factor - 1.0);
+}
+BENCHMARK(BM_DefaultScenarioVsFloor)->Iterations(3)->UseRealTime()->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace gazelab
+
+BENCHMARK_MAIN();
