@@ -64,7 +64,8 @@ class StageClock {
   std::vector<std::pair<std::string, double>> totals_;
 };
 
-RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
+RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& options) {
+  const bool progress = options.progress;
   const auto wall_start = std::chrono::steady_clock::now();
   World world({.models_dir = data_dir() / "models",
                .head_file = s.head_file,
@@ -146,6 +147,7 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, bool progress) {
     clock.lap("log");
     recorder.video_frame(images, targets);
     clock.lap("video");
+    if (options.on_frame) options.on_frame({row, roles, images, targets});
 
     if (progress && (k % 30 == 0 || k + 1 == frames)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -183,7 +185,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   fs::create_directories(partial);
   try {
     write_text(partial / "scenario.yaml", to_yaml(scenario));
-    RunSummary summary = run_in(scenario, partial, options.progress);
+    RunSummary summary = run_in(scenario, partial, options);
     nlohmann::ordered_json j;
     j["scenario"] = scenario.name;
     j["sim_seconds"] = summary.sim_seconds;

@@ -45,7 +45,12 @@ EglContext::EglContext() {
   auto platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
 
-  if (query_devices && platform_display) {
+  // GAZELAB_EGL=surfaceless skips device enumeration (to test the fallback, or where a device misbehaves).
+  const char* mode = std::getenv("GAZELAB_EGL");
+  const bool devices_wanted = !(mode && std::string(mode) == "surfaceless");
+  if (!devices_wanted) {
+    tried += " device enumeration skipped (GAZELAB_EGL=surfaceless);";
+  } else if (query_devices && platform_display) {
     EGLint n = 0;
     std::vector<EGLDeviceEXT> devices(16);
     if (query_devices(static_cast<EGLint>(devices.size()), devices.data(), &n)) {

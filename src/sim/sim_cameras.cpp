@@ -128,6 +128,8 @@ Frame SimCameras::to_frame(size_t index, double t, const cv::Mat& rgb_top_down) 
   frame.camera = names_[index];
   frame.K = intrinsics(index);
   cv::cvtColor(rgb_top_down, frame.image, cv::COLOR_RGB2BGR);
+  // A simulated frame always carries ground truth; without a target there is simply none in view.
+  frame.truth = GroundTruth{};
   if (target_) {
     if (auto p = target_()) frame.truth = truth_of(index, *p);
   }

@@ -105,6 +105,29 @@ TEST(CameraTruth, TargetBehindTheEyeIsNotInView) {
   EXPECT_FALSE(cameras.truth_of(0, far_left).in_view);
 }
 
+TEST(EglContext, DeviceEnumerationAndSurfacelessFallbackBothRender) {
+  StimulusSpec spec;
+  spec.type = StimulusType::step;
+  spec.step.offset_px = {0.0, 0.0};
+  std::vector<std::string> descriptions;
+  for (const char* mode : {"device", "surfaceless"}) {
+    setenv("GAZELAB_EGL", mode, 1);
+    auto world = test::make_world(spec);
+    Stimuli stimuli(spec, 1);
+    SimCameras cameras(*world, {"left_eye"}, 160, 120,
+                       [&]() -> std::optional<Eigen::Vector3d> { return stimuli.target_position(*world); });
+    stimuli.place(*world, world->camera_pose(world->camera_id("left_eye")), cameras.intrinsics(0));
+    const Frame f = cameras.render(0, 0.0);
+    const cv::Moments m = cv::moments(ball_mask(f.image), true);
+    ASSERT_GT(m.m00, 40.0) << mode;
+    EXPECT_NEAR(m.m10 / m.m00, f.truth->pixel.x(), 1.0) << mode;
+    descriptions.push_back(cameras.context_description());
+  }
+  unsetenv("GAZELAB_EGL");
+  EXPECT_NE(descriptions[1].find("surfaceless"), std::string::npos) << descriptions[1];
+  EXPECT_NE(descriptions[0], descriptions[1]);
+}
+
 TEST(CameraTruth, ResolutionAboveTheOffscreenBufferIsRefused) {
   auto world = test::empty_world();
   EXPECT_THROW(SimCameras(*world, {"left_eye"}, 1280, 960), std::invalid_argument);

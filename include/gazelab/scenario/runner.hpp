@@ -2,18 +2,29 @@
 // The loop: stimuli, physics, cameras, tracker, controller and actuators in lockstep, recorded into a run folder.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gazelab/report/recorder.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/scenario.hpp"
 
 namespace gazelab {
 
+// What the loop saw and did at one camera frame, for observers (tests, live metrics).
+struct FrameRecord {
+  const LogRow& row;                  // as written to log.csv (radians and pixels)
+  const std::vector<JointRole>& roles;  // the order of row.command and row.position
+  const std::vector<Frame>& frames;   // the eyes' images with ground truth
+  const std::vector<Target>& targets;
+};
+
 struct RunOptions {
   std::filesystem::path out_dir;  // must not exist yet; written as OUT.partial and renamed when complete
   bool progress = false;          // a progress line on stderr
+  std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
 };
 
 struct RunSummary {

@@ -7,7 +7,9 @@ namespace gazelab {
 
 class EglContext {
  public:
-  EglContext();  // throws std::runtime_error naming each way tried when none gives a context
+  // Throws std::runtime_error naming each way tried when none gives a context. GAZELAB_EGL=surfaceless in the
+  // environment skips device enumeration.
+  EglContext();
   ~EglContext();
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
