@@ -7,18 +7,18 @@ add_library(gazelab_sim
   sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp)
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
-add_library(gazelab_vision vision/truth_tracker.cpp)
-target_link_libraries(gazelab_vision PUBLIC gazelab_core)
+add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp)
+target_link_libraries(gazelab_vision PUBLIC gazelab_core PRIVATE opencv_imgproc)
 
-add_library(gazelab_control control/script_controller.cpp)
+add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp)
 target_link_libraries(gazelab_control PUBLIC gazelab_core)
 
 add_library(gazelab_hw hw/urdf_limits.cpp)
 target_link_libraries(gazelab_hw PUBLIC gazelab_core PRIVATE urdfdom::urdfdom_model)
 
-add_library(gazelab_report report/recorder.cpp)
+add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_videoio Threads::Threads)
+target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp)
 target_link_libraries(gazelab_scenario

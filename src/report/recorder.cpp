@@ -36,19 +36,20 @@ std::string Recorder::column_prefix(const std::string& camera) {
 }
 
 Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
-                   double fps, bool video)
-    : dir_(dir), roles_(std::move(roles)), cameras_(cameras.size()), fps_(fps), video_(video) {
+                   double fps, bool video, std::vector<std::string> extra)
+    : dir_(dir), roles_(std::move(roles)), cameras_(cameras.size()), extra_(extra.size()), fps_(fps), video_(video) {
   csv_ = std::fopen((dir_ / "log.csv").c_str(), "w");
   if (!csv_) throw std::runtime_error("cannot write " + (dir_ / "log.csv").string());
-  std::string header = "t";
+  std::vector<std::string> columns{"t"};
   for (JointRole r : roles_) {
-    header += "," + std::string(role_name(r)) + "_cmd";
-    header += "," + std::string(role_name(r)) + "_pos";
+    columns.push_back(std::string(role_name(r)) + "_cmd");
+    columns.push_back(std::string(role_name(r)) + "_pos");
   }
-  for (const auto& c : cameras) {
-    const std::string p = column_prefix(c);
-    header += "," + p + "_truth_x," + p + "_truth_y," + p + "_est_x," + p + "_est_y";
-  }
+  for (const auto& c : cameras)
+    for (const char* suffix : {"_truth_x", "_truth_y", "_est_x", "_est_y"}) columns.push_back(column_prefix(c) + suffix);
+  columns.insert(columns.end(), extra.begin(), extra.end());
+  std::string header;
+  for (const auto& c : columns) header.append(header.empty() ? "" : ",").append(c);
   std::fprintf(csv_, "%s\n", header.c_str());
 }
 
@@ -96,6 +97,7 @@ void Recorder::write(const LogRow& row) {
     append_point(line_, row.truth[c]);
     append_point(line_, row.estimate[c]);
   }
+  for (size_t e = 0; e < extra_; ++e) append(line_, e < row.extra.size() ? row.extra[e] : std::nan(""), "%.4f");
   line_ += '\n';
   std::fputs(line_.c_str(), csv_);
 }

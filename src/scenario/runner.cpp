@@ -10,12 +10,17 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
+#include "gazelab/core/units.hpp"
+#include "gazelab/report/frame_archive.hpp"
 #include "gazelab/report/recorder.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
 #include "gazelab/sim/world.hpp"
+#include "gazelab/vision/democratic_tracker.hpp"
+#include "gazelab/vision/gabor_vergence.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
 
 namespace gazelab {
@@ -23,16 +28,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<Tracker> make_tracker(const Scenario& s) {
-  if (s.tracker.type == "truth") return std::make_unique<TruthTracker>(s.tracker.truth, s.seed);
+std::unique_ptr<Tracker> make_tracker(const Scenario& s, int eye) {
+  if (s.tracker.type == "truth") return std::make_unique<TruthTracker>(s.tracker.truth, s.seed + eye);
+  if (s.tracker.type == "democratic") return std::make_unique<DemocraticTracker>(s.tracker.democratic);
   throw std::invalid_argument("unknown tracker " + s.tracker.type);
 }
 
-std::unique_ptr<GazeController> make_controller(const Scenario& s) {
+std::unique_ptr<GazeController> make_controller(const Scenario& s, const std::vector<JointCapabilities>& caps) {
   if (s.controller.type == "script")
     return std::make_unique<ScriptController>(s.controller.steps, s.controller.sines, s.initial_pose);
+  if (s.controller.type == "partitioned") {
+    PartitionedOptions o = s.controller.partitioned;
+    o.tracking_width = s.tracker.type == "democratic" ? s.tracker.democratic.width : s.cameras.width;
+    return std::make_unique<PartitionedController>(o, caps, s.initial_pose);
+  }
   if (s.controller.type == "none") return std::make_unique<NoController>();
   throw std::invalid_argument("unknown controller " + s.controller.type);
+}
+
+bool wants_vergence(const Scenario& s) {
+  return s.controller.type == "partitioned" &&
+         s.controller.partitioned.binocular == PartitionedOptions::Binocular::vergence;
 }
 
 std::optional<Eigen::Vector2d> in_view_pixel(const Frame& f) {
@@ -76,19 +92,33 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
 
   Stimuli stimuli(s.stimulus, s.seed);
   const std::vector<std::string> eyes{"left_eye", "right_eye"};
-  SimCameras cameras(world, eyes, s.cameras.width, s.cameras.height, [&]() -> std::optional<Eigen::Vector3d> {
-    if (!stimuli.has_target()) return std::nullopt;
-    return stimuli.target_position(world);
-  });
+  SimCameras cameras(
+      world, eyes, s.cameras.width, s.cameras.height,
+      [&]() -> std::optional<Eigen::Vector3d> {
+        if (!stimuli.has_target()) return std::nullopt;
+        return stimuli.target_position(world);
+      },
+      stimuli.target_radius());
   stimuli.place(world, world.camera_pose(world.camera_id(eyes[0])), cameras.intrinsics(0));
   SimActuators actuators(world);
-  auto tracker = make_tracker(s);
-  auto controller = make_controller(s);
-  for (JointRole r : controller->required_roles())
+  for (JointRole r : make_controller(s, actuators.capabilities())->required_roles())
     if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
+  auto controller = make_controller(s, actuators.capabilities());
+  // The dominant (left) eye always has a tracker; the right one only in the two-tracker scheme of Sec. 4.2.
+  std::vector<std::unique_ptr<Tracker>> trackers;
+  trackers.push_back(make_tracker(s, 0));
+  if (s.tracker.both_eyes) trackers.push_back(make_tracker(s, 1));
+  std::optional<GaborVergence> vergence;
+  if (wants_vergence(s)) vergence.emplace();
+  std::optional<FrameArchiveWriter> archive;
+  if (s.record_frames) archive.emplace(dir / "frames");
 
   const auto roles = world.roles();
-  Recorder recorder(dir, roles, eyes, s.cameras.fps, s.record_video);
+  std::vector<std::string> extra = trackers[0]->diagnostic_names();
+  const size_t diagnostics = extra.size();
+  for (const char* name : {"vergence_disp_x", "vergence_disp_y", "left_gaze_err_deg", "right_gaze_err_deg"})
+    extra.push_back(name);
+  Recorder recorder(dir, roles, eyes, s.cameras.fps, s.record_video, extra);
 
   // Commands reach the actuators one processing latency after the frame that caused them.
   struct Pending {
@@ -125,11 +155,19 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     const double t = world.time();
     std::vector<Frame> images = cameras.grab(t);
     clock.lap("render");
-    const Target left = tracker->track(images[0]);
-    std::vector<Target> targets{left, Target{}};
+    std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
+    if (trackers.size() > 1) {
+      if (auto* left = dynamic_cast<DemocraticTracker*>(trackers[0].get()))
+        static_cast<DemocraticTracker*>(trackers[1].get())->share_models_from(*left);
+      targets[1] = trackers[1]->track(images[1]);
+    }
     clock.lap("track");
+    std::optional<Eigen::Vector2d> disparity;
+    if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
+    clock.lap("vergence");
     const auto states = actuators.read();
-    auto commands = controller->update({.t = t, .targets = targets, .cameras = intrinsics, .joints = states});
+    auto commands = controller->update(
+        {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
     if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
     clock.lap("control");
 
@@ -143,7 +181,14 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
     row.estimate.clear();
     for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
+    row.extra = trackers[0]->diagnostics();
+    row.extra.resize(diagnostics, std::nan(""));
+    row.extra.push_back(disparity ? disparity->x() : std::nan(""));
+    row.extra.push_back(disparity ? disparity->y() : std::nan(""));
+    for (const Frame& f : images)
+      row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
     recorder.write(row);
+    if (archive) archive->add(images[0]);
     clock.lap("log");
     recorder.video_frame(images, targets);
     clock.lap("video");
@@ -157,6 +202,7 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
   }
   if (progress) std::fprintf(stderr, "\n");
   recorder.finish();
+  if (archive) archive->finish();
 
   RunSummary summary;
   const auto end = std::chrono::steady_clock::now();

@@ -146,13 +146,45 @@ void read_controller(const YamlReader& r, const YAML::Node& root, Scenario& s, c
   if (n.IsScalar()) {
     s.controller.type = r.scalar<std::string>(n, p, "a controller name");
   } else {
-    r.allow(n, p, {"type", "steps", "sines"});
     s.controller.type = r.text(n, p, "type", "none");
   }
   const YAML::Node type_node = n.IsMap() ? n["type"] : n;
-  if (s.controller.type != "script" && s.controller.type != "none")
-    r.fail(type_node ? type_node : n, p + ".type", "unknown controller '" + s.controller.type + "' (script, none)");
+  if (s.controller.type != "script" && s.controller.type != "none" && s.controller.type != "partitioned")
+    r.fail(type_node ? type_node : n, p + ".type",
+           "unknown controller '" + s.controller.type + "' (script, partitioned, none)");
   if (!n.IsMap()) return;
+  if (s.controller.type == "partitioned") {
+    r.allow(n, p, {"type", "predictor", "neck", "binocular", "dead_zone_px", "dead_zone_ticks", "gains"});
+    auto& o = s.controller.partitioned;
+    o.predictor = r.flag(n, p, "predictor", o.predictor);
+    o.neck = r.flag(n, p, "neck", o.neck);
+    const std::string bino = r.text(n, p, "binocular", "vergence");
+    if (bino == "vergence")
+      o.binocular = PartitionedOptions::Binocular::vergence;
+    else if (bino == "both_eyes")
+      o.binocular = PartitionedOptions::Binocular::both_eyes;
+    else if (bino == "none")
+      o.binocular = PartitionedOptions::Binocular::none;
+    else
+      r.fail(n["binocular"], p + ".binocular", "expected vergence, both_eyes or none");
+    o.dead_zone_px = r.number(n, p, "dead_zone_px", o.dead_zone_px, 0.0);
+    o.dead_zone_ticks = r.number(n, p, "dead_zone_ticks", o.dead_zone_ticks, 0.0);
+    if (const YAML::Node g = n["gains"]) {
+      const std::string gp = p + ".gains";
+      r.allow(g, gp, {"eye_horizontal", "neck_horizontal", "eye_vertical", "neck_vertical", "vergence"});
+      auto gains = [&](const char* key, PdGains& out) {
+        const auto v = pair_of(r, g, gp, key, Eigen::Vector2d(out.kp, out.kd));
+        out = {v.x(), v.y()};
+      };
+      gains("eye_horizontal", o.eye_horizontal);
+      gains("neck_horizontal", o.neck_horizontal);
+      gains("eye_vertical", o.eye_vertical);
+      gains("neck_vertical", o.neck_vertical);
+      gains("vergence", o.vergence);
+    }
+    return;
+  }
+  r.allow(n, p, {"type", "steps", "sines"});
   if (s.controller.type == "none" && (n["steps"] || n["sines"]))
     r.fail(n, p, "steps and sines belong to the script controller");
   if (const YAML::Node steps = n["steps"]) {
@@ -181,6 +213,72 @@ void read_controller(const YamlReader& r, const YAML::Node& root, Scenario& s, c
       sine.stop = r.number(e, sp, "stop", sine.stop, sine.start);
       s.controller.sines.push_back(sine);
     }
+  }
+}
+
+void read_tracker(const YamlReader& r, const YAML::Node& root, Scenario& s) {
+  const YAML::Node t = root["tracker"];
+  if (!t) return;
+  const std::string p = "tracker";
+  auto& tr = s.tracker;
+  if (t.IsScalar()) {
+    tr.type = r.scalar<std::string>(t, p, "a tracker name");
+  } else {
+    tr.type = r.text(t, p, "type", tr.type);
+  }
+  const YAML::Node type_node = t.IsMap() && t["type"] ? t["type"] : t;
+  if (tr.type == "truth") {
+    if (t.IsMap()) {
+      r.allow(t, p, {"type", "noise_px", "delay"});
+      tr.truth.noise_px = r.number(t, p, "noise_px", 0.0, 0.0);
+      tr.truth.delay = r.number(t, p, "delay", 0.0, 0.0, 5.0);
+    }
+  } else if (tr.type == "democratic") {
+    auto& d = tr.democratic;
+    if (t.IsMap()) {
+      r.allow(t, p, {"type", "target", "color", "eyes", "disable", "alpha_reliability", "alpha_cue", "threshold"});
+      tr.target = r.text(t, p, "target", tr.target);
+      if (tr.target != "ball" && tr.target != "face")
+        r.fail(t["target"], p + ".target", "unknown target '" + tr.target + "' (ball, face)");
+    }
+    // The paper's settings for each experiment: blur 5x5/3x3 for the ball, 7x7/5x5 for faces; the colour cue
+    // starts at the ball's felt colour or at skin colour.
+    if (tr.target == "face") {
+      d.motion_blur = 7;
+      d.color_blur = 5;
+      d.color.rgb = {222, 170, 142};
+    }
+    if (t.IsMap()) {
+      if (const YAML::Node c = t["color"]) {
+        if (!c.IsSequence() || c.size() != 3) r.fail(c, p + ".color", "expected [r, g, b] in 0..255");
+        for (int i = 0; i < 3; ++i) {
+          d.color.rgb[i] = r.scalar<double>(c[i], p + ".color", "a number");
+          if (d.color.rgb[i] < 0 || d.color.rgb[i] > 255) r.fail(c[i], p + ".color", "must be in 0..255");
+        }
+      }
+      const std::string eyes = r.text(t, p, "eyes", "dominant");
+      if (eyes != "dominant" && eyes != "both") r.fail(t["eyes"], p + ".eyes", "expected dominant or both");
+      tr.both_eyes = eyes == "both";
+      if (const YAML::Node off = t["disable"]) {
+        if (!off.IsSequence()) r.fail(off, p + ".disable", "expected a list of cues");
+        for (const auto& cue : off) {
+          const auto name = r.scalar<std::string>(cue, p + ".disable", "a cue name");
+          int index = -1;
+          for (int i = 0; i < 4; ++i)
+            if (name == DemocraticTracker::kCueNames[i]) index = i;
+          if (index < 0) r.fail(cue, p + ".disable", "unknown cue '" + name + "' (motion, color, shape, prediction)");
+          d.disabled[index] = true;
+          tr.disabled_cues.push_back(name);
+        }
+      }
+      d.alpha_reliability = r.number(t, p, "alpha_reliability", d.alpha_reliability, 0.0, 1.0);
+      d.alpha_cue = r.number(t, p, "alpha_cue", d.alpha_cue, 0.0, 1.0);
+      d.detection_threshold = r.number(t, p, "threshold", d.detection_threshold, 0.0, 4.0);
+    }
+    d.width = 160;
+    d.height = 120;
+  } else {
+    r.fail(type_node, p + ".type", "unknown tracker '" + tr.type + "' (truth, democratic)");
   }
 }
 
@@ -263,17 +361,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.duration = r.number(root, "", "duration", s.duration, 0.0, 3600.0, true);
   if (const YAML::Node seed = root["seed"]) s.seed = r.scalar<std::uint64_t>(seed, "seed", "a non-negative integer");
 
-  if (const YAML::Node t = root["tracker"]) {
-    if (t.IsScalar()) {
-      s.tracker.type = r.scalar<std::string>(t, "tracker", "a tracker name");
-    } else {
-      r.allow(t, "tracker", {"type", "noise_px", "delay"});
-      s.tracker.type = r.text(t, "tracker", "type", s.tracker.type);
-      s.tracker.truth.noise_px = r.number(t, "tracker", "noise_px", 0.0, 0.0);
-      s.tracker.truth.delay = r.number(t, "tracker", "delay", 0.0, 0.0, 5.0);
-    }
-    if (s.tracker.type != "truth") r.fail(t.IsMap() && t["type"] ? t["type"] : t, "tracker.type", "unknown tracker '" + s.tracker.type + "' (truth)");
-  }
+  read_tracker(r, root, s);
   read_controller(r, root, s, head);
 
   const fs::path rig_value = r.text(root, "", "rig", "rigs/sim.yaml");
@@ -281,8 +369,9 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   if (!fs::is_regular_file(s.rig)) r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());
 
   if (const YAML::Node rec = root["record"]) {
-    r.allow(rec, "record", {"video"});
+    r.allow(rec, "record", {"video", "frames"});
     s.record_video = r.flag(rec, "record", "video", s.record_video);
+    s.record_frames = r.flag(rec, "record", "frames", s.record_frames);
   }
   return s;
 }
@@ -352,11 +441,38 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "latency" << YAML::Value << s.latency;
   out << YAML::Key << "duration" << YAML::Value << s.duration;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
-  out << YAML::Key << "tracker" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value << s.tracker.type
-      << YAML::Key << "noise_px" << YAML::Value << s.tracker.truth.noise_px << YAML::Key << "delay" << YAML::Value
-      << s.tracker.truth.delay << YAML::EndMap;
+  out << YAML::Key << "tracker" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value << s.tracker.type;
+  if (s.tracker.type == "truth") {
+    out << YAML::Key << "noise_px" << YAML::Value << s.tracker.truth.noise_px << YAML::Key << "delay" << YAML::Value
+        << s.tracker.truth.delay;
+  } else {
+    const auto& d = s.tracker.democratic;
+    out << YAML::Key << "target" << YAML::Value << s.tracker.target << YAML::Key << "color" << YAML::Value << YAML::Flow
+        << YAML::BeginSeq << d.color.rgb[0] << d.color.rgb[1] << d.color.rgb[2] << YAML::EndSeq;
+    out << YAML::Key << "eyes" << YAML::Value << (s.tracker.both_eyes ? "both" : "dominant");
+    out << YAML::Key << "disable" << YAML::Value << YAML::Flow << s.tracker.disabled_cues;
+    out << YAML::Key << "alpha_reliability" << YAML::Value << d.alpha_reliability << YAML::Key << "alpha_cue"
+        << YAML::Value << d.alpha_cue << YAML::Key << "threshold" << YAML::Value << d.detection_threshold;
+  }
+  out << YAML::EndMap;
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
       << s.controller.type;
+  if (s.controller.type == "partitioned") {
+    const auto& o = s.controller.partitioned;
+    out << YAML::Key << "predictor" << YAML::Value << o.predictor << YAML::Key << "neck" << YAML::Value << o.neck;
+    out << YAML::Key << "binocular" << YAML::Value
+        << (o.binocular == PartitionedOptions::Binocular::vergence    ? "vergence"
+            : o.binocular == PartitionedOptions::Binocular::both_eyes ? "both_eyes"
+                                                                       : "none");
+    out << YAML::Key << "dead_zone_px" << YAML::Value << o.dead_zone_px << YAML::Key << "dead_zone_ticks" << YAML::Value
+        << o.dead_zone_ticks;
+    out << YAML::Key << "gains" << YAML::Value << YAML::BeginMap;
+    for (auto [key, g] : {std::pair{"eye_horizontal", o.eye_horizontal}, std::pair{"neck_horizontal", o.neck_horizontal},
+                          std::pair{"eye_vertical", o.eye_vertical}, std::pair{"neck_vertical", o.neck_vertical},
+                          std::pair{"vergence", o.vergence}})
+      out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << g.kp << g.kd << YAML::EndSeq;
+    out << YAML::EndMap;
+  }
   if (!s.controller.steps.empty()) {
     out << YAML::Key << "steps" << YAML::Value << YAML::BeginSeq;
     for (const auto& st2 : s.controller.steps)
@@ -377,7 +493,7 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::EndMap;
   out << YAML::Key << "rig" << YAML::Value << s.rig.string();
   out << YAML::Key << "record" << YAML::Value << YAML::BeginMap << YAML::Key << "video" << YAML::Value << s.record_video
-      << YAML::EndMap;
+      << YAML::Key << "frames" << YAML::Value << s.record_frames << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -2,6 +2,8 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace gazelab {
@@ -14,8 +16,13 @@ struct SimCameras::Gl {
 };
 
 SimCameras::SimCameras(World& world, std::vector<std::string> cameras, int width, int height,
-                       std::function<std::optional<Eigen::Vector3d>()> target)
-    : world_(world), names_(std::move(cameras)), width_(width), height_(height), target_(std::move(target)) {
+                       std::function<std::optional<Eigen::Vector3d>()> target, double target_radius)
+    : world_(world),
+      names_(std::move(cameras)),
+      width_(width),
+      height_(height),
+      target_(std::move(target)),
+      target_radius_(target_radius) {
   const mjModel* m = world_.model();
   if (width_ > m->vis.global.offwidth || height_ > m->vis.global.offheight) {
     throw std::invalid_argument("camera resolution " + std::to_string(width_) + "x" + std::to_string(height_) +
@@ -63,7 +70,9 @@ GroundTruth SimCameras::truth_of(size_t index, const Eigen::Vector3d& point) con
   GroundTruth truth;
   truth.position = point;
   truth.depth = pc.z();
+  truth.angle = std::acos(std::clamp(pc.z() / pc.norm(), -1.0, 1.0));
   if (pc.z() > 0.0) {
+    truth.radius_px = target_radius_ / pc.z() * K.fx;
     truth.pixel = K.project(pc);
     truth.in_view = truth.pixel.x() >= -0.5 && truth.pixel.x() <= width_ - 0.5 && truth.pixel.y() >= -0.5 &&
                     truth.pixel.y() <= height_ - 0.5;

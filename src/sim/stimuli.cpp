@@ -99,7 +99,7 @@ Eigen::Vector3d Stimuli::plane_point(double distance, const Eigen::Vector2d& uv)
 void Stimuli::place(World& world, const CameraPose& reference, const Intrinsics& K) {
   reference_ = reference;
   target_site_ = mj_name2id(world.model(), mjOBJ_SITE, "target");
-  auto pixel_point = [&](double distance, const Eigen::Vector2d& offset_px) {
+  auto pixel_point = [&](double distance, const Eigen::Vector2d& offset_px) -> Eigen::Vector3d {
     return reference_.position + reference_.rotation * (K.ray(K.centre() + offset_px) * distance);
   };
   switch (spec_.type) {

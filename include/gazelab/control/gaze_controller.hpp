@@ -1,6 +1,7 @@
 #pragma once
 // The interface every gaze controller implements: targets and joint states in, joint commands out.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct ControlInput {
   std::vector<Target> targets;      // per camera, in the order of the camera source
   std::vector<Intrinsics> cameras;  // the same order
   std::vector<JointState> joints;
+  // Binocular disparity: where the left image's centre appears in the right image, minus the right image's
+  // centre, in right-image pixels; none when no estimate this frame.
+  std::optional<Eigen::Vector2d> disparity;
 };
 
 class GazeController {

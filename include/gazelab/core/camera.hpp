@@ -32,6 +32,8 @@ struct GroundTruth {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();     // target centre in this camera's image
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // target centre in world coordinates, metres
   double depth = 0.0;                                  // along the optical axis, metres
+  double angle = 0.0;                                  // rad between the optical axis and the target direction
+  double radius_px = 0.0;                              // the target's apparent radius, pixels
   bool in_view = false;                                // in front of the camera and inside the image
 };
 

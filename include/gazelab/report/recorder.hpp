@@ -28,13 +28,15 @@ struct LogRow {
   std::vector<double> position;  // per role, rad
   std::vector<std::optional<Eigen::Vector2d>> truth;     // per camera, pixels
   std::vector<std::optional<Eigen::Vector2d>> estimate;  // per camera, pixels
+  std::vector<double> extra;                             // the extra columns, in their order
 };
 
 class Recorder {
  public:
   // cameras: camera names; a trailing "_eye" is dropped for the column prefix (left_eye -> left_truth_x).
+  // extra: names of further columns (tracker diagnostics, gaze errors, ...), written after the fixed ones.
   Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
-           double fps, bool video);
+           double fps, bool video, std::vector<std::string> extra = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -50,6 +52,7 @@ class Recorder {
   std::filesystem::path dir_;
   std::vector<JointRole> roles_;
   size_t cameras_;
+  size_t extra_;
   double fps_;
   bool video_;
   std::FILE* csv_ = nullptr;

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/sim/stimuli.hpp"
+#include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
 
 namespace gazelab {
@@ -26,14 +28,19 @@ struct CameraSpec {
 };
 
 struct TrackerSpec {
-  std::string type = "truth";
+  std::string type = "truth";  // truth | democratic
   TruthTrackerOptions truth;
+  DemocraticOptions democratic;
+  std::string target = "ball";  // democratic presets: ball | face (blur sizes, colour prior)
+  bool both_eyes = false;       // a tracker per eye (the right one shares the left one's models)
+  std::vector<std::string> disabled_cues;
 };
 
 struct ControllerSpec {
-  std::string type = "none";
+  std::string type = "none";  // none | script | partitioned
   std::vector<ScriptStep> steps;
   std::vector<ScriptSine> sines;
+  PartitionedOptions partitioned;
 };
 
 struct Scenario {
@@ -52,6 +59,7 @@ struct Scenario {
   ControllerSpec controller;
   std::filesystem::path rig;
   bool record_video = true;
+  bool record_frames = false;  // the left eye's frames, lossless (PNG), with their ground truth, for replay
 };
 
 // Reads and validates a scenario. overrides are "key.path=value" (value in YAML syntax), applied before checking.

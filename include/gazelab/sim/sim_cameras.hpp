@@ -17,9 +17,10 @@ namespace gazelab {
 
 class SimCameras : public Cameras {
  public:
-  // Renders the named MJCF cameras at width x height; target gives the true target position (none: no truth).
+  // Renders the named MJCF cameras at width x height; target gives the true target position (none: no target)
+  // and target_radius its size in metres.
   SimCameras(World& world, std::vector<std::string> cameras, int width, int height,
-             std::function<std::optional<Eigen::Vector3d>()> target = {});
+             std::function<std::optional<Eigen::Vector3d>()> target = {}, double target_radius = 0.0);
   ~SimCameras() override;
 
   std::vector<std::string> names() const override { return names_; }
@@ -42,6 +43,7 @@ class SimCameras : public Cameras {
   int width_;
   int height_;
   std::function<std::optional<Eigen::Vector3d>()> target_;
+  double target_radius_;
   std::unique_ptr<EglContext> egl_;
   struct Gl;
   std::unique_ptr<Gl> gl_;

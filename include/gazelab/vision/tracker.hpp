@@ -2,6 +2,7 @@
 // The interface every tracker implements: one image in, one target estimate out.
 
 #include <string>
+#include <vector>
 
 #include "gazelab/core/camera.hpp"
 
@@ -12,6 +13,9 @@ class Tracker {
   virtual ~Tracker() = default;
   virtual std::string name() const = 0;
   virtual Target track(const Frame& frame) = 0;
+  // Named per-frame values for the log (cue reliabilities, ...): fixed names, values after each track().
+  virtual std::vector<std::string> diagnostic_names() const { return {}; }
+  virtual std::vector<double> diagnostics() const { return {}; }
 };
 
 }  // namespace gazelab

@@ -1,0 +1,70 @@
+#pragma once
+// The partitioned eye-then-neck controller of Kim, Lau & Triesch (eq. 6-8): per axis, a PD controller moves the
+// fast eye onto the target and a second PD controller, fed by the eye's estimated deviation, brings the slow neck
+// after it so the eye returns to centre. A linear predictor sits in front; dead zones suppress small corrections.
+// The right eye follows the left (conjugate) plus a vergence term from binocular disparity.
+
+#include <array>
+#include <map>
+#include <optional>
+
+#include "gazelab/control/gaze_controller.hpp"
+
+namespace gazelab {
+
+struct PdGains {
+  double kp = 0.0;
+  double kd = 0.0;
+};
+
+struct PartitionedOptions {
+  // Table 2. Eye terms take the visual error in tracking-image pixels and give servo ticks per frame; neck terms
+  // take the eye's estimated deviation in eye ticks and give neck ticks per frame.
+  PdGains eye_horizontal{0.189, 0.1};
+  PdGains neck_horizontal{0.0189, 0.1};
+  PdGains eye_vertical{0.284, 0.15};
+  PdGains neck_vertical{0.0474, 0.1};
+  // Vergence: disparity in full-resolution pixels to right-eye ticks per frame.
+  PdGains vergence{0.075, 0.1};
+  int tracking_width = 160;     // the visual error is measured in pixels of this width
+  int full_width = 640;         // the camera's full resolution, for the dead zone and vergence
+  double dead_zone_px = 2.0;    // full-resolution pixels (F1)
+  double dead_zone_ticks = 1.0; // F2
+  bool predictor = true;
+  bool neck = true;             // false: eyes only (the first step of the paper's tuning rule)
+  enum class Binocular { vergence, both_eyes, none } binocular = Binocular::vergence;
+};
+
+class PartitionedController : public GazeController {
+ public:
+  // caps give each joint's tick size and limits; initial is the pose the loop starts from.
+  PartitionedController(PartitionedOptions options, const std::vector<JointCapabilities>& caps,
+                        const std::map<JointRole, double>& initial);
+  std::string name() const override { return "partitioned"; }
+  std::vector<JointRole> required_roles() const override;
+  std::vector<JointCommand> update(const ControlInput& input) override;
+
+  // The eye's estimated deviation from centre (eq. 7), ticks, per axis (0 horizontal, 1 vertical).
+  double eye_estimate(int axis) const { return axes_[axis].eye_ticks; }
+
+ private:
+  struct Axis {
+    JointRole eye, neck, right_eye;
+    PdGains eye_gains, neck_gains;
+    double eye_tick = 0, neck_tick = 0, right_tick = 0;  // rad per tick
+    double eye_lo = 0, eye_hi = 0, neck_lo = 0, neck_hi = 0, right_lo = 0, right_hi = 0;
+    double eye0 = 0, neck0 = 0, right0 = 0;  // initial angles
+    double eye_ticks = 0;      // x_eye (eq. 7)
+    double neck_ticks = 0;     // the neck's commanded deviation
+    double right_ticks = 0;    // both_eyes mode: the right eye's own estimate
+    double vergence_ticks = 0; // vergence mode: the right eye's offset from conjugate
+    std::optional<double> last_error, last_raw, last_right_error, last_right_raw, last_disparity;
+  };
+  double eye_step(Axis& a, std::optional<double> raw, std::optional<double>& last_raw,
+                  std::optional<double>& last_error);
+
+  PartitionedOptions options_;
+  std::array<Axis, 2> axes_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,83 @@
+#pragma once
+// Democratic Integration (Triesch & von der Malsburg 2001, as in Kim, Lau & Triesch): motion, colour, shape and
+// prediction cues whose saliency maps are summed by reliabilities that follow each cue's agreement with the result.
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "gazelab/vision/tracker.hpp"
+
+namespace gazelab {
+
+// The colour cue's initial model: a colour (R, G, B 0..255) and the widths of its pie slice in UV.
+struct ColorPrior {
+  cv::Vec3d rgb{204, 230, 70};  // the rendered tennis ball
+  double hue_width = 0.30;      // sigma_h, rad: slice half-width and the patch-hue threshold
+  double saturation_width = 25; // sigma_s, UV units
+  double brightness_width = 70; // sigma_Y, Y units
+};
+
+struct DemocraticOptions {
+  int width = 160;  // tracking resolution; frames are resized to it
+  int height = 120;
+  double motion_threshold = 15.0;
+  int motion_blur = 5;  // 5 for the ball, 7 for faces
+  int color_blur = 3;   // 3 for the ball, 5 for faces
+  int template_size = 7;
+  double shape_k = 0.002;
+  double prediction_sigma = 10.0;
+  double detection_threshold = 0.6;  // T
+  double alpha_reliability = 0.1;
+  double alpha_cue = 0.05;
+  std::array<double, 4> initial_reliability{0.55, 0.45, 0.0, 0.0};  // motion, colour, shape, prediction
+  std::array<bool, 4> disabled{false, false, false, false};          // switched-off cues keep reliability 0
+  ColorPrior color;
+};
+
+class DemocraticTracker : public Tracker {
+ public:
+  enum Cue { motion = 0, color = 1, shape = 2, prediction = 3 };
+  static constexpr std::array<const char*, 4> kCueNames{"motion", "color", "shape", "prediction"};
+
+  explicit DemocraticTracker(DemocraticOptions options = {});
+  std::string name() const override { return "democratic"; }
+  Target track(const Frame& frame) override;
+  std::vector<std::string> diagnostic_names() const override;
+  std::vector<double> diagnostics() const override;
+  // Sec. 4.2: a second eye's tracker that shares the dominant eye's object models (colour table, template).
+  void share_models_from(const DemocraticTracker& other);
+
+  // State after the last track(): per-cue saliency (CV_32F, tracking resolution), reliabilities, the result map.
+  const cv::Mat& saliency(Cue cue) const { return saliency_[cue]; }
+  double reliability(Cue cue) const { return reliability_[cue]; }
+  const cv::Mat& result() const { return result_; }
+  double result_max() const { return result_max_; }
+  const DemocraticOptions& options() const { return options_; }
+
+ private:
+  void motion_cue(const cv::Mat& gray);
+  void color_cue(const cv::Mat& yuv);
+  void shape_cue(const cv::Mat& gray);
+  void prediction_cue();
+  void adapt_color(const cv::Mat& yuv, cv::Point at, bool detected);
+  void adapt_shape(const cv::Mat& gray, cv::Point at, bool detected);
+  cv::Mat slice_table(double hue, double saturation) const;
+
+  DemocraticOptions options_;
+  std::array<cv::Mat, 4> saliency_;
+  std::array<double, 4> reliability_;
+  cv::Mat result_;
+  double result_max_ = 0.0;
+  cv::Mat previous_gray_;
+  // Colour model: similarity over (V, U) in 0..255, and the accepted brightness.
+  cv::Mat table_, table0_;
+  double y_mean_ = 0.0, y_mean0_ = 0.0;
+  // Shape model: a grey template, float.
+  cv::Mat template_, template0_;
+  std::optional<cv::Point2d> last_, before_last_;
+};
+
+}  // namespace gazelab

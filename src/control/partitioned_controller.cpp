@@ -1,0 +1,140 @@
+#include "gazelab/control/partitioned_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace gazelab {
+namespace {
+
+const JointCapabilities& cap_of(const std::vector<JointCapabilities>& caps, JointRole role) {
+  for (const auto& c : caps)
+    if (c.role == role) return c;
+  throw std::invalid_argument("the partitioned controller needs joint " + std::string(role_name(role)));
+}
+
+double initial_of(const std::map<JointRole, double>& initial, JointRole role) {
+  auto it = initial.find(role);
+  return it == initial.end() ? 0.0 : it->second;
+}
+
+}  // namespace
+
+PartitionedController::PartitionedController(PartitionedOptions options, const std::vector<JointCapabilities>& caps,
+                                             const std::map<JointRole, double>& initial)
+    : options_(options) {
+  const JointRole roles[2][3] = {{JointRole::left_eye_pan, JointRole::neck_pan, JointRole::right_eye_pan},
+                                 {JointRole::left_eye_tilt, JointRole::neck_tilt, JointRole::right_eye_tilt}};
+  for (int i = 0; i < 2; ++i) {
+    Axis& a = axes_[i];
+    a.eye = roles[i][0];
+    a.neck = roles[i][1];
+    a.right_eye = roles[i][2];
+    a.eye_gains = i == 0 ? options_.eye_horizontal : options_.eye_vertical;
+    a.neck_gains = i == 0 ? options_.neck_horizontal : options_.neck_vertical;
+    const auto& e = cap_of(caps, a.eye);
+    const auto& n = cap_of(caps, a.neck);
+    const auto& r = cap_of(caps, a.right_eye);
+    a.eye_tick = e.resolution;
+    a.neck_tick = n.resolution;
+    a.right_tick = r.resolution;
+    a.eye0 = initial_of(initial, a.eye);
+    a.neck0 = initial_of(initial, a.neck);
+    a.right0 = initial_of(initial, a.right_eye);
+    // Limits as deviations in ticks from the initial pose.
+    a.eye_lo = (e.min_position - a.eye0) / a.eye_tick;
+    a.eye_hi = (e.max_position - a.eye0) / a.eye_tick;
+    a.neck_lo = (n.min_position - a.neck0) / a.neck_tick;
+    a.neck_hi = (n.max_position - a.neck0) / a.neck_tick;
+    a.right_lo = (r.min_position - a.right0) / a.right_tick;
+    a.right_hi = (r.max_position - a.right0) / a.right_tick;
+  }
+}
+
+std::vector<JointRole> PartitionedController::required_roles() const {
+  return {JointRole::neck_pan,      JointRole::neck_tilt,     JointRole::left_eye_pan,
+          JointRole::left_eye_tilt, JointRole::right_eye_pan, JointRole::right_eye_tilt};
+}
+
+// eq. 6 with the predictor in front and the dead zone F1: the eye's motor command in ticks for this frame.
+double PartitionedController::eye_step(Axis& a, std::optional<double> raw, std::optional<double>& last_raw,
+                                       std::optional<double>& last_error) {
+  if (!raw) {
+    last_raw.reset();
+    last_error.reset();
+    return 0.0;
+  }
+  double e = *raw;
+  // Linear prediction of the next error, as the prediction cue does for positions.
+  if (options_.predictor && last_raw) e += *raw - *last_raw;
+  last_raw = raw;
+  const double dead = options_.dead_zone_px * static_cast<double>(options_.tracking_width) / options_.full_width;
+  if (std::abs(e) < dead) e = 0.0;
+  const double de = last_error ? e - *last_error : 0.0;
+  last_error = e;
+  return a.eye_gains.kp * e + a.eye_gains.kd * de;
+}
+
+std::vector<JointCommand> PartitionedController::update(const ControlInput& in) {
+  if (in.targets.empty() || in.cameras.empty()) throw std::invalid_argument("the partitioned controller needs a target");
+  const Intrinsics& K = in.cameras[0];
+  const double to_tracking = static_cast<double>(options_.tracking_width) / K.width;
+  const bool both = options_.binocular == PartitionedOptions::Binocular::both_eyes;
+  std::vector<JointCommand> out;
+  for (int i = 0; i < 2; ++i) {
+    Axis& a = axes_[i];
+    // Visual error in tracking pixels, signed so that a positive error asks for a positive joint move: positive
+    // pan looks left (image x decreases), positive tilt looks up (image y decreases).
+    auto error_of = [&](size_t eye) -> std::optional<double> {
+      if (eye >= in.targets.size() || !in.targets[eye].valid) return std::nullopt;
+      const Intrinsics& k = in.cameras[std::min(eye, in.cameras.size() - 1)];
+      const double centre = i == 0 ? k.cx : k.cy;
+      return -(in.targets[eye].pixel[i] - centre) * to_tracking;
+    };
+    const auto left_error = error_of(0);
+    const double m_eye = eye_step(a, left_error, a.last_raw, a.last_error);
+    a.eye_ticks = std::clamp(a.eye_ticks + m_eye, a.eye_lo, a.eye_hi);  // eq. 7
+
+    double deviation = a.eye_ticks;  // what drives the neck, in left-eye ticks
+    double m_drive = m_eye;
+    if (both) {
+      const double m_right = eye_step(a, error_of(1), a.last_right_raw, a.last_right_error);
+      a.right_ticks = std::clamp(a.right_ticks + m_right, a.right_lo, a.right_hi);
+      // Sec. 4.2: the neck follows the mean deviation of both eyes.
+      deviation = 0.5 * (a.eye_ticks + a.right_ticks * a.right_tick / a.eye_tick);
+      m_drive = 0.5 * (m_eye + m_right * a.right_tick / a.eye_tick);
+    }
+    if (options_.neck && left_error) {
+      const double x = std::abs(deviation) < options_.dead_zone_ticks ? 0.0 : deviation;  // F2
+      const double m_neck = a.neck_gains.kp * x + a.neck_gains.kd * m_drive;             // eq. 8
+      a.neck_ticks = std::clamp(a.neck_ticks + m_neck, a.neck_lo, a.neck_hi);
+    }
+
+    double right = 0.0;
+    if (both) {
+      right = a.right0 + a.right_ticks * a.right_tick;
+    } else {
+      // Conjugate: the right eye copies the left eye's deviation; vergence adds its own offset.
+      if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0) {
+        const double d_full = -(*in.disparity)[i] * static_cast<double>(options_.full_width) / in.cameras.back().width;
+        const double dd = a.last_disparity ? d_full - *a.last_disparity : 0.0;
+        a.last_disparity = d_full;
+        a.vergence_ticks += options_.vergence.kp * d_full + options_.vergence.kd * dd;
+      } else if (!in.disparity) {
+        a.last_disparity.reset();
+      }
+      right = a.right0 + a.eye_ticks * a.eye_tick + a.vergence_ticks * a.right_tick;
+      const double lo = a.right0 + a.right_lo * a.right_tick, hi = a.right0 + a.right_hi * a.right_tick;
+      if (right < lo || right > hi) {
+        right = std::clamp(right, lo, hi);
+        a.vergence_ticks = (right - a.right0 - a.eye_ticks * a.eye_tick) / a.right_tick;
+      }
+    }
+    out.push_back({a.eye, CommandMode::position, a.eye0 + a.eye_ticks * a.eye_tick});
+    out.push_back({a.neck, CommandMode::position, a.neck0 + a.neck_ticks * a.neck_tick});
+    out.push_back({a.right_eye, CommandMode::position, right});
+  }
+  return out;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,257 @@
+#include "gazelab/vision/democratic_tracker.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace gazelab {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// UV of an RGB colour, as OpenCV's BGR2YUV computes it (U, V centred on 128).
+cv::Vec3d yuv_of(const cv::Vec3d& rgb) {
+  const cv::Mat bgr(1, 1, CV_8UC3, cv::Scalar(rgb[2], rgb[1], rgb[0]));
+  cv::Mat yuv;
+  cv::cvtColor(bgr, yuv, cv::COLOR_BGR2YUV);
+  const cv::Vec3b p = yuv.at<cv::Vec3b>(0, 0);
+  return {double(p[0]), double(p[1]), double(p[2])};
+}
+
+double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+
+}  // namespace
+
+DemocraticTracker::DemocraticTracker(DemocraticOptions options) : options_(options) {
+  if (options_.template_size % 2 == 0 || options_.motion_blur % 2 == 0 || options_.color_blur % 2 == 0)
+    throw std::invalid_argument("template and blur sizes must be odd");
+  for (int i = 0; i < 4; ++i)
+    if (options_.disabled[i]) options_.initial_reliability[i] = 0.0;
+  reliability_ = options_.initial_reliability;
+  const cv::Vec3d yuv = yuv_of(options_.color.rgb);
+  const double u = yuv[1] - 128.0, v = yuv[2] - 128.0;
+  table0_ = slice_table(std::atan2(v, u), std::hypot(u, v));
+  table_ = table0_.clone();
+  y_mean0_ = y_mean_ = yuv[0];
+  for (auto& s : saliency_) s = cv::Mat::zeros(options_.height, options_.width, CV_32F);
+  result_ = cv::Mat::zeros(options_.height, options_.width, CV_32F);
+}
+
+cv::Mat DemocraticTracker::slice_table(double hue, double saturation) const {
+  // The rectangle |h - hue| < sigma_h, |s - saturation| < sigma_s in polar UV, drawn as a pie-slice polygon.
+  cv::Mat table = cv::Mat::zeros(256, 256, CV_32F);
+  const double s0 = std::max(0.0, saturation - options_.color.saturation_width);
+  const double s1 = saturation + options_.color.saturation_width;
+  std::vector<cv::Point> poly;
+  const int n = 12;
+  for (int i = 0; i <= n; ++i) {
+    const double a = hue - options_.color.hue_width + 2.0 * options_.color.hue_width * i / n;
+    poly.emplace_back(cvRound(128 + s1 * std::cos(a)), cvRound(128 + s1 * std::sin(a)));
+  }
+  for (int i = n; i >= 0; --i) {
+    const double a = hue - options_.color.hue_width + 2.0 * options_.color.hue_width * i / n;
+    poly.emplace_back(cvRound(128 + s0 * std::cos(a)), cvRound(128 + s0 * std::sin(a)));
+  }
+  cv::fillPoly(table, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(1.0));  // x = U, y = V
+  return table;
+}
+
+void DemocraticTracker::motion_cue(const cv::Mat& gray) {
+  cv::Mat& a = saliency_[motion];
+  if (previous_gray_.empty()) {
+    a.setTo(0);
+    return;
+  }
+  cv::Mat diff;
+  cv::absdiff(gray, previous_gray_, diff);
+  cv::threshold(diff, diff, options_.motion_threshold, 1.0, cv::THRESH_BINARY);
+  diff.convertTo(a, CV_32F);
+  cv::GaussianBlur(a, a, cv::Size(options_.motion_blur, options_.motion_blur), 0);
+}
+
+void DemocraticTracker::color_cue(const cv::Mat& yuv) {
+  cv::Mat& a = saliency_[color];
+  const float y_lo = static_cast<float>(y_mean_ - options_.color.brightness_width);
+  const float y_hi = static_cast<float>(y_mean_ + options_.color.brightness_width);
+  for (int r = 0; r < yuv.rows; ++r) {
+    const cv::Vec3b* p = yuv.ptr<cv::Vec3b>(r);
+    float* out = a.ptr<float>(r);
+    for (int c = 0; c < yuv.cols; ++c) {
+      const float y = p[c][0];
+      out[c] = (y < y_lo || y > y_hi) ? 0.0f : table_.at<float>(p[c][2], p[c][1]);
+    }
+  }
+  cv::GaussianBlur(a, a, cv::Size(options_.color_blur, options_.color_blur), 0);
+}
+
+void DemocraticTracker::shape_cue(const cv::Mat& gray) {
+  cv::Mat& a = saliency_[shape];
+  if (template_.empty()) {
+    // No prior shape: an arbitrary model (the image centre), with zero reliability until the others agree.
+    const int t = options_.template_size;
+    gray(cv::Rect((gray.cols - t) / 2, (gray.rows - t) / 2, t, t)).convertTo(template0_, CV_32F);
+    template_ = template0_.clone();
+  }
+  cv::Mat gray_f, match;
+  gray.convertTo(gray_f, CV_32F);
+  cv::matchTemplate(gray_f, template_, match, cv::TM_SQDIFF_NORMED);  // eq. 16: lowest is most similar
+  double lo, hi;
+  cv::minMaxLoc(match, &lo, &hi);
+  a.setTo(0);
+  const int h = options_.template_size / 2;
+  cv::Mat inner = a(cv::Rect(h, h, match.cols, match.rows));
+  if (hi > lo) {
+    // eq. 17: A = max(0, 1 - (A~ - min) / (K (max - min)))
+    match.convertTo(inner, CV_32F, -1.0 / (options_.shape_k * (hi - lo)), 1.0 + lo / (options_.shape_k * (hi - lo)));
+    cv::max(inner, 0.0, inner);
+  }
+}
+
+void DemocraticTracker::prediction_cue() {
+  cv::Mat& a = saliency_[prediction];
+  const bool known = last_ && before_last_;
+  const cv::Point2d p = known ? *last_ + (*last_ - *before_last_) : cv::Point2d();
+  if (!known || p.x < 0 || p.y < 0 || p.x > a.cols - 1 || p.y > a.rows - 1) {
+    a.setTo(0.1);
+    return;
+  }
+  // The Gaussian blob is separable: exp(-dx^2/2s^2) * exp(-dy^2/2s^2).
+  const double k = -1.0 / (2.0 * options_.prediction_sigma * options_.prediction_sigma);
+  cv::Mat gx(1, a.cols, CV_32F), gy(a.rows, 1, CV_32F);
+  for (int c = 0; c < a.cols; ++c) gx.at<float>(0, c) = static_cast<float>(std::exp(k * (c - p.x) * (c - p.x)));
+  for (int r = 0; r < a.rows; ++r) gy.at<float>(r, 0) = static_cast<float>(std::exp(k * (r - p.y) * (r - p.y)));
+  a = gy * gx;
+}
+
+void DemocraticTracker::adapt_color(const cv::Mat& yuv, cv::Point at, bool detected) {
+  const double alpha = options_.alpha_cue;
+  if (!detected) {
+    cv::addWeighted(table0_, alpha, table_, 1.0 - alpha, 0.0, table_);
+    y_mean_ = alpha * y_mean0_ + (1.0 - alpha) * y_mean_;
+    return;
+  }
+  // Average colour of the 3x3 patch at the estimate, in polar UV; adapt only where the patch's hue is uniform.
+  const cv::Rect patch = cv::Rect(at.x - 1, at.y - 1, 3, 3) & cv::Rect(0, 0, yuv.cols, yuv.rows);
+  double sy = 0, su = 0, sv = 0;
+  std::vector<double> hues;
+  for (int r = patch.y; r < patch.y + patch.height; ++r)
+    for (int c = patch.x; c < patch.x + patch.width; ++c) {
+      const cv::Vec3b p = yuv.at<cv::Vec3b>(r, c);
+      sy += p[0];
+      su += p[1] - 128.0;
+      sv += p[2] - 128.0;
+      hues.push_back(std::atan2(p[2] - 128.0, p[1] - 128.0));
+    }
+  const double n = static_cast<double>(hues.size());
+  const double hue = std::atan2(sv / n, su / n), sat = std::hypot(su / n, sv / n);
+  double var = 0;
+  for (double h : hues) var += wrap(h - hue) * wrap(h - hue);
+  if (std::sqrt(var / n) >= options_.color.hue_width) return;
+  cv::addWeighted(slice_table(hue, sat), alpha, table_, 1.0 - alpha, 0.0, table_);
+  y_mean_ = alpha * (sy / n) + (1.0 - alpha) * y_mean_;
+}
+
+void DemocraticTracker::adapt_shape(const cv::Mat& gray, cv::Point at, bool detected) {
+  const double alpha = options_.alpha_cue;
+  if (!detected) {
+    cv::addWeighted(template0_, alpha, template_, 1.0 - alpha, 0.0, template_);
+    return;
+  }
+  const int h = options_.template_size / 2;
+  const cv::Rect patch(at.x - h, at.y - h, options_.template_size, options_.template_size);
+  if ((patch & cv::Rect(0, 0, gray.cols, gray.rows)) != patch) return;  // too near the border for a whole patch
+  cv::Mat f;
+  gray(patch).convertTo(f, CV_32F);
+  cv::addWeighted(f, alpha, template_, 1.0 - alpha, 0.0, template_);
+}
+
+std::vector<std::string> DemocraticTracker::diagnostic_names() const {
+  return {"rel_motion", "rel_color", "rel_shape", "rel_prediction", "result_max"};
+}
+
+std::vector<double> DemocraticTracker::diagnostics() const {
+  return {reliability_[motion], reliability_[color], reliability_[shape], reliability_[prediction], result_max_};
+}
+
+void DemocraticTracker::share_models_from(const DemocraticTracker& other) {
+  other.table_.copyTo(table_);
+  y_mean_ = other.y_mean_;
+  if (!other.template_.empty()) other.template_.copyTo(template_);
+  if (template0_.empty() && !other.template0_.empty()) other.template0_.copyTo(template0_);
+}
+
+Target DemocraticTracker::track(const Frame& frame) {
+  if (frame.image.empty() || frame.image.type() != CV_8UC3) throw std::invalid_argument("need a BGR image");
+  cv::Mat image = frame.image;
+  const cv::Size size(options_.width, options_.height);
+  if (image.size() != size) cv::resize(frame.image, image, size, 0, 0, cv::INTER_AREA);
+  cv::Mat gray, yuv;
+  cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(image, yuv, cv::COLOR_BGR2YUV);
+
+  motion_cue(gray);
+  color_cue(yuv);
+  shape_cue(gray);
+  prediction_cue();
+
+  // eq. 1 and 2: the weighted sum, and its maximum if above T.
+  result_.setTo(0);
+  for (int i = 0; i < 4; ++i)
+    if (reliability_[i] > 0.0) cv::scaleAdd(saliency_[i], reliability_[i], result_, result_);
+  cv::Point at;
+  cv::minMaxLoc(result_, nullptr, &result_max_, nullptr, &at);
+  const bool detected = result_max_ > options_.detection_threshold;
+
+  if (detected) {
+    // eq. 3 and 4: quality is the saliency at the estimate above the cue's mean, normalised over cues.
+    std::array<double, 4> q{};
+    double sum = 0;
+    for (int i = 0; i < 4; ++i) {
+      if (options_.disabled[i]) continue;
+      q[i] = std::max(0.0, saliency_[i].at<float>(at) - cv::mean(saliency_[i])[0]);
+      sum += q[i];
+    }
+    for (int i = 0; i < 4; ++i) {
+      const double qi = sum > 0 ? q[i] / sum : 0.0;
+      reliability_[i] = options_.alpha_reliability * qi + (1.0 - options_.alpha_reliability) * reliability_[i];
+    }
+  } else {
+    for (int i = 0; i < 4; ++i)
+      reliability_[i] = options_.alpha_reliability * options_.initial_reliability[i] +
+                        (1.0 - options_.alpha_reliability) * reliability_[i];
+  }
+  adapt_color(yuv, at, detected);
+  adapt_shape(gray, at, detected);
+  previous_gray_ = gray;
+
+  Target target;
+  if (detected) {
+    // The maximum refined to sub-pixel by the centroid of the result map in its 3x3 neighbourhood.
+    double sw = 0, sx = 0, sy = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const cv::Point p = at + cv::Point(dx, dy);
+        if (p.x < 0 || p.y < 0 || p.x >= result_.cols || p.y >= result_.rows) continue;
+        const double w = result_.at<float>(p);
+        sw += w;
+        sx += w * p.x;
+        sy += w * p.y;
+      }
+    const cv::Point2d estimate(sx / sw, sy / sw);
+    before_last_ = last_;
+    last_ = estimate;
+    // Back to the frame's pixels (pixel centres at integers in both images).
+    const double scale_x = static_cast<double>(frame.image.cols) / options_.width;
+    const double scale_y = static_cast<double>(frame.image.rows) / options_.height;
+    target.valid = true;
+    target.pixel = {(estimate.x + 0.5) * scale_x - 0.5, (estimate.y + 0.5) * scale_y - 0.5};
+    target.confidence = result_max_;
+  } else {
+    before_last_.reset();
+    last_.reset();
+  }
+  return target;
+}
+
+}  // namespace gazelab
