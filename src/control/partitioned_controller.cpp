@@ -107,7 +107,16 @@ std::vector<JointCommand> PartitionedController::update(const ControlInput& in) 
     if (options_.neck && left_error) {
       const double x = std::abs(deviation) < options_.dead_zone_ticks ? 0.0 : deviation;  // F2
       const double m_neck = a.neck_gains.kp * x + a.neck_gains.kd * m_drive;             // eq. 8
+      const double before = a.neck_ticks;
       a.neck_ticks = std::clamp(a.neck_ticks + m_neck, a.neck_lo, a.neck_hi);
+      if (options_.neck_compensation) {
+        // Changed from the paper (its Sec. 5.2 suggests a VOR-like mechanism for this): an efference copy of the
+        // neck's move counter-rotates the eyes at once, so the gaze holds while the neck takes over instead of
+        // being dragged past the target until visual feedback catches up (about 5 deg of overshoot otherwise).
+        const double shift = (a.neck_ticks - before) * a.neck_tick;
+        a.eye_ticks = std::clamp(a.eye_ticks - shift / a.eye_tick, a.eye_lo, a.eye_hi);
+        if (both) a.right_ticks = std::clamp(a.right_ticks - shift / a.right_tick, a.right_lo, a.right_hi);
+      }
     }
 
     double right = 0.0;
@@ -115,12 +124,15 @@ std::vector<JointCommand> PartitionedController::update(const ControlInput& in) 
       right = a.right0 + a.right_ticks * a.right_tick;
     } else {
       // Conjugate: the right eye copies the left eye's deviation; vergence adds its own offset.
-      if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0) {
+      // Vergence acts only while the left eye holds the target near its centre: only then does the left image's
+      // centre show the target, and the disparity there belong to it.
+      const bool fixated = left_error && std::abs(*left_error) <= options_.vergence_gate_px;
+      if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0 && fixated) {
         const double d_full = -(*in.disparity)[i] * static_cast<double>(options_.full_width) / in.cameras.back().width;
         const double dd = a.last_disparity ? d_full - *a.last_disparity : 0.0;
         a.last_disparity = d_full;
         a.vergence_ticks += options_.vergence.kp * d_full + options_.vergence.kd * dd;
-      } else if (!in.disparity) {
+      } else if (i == 0) {
         a.last_disparity.reset();
       }
       right = a.right0 + a.eye_ticks * a.eye_tick + a.vergence_ticks * a.right_tick;

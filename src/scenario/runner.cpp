@@ -110,8 +110,11 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
   if (s.tracker.both_eyes) trackers.push_back(make_tracker(s, 1));
   std::optional<GaborVergence> vergence;
   if (wants_vergence(s)) vergence.emplace();
-  std::optional<FrameArchiveWriter> archive;
-  if (s.record_frames) archive.emplace(dir / "frames");
+  std::optional<FrameArchiveWriter> archive, archive_right;
+  if (s.record_frames) {
+    archive.emplace(dir / "frames");
+    archive_right.emplace(dir / "frames_right");
+  }
 
   const auto roles = world.roles();
   std::vector<std::string> extra = trackers[0]->diagnostic_names();
@@ -166,9 +169,11 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
     clock.lap("vergence");
     const auto states = actuators.read();
-    auto commands = controller->update(
-        {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
-    if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+    if (t >= s.controller_start - 1e-9) {
+      auto commands = controller->update(
+          {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
+      if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+    }
     clock.lap("control");
 
     row.t = t;
@@ -188,7 +193,10 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     for (const Frame& f : images)
       row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
     recorder.write(row);
-    if (archive) archive->add(images[0]);
+    if (archive) {
+      archive->add(images[0]);
+      archive_right->add(images[1]);
+    }
     clock.lap("log");
     recorder.video_frame(images, targets);
     clock.lap("video");
@@ -202,7 +210,10 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
   }
   if (progress) std::fprintf(stderr, "\n");
   recorder.finish();
-  if (archive) archive->finish();
+  if (archive) {
+    archive->finish();
+    archive_right->finish();
+  }
 
   RunSummary summary;
   const auto end = std::chrono::steady_clock::now();

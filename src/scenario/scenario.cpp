@@ -84,9 +84,11 @@ void read_stimulus(const YamlReader& r, const YAML::Node& root, Scenario& s) {
     st.pendulum.centre_px = pair_of(r, n, p, "centre_px", st.pendulum.centre_px);
   } else if (type == "step") {
     st.type = StimulusType::step;
-    r.allow(n, p, {"type", "distance", "offset_px"});
+    r.allow(n, p, {"type", "distance", "offset_px", "approach_px", "approach_time"});
     st.step.distance = r.number(n, p, "distance", st.step.distance, 0.1, 3.0);
     st.step.offset_px = pair_of(r, n, p, "offset_px", st.step.offset_px);
+    st.step.approach_px = pair_of(r, n, p, "approach_px", st.step.approach_px);
+    st.step.approach_time = r.number(n, p, "approach_time", st.step.approach_time, 0.0, 60.0);
   } else if (type == "face") {
     st.type = StimulusType::face;
     r.allow(n, p, {"type", "distance", "path"});
@@ -154,10 +156,12 @@ void read_controller(const YamlReader& r, const YAML::Node& root, Scenario& s, c
            "unknown controller '" + s.controller.type + "' (script, partitioned, none)");
   if (!n.IsMap()) return;
   if (s.controller.type == "partitioned") {
-    r.allow(n, p, {"type", "predictor", "neck", "binocular", "dead_zone_px", "dead_zone_ticks", "gains"});
+    r.allow(n, p, {"type", "predictor", "neck", "neck_compensation", "binocular", "dead_zone_px", "dead_zone_ticks",
+                   "gains"});
     auto& o = s.controller.partitioned;
     o.predictor = r.flag(n, p, "predictor", o.predictor);
     o.neck = r.flag(n, p, "neck", o.neck);
+    o.neck_compensation = r.flag(n, p, "neck_compensation", o.neck_compensation);
     const std::string bino = r.text(n, p, "binocular", "vergence");
     if (bino == "vergence")
       o.binocular = PartitionedOptions::Binocular::vergence;
@@ -300,7 +304,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     }
   }
   r.allow(root, "", {"name", "head", "initial_pose", "stimulus", "distractor", "cameras", "physics", "latency",
-                     "duration", "seed", "tracker", "controller", "rig", "record"});
+                     "duration", "seed", "tracker", "controller", "controller_start", "rig", "record"});
 
   Scenario s;
   s.file = file;
@@ -359,6 +363,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   }
   s.latency = r.number(root, "", "latency", s.latency, 0.0, 1.0);
   s.duration = r.number(root, "", "duration", s.duration, 0.0, 3600.0, true);
+  s.controller_start = r.number(root, "", "controller_start", s.controller_start, 0.0, s.duration);
   if (const YAML::Node seed = root["seed"]) s.seed = r.scalar<std::uint64_t>(seed, "seed", "a non-negative integer");
 
   read_tracker(r, root, s);
@@ -399,6 +404,9 @@ std::string to_yaml(const Scenario& s) {
       out << YAML::Key << "type" << YAML::Value << "step" << YAML::Key << "distance" << YAML::Value << st.step.distance
           << YAML::Key << "offset_px" << YAML::Value;
       pair(st.step.offset_px);
+      out << YAML::Key << "approach_px" << YAML::Value;
+      pair(st.step.approach_px);
+      out << YAML::Key << "approach_time" << YAML::Value << st.step.approach_time;
       break;
     case StimulusType::face: {
       const auto& f = st.face;
@@ -440,6 +448,7 @@ std::string to_yaml(const Scenario& s) {
       << YAML::EndMap;
   out << YAML::Key << "latency" << YAML::Value << s.latency;
   out << YAML::Key << "duration" << YAML::Value << s.duration;
+  out << YAML::Key << "controller_start" << YAML::Value << s.controller_start;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
   out << YAML::Key << "tracker" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value << s.tracker.type;
   if (s.tracker.type == "truth") {
@@ -459,7 +468,8 @@ std::string to_yaml(const Scenario& s) {
       << s.controller.type;
   if (s.controller.type == "partitioned") {
     const auto& o = s.controller.partitioned;
-    out << YAML::Key << "predictor" << YAML::Value << o.predictor << YAML::Key << "neck" << YAML::Value << o.neck;
+    out << YAML::Key << "predictor" << YAML::Value << o.predictor << YAML::Key << "neck" << YAML::Value << o.neck
+        << YAML::Key << "neck_compensation" << YAML::Value << o.neck_compensation;
     out << YAML::Key << "binocular" << YAML::Value
         << (o.binocular == PartitionedOptions::Binocular::vergence    ? "vergence"
             : o.binocular == PartitionedOptions::Binocular::both_eyes ? "both_eyes"

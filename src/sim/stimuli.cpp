@@ -1,5 +1,6 @@
 #include "gazelab/sim/stimuli.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -115,7 +116,9 @@ void Stimuli::place(World& world, const CameraPose& reference, const Intrinsics&
       break;
     }
     case StimulusType::step:
-      set_mocap(world, mocap_of(world, "step_ball"), pixel_point(spec_.step.distance, spec_.step.offset_px));
+      step_mocap_ = mocap_of(world, "step_ball");
+      step_to_ = pixel_point(spec_.step.distance, spec_.step.offset_px);
+      step_from_ = pixel_point(spec_.step.distance, spec_.step.offset_px + spec_.step.approach_px);
       break;
     case StimulusType::face:
       face_mocap_ = mocap_of(world, "face");
@@ -168,6 +171,13 @@ Eigen::Vector2d Stimuli::face_path(double t) {
 }
 
 void Stimuli::update(World& world, double t) {
+  if (step_mocap_ >= 0) {
+    // Smoothstep from the approach point to the place, then still.
+    const double T = spec_.step.approach_time;
+    const double u = T > 0.0 ? std::clamp(t / T, 0.0, 1.0) : 1.0;
+    const double s = u * u * (3.0 - 2.0 * u);
+    set_mocap(world, step_mocap_, step_from_ + s * (step_to_ - step_from_));
+  }
   if (face_mocap_ >= 0) set_mocap(world, face_mocap_, plane_point(spec_.face.distance, face_path(t)));
   if (distractor_mocap_ >= 0) {
     const auto& d = spec_.distractor;

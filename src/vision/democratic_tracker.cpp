@@ -163,6 +163,19 @@ void DemocraticTracker::adapt_shape(const cv::Mat& gray, cv::Point at, bool dete
   if ((patch & cv::Rect(0, 0, gray.cols, gray.rows)) != patch) return;  // too near the border for a whole patch
   cv::Mat f;
   gray(patch).convertTo(f, CV_32F);
+  if (!shape_bootstrapped_) {
+    // Changed from the paper: the arbitrary first template is replaced whole by an agreed-on patch (and that
+    // becomes the model it relaxes to). Blending in at alpha_cue = 0.05 from an arbitrary patch takes so many
+    // frames that a target which stops moving is lost before the shape cue can take over from motion. The patch
+    // is taken once the target has been held for a few frames and is nearly still, because while it moves the
+    // estimate trails it by a few pixels (the difference image is strongest at the trailing edge) and a 7x7
+    // template taken there would hold that offset for good.
+    if (held_frames_ < 5 || !last_ || !before_last_ || cv::norm(*last_ - *before_last_) > 0.5) return;
+    template_ = f.clone();
+    template0_ = f.clone();
+    shape_bootstrapped_ = true;
+    return;
+  }
   cv::addWeighted(f, alpha, template_, 1.0 - alpha, 0.0, template_);
 }
 
@@ -221,24 +234,26 @@ Target DemocraticTracker::track(const Frame& frame) {
       reliability_[i] = options_.alpha_reliability * options_.initial_reliability[i] +
                         (1.0 - options_.alpha_reliability) * reliability_[i];
   }
-  adapt_color(yuv, at, detected);
-  adapt_shape(gray, at, detected);
-  previous_gray_ = gray;
-
   Target target;
   if (detected) {
-    // The maximum refined to sub-pixel by the centroid of the result map in its 3x3 neighbourhood.
+    // Changed from the paper's bare argmax: the estimate is the R-weighted centroid of the connected region
+    // around the maximum where R is within 10% of it. Colour and shape give plateaus as wide as the target, so
+    // the argmax alone lands on a plateau's edge wherever motion or prediction tip it (4 px off a 10 px ball).
+    cv::Mat top = result_ >= 0.9 * result_max_, labels;
+    cv::connectedComponents(top, labels, 8, CV_32S);
+    const int label = labels.at<int>(at);
     double sw = 0, sx = 0, sy = 0;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const cv::Point p = at + cv::Point(dx, dy);
-        if (p.x < 0 || p.y < 0 || p.x >= result_.cols || p.y >= result_.rows) continue;
-        const double w = result_.at<float>(p);
+    const cv::Rect window = cv::Rect(at.x - 8, at.y - 8, 17, 17) & cv::Rect(0, 0, result_.cols, result_.rows);
+    for (int r = window.y; r < window.y + window.height; ++r)
+      for (int c = window.x; c < window.x + window.width; ++c) {
+        if (labels.at<int>(r, c) != label) continue;
+        const double w = result_.at<float>(r, c);
         sw += w;
-        sx += w * p.x;
-        sy += w * p.y;
+        sx += w * c;
+        sy += w * r;
       }
     const cv::Point2d estimate(sx / sw, sy / sw);
+    ++held_frames_;
     before_last_ = last_;
     last_ = estimate;
     // Back to the frame's pixels (pixel centres at integers in both images).
@@ -247,10 +262,16 @@ Target DemocraticTracker::track(const Frame& frame) {
     target.valid = true;
     target.pixel = {(estimate.x + 0.5) * scale_x - 0.5, (estimate.y + 0.5) * scale_y - 0.5};
     target.confidence = result_max_;
+    at = cv::Point(cvRound(estimate.x), cvRound(estimate.y));
   } else {
+    held_frames_ = 0;
     before_last_.reset();
     last_.reset();
   }
+  // eq. 5: the cue models move towards the features at the estimate, or back to their initial values.
+  adapt_color(yuv, at, detected);
+  adapt_shape(gray, at, detected);
+  previous_gray_ = gray;
   return target;
 }
 

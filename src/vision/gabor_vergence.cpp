@@ -58,46 +58,43 @@ std::optional<Eigen::Vector2d> GaborVergence::disparity(const cv::Mat& left_bgr,
   double ref_norm = 0;
   for (double m : ref.magnitude) ref_norm += m * m;
 
-  // The grid point whose jet magnitudes match best (normalised dot product).
-  cv::Point best = centre;
-  Jet best_jet;
+  // Each grid point's jet is compared with the reference after its own phase-estimated displacement (Wiskott's
+  // phase-sensitive similarity): magnitudes alone also match the background's repeating texture. Phases follow
+  // phi(p) = phi0 - k.p for a correlation response, and the right image holds the left one shifted by s, so
+  // phi_left(c) - phi_right(g) = k . ((g - c) - s): s - (g - c) comes from weighted least squares.
+  Eigen::Vector2d best_shift = Eigen::Vector2d::Zero();
   for (int gy = -options_.grid_half_y; gy <= options_.grid_half_y; ++gy)
     for (int gx = -options_.grid_half_x; gx <= options_.grid_half_x; ++gx) {
       const cv::Point p = centre + cv::Point(gx, gy) * options_.grid_step;
       if (p.x - radius_ < 0 || p.y - radius_ < 0 || p.x + radius_ >= right.cols || p.y + radius_ >= right.rows)
         continue;
-      Jet j = jet(right, p);
-      double dot = 0, norm = 0;
-      for (size_t i = 0; i < j.magnitude.size(); ++i) {
-        dot += j.magnitude[i] * ref.magnitude[i];
+      const Jet j = jet(right, p);
+      Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d b = Eigen::Vector2d::Zero();
+      double norm = 0;
+      std::vector<double> dphi(k_.size());
+      for (size_t i = 0; i < k_.size(); ++i) {
+        const double w = ref.magnitude[i] * j.magnitude[i];
+        dphi[i] = std::remainder(ref.phase[i] - j.phase[i], 2.0 * std::numbers::pi);
+        A += w * k_[i] * k_[i].transpose();
+        b += w * k_[i] * dphi[i];
         norm += j.magnitude[i] * j.magnitude[i];
       }
-      const double s = norm > 0 ? dot / std::sqrt(norm * ref_norm) : 0.0;
+      if (norm <= 0 || std::abs(A.determinant()) < 1e-12) continue;
+      Eigen::Vector2d refine = -A.ldlt().solve(b);
+      // Trust the phase only within the grid spacing; beyond it the neighbouring grid point answers.
+      if (refine.norm() > options_.grid_step) refine *= options_.grid_step / refine.norm();
+      double s = 0;
+      for (size_t i = 0; i < k_.size(); ++i)
+        s += ref.magnitude[i] * j.magnitude[i] * std::cos(dphi[i] + k_[i].dot(refine));
+      s /= std::sqrt(norm * ref_norm);
       if (s > similarity_) {
         similarity_ = s;
-        best = p;
-        best_jet = std::move(j);
+        best_shift = Eigen::Vector2d(p.x - centre.x, p.y - centre.y) + refine;
       }
     }
   if (similarity_ < options_.min_similarity) return std::nullopt;
-
-  // Phase refinement. A correlation response's phase falls along its wave vector, phi(p) = phi0 - k.p, and the
-  // right image holds the left one shifted by s, so phi_left(c) - phi_right(g) = k . ((g - c) - s): solved for
-  // s - (g - c) by weighted least squares.
-  Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d b = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < k_.size(); ++i) {
-    const double w = ref.magnitude[i] * best_jet.magnitude[i];
-    const double dphi = std::remainder(ref.phase[i] - best_jet.phase[i], 2.0 * std::numbers::pi);
-    A += w * k_[i] * k_[i].transpose();
-    b += w * k_[i] * dphi;
-  }
-  Eigen::Vector2d shift(best.x - centre.x, best.y - centre.y);
-  if (std::abs(A.determinant()) > 1e-12) {
-    const Eigen::Vector2d refine = -A.ldlt().solve(b);
-    // Trust the phase only within the grid spacing; beyond it the coarse match decides.
-    if (refine.norm() <= options_.grid_step) shift += refine;
-  }
+  const Eigen::Vector2d shift = best_shift;
   const double sx = static_cast<double>(right_bgr.cols) / options_.width;
   const double sy = static_cast<double>(right_bgr.rows) / options_.height;
   return Eigen::Vector2d(shift.x() * sx, shift.y() * sy);

@@ -30,8 +30,10 @@ struct PartitionedOptions {
   int full_width = 640;         // the camera's full resolution, for the dead zone and vergence
   double dead_zone_px = 2.0;    // full-resolution pixels (F1)
   double dead_zone_ticks = 1.0; // F2
+  double vergence_gate_px = 3.0;  // vergence acts while the left error is within this (tracking pixels)
   bool predictor = true;
   bool neck = true;             // false: eyes only (the first step of the paper's tuning rule)
+  bool neck_compensation = true; // efference copy of the neck command counter-rotates the eyes
   enum class Binocular { vergence, both_eyes, none } binocular = Binocular::vergence;
 };
 

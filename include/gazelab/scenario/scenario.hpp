@@ -54,6 +54,7 @@ struct Scenario {
   double timestep = 0.001;
   double latency = 0.0;
   double duration = 10.0;
+  double controller_start = 0.0;  // s: before it the trackers run but the loop is open (the head holds still)
   std::uint64_t seed = 1;
   TrackerSpec tracker;
   ControllerSpec controller;

@@ -25,9 +25,13 @@ struct PendulumSpec {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // rest position, offset from the image centre
 };
 
+// The ball is brought to its place before the loop is switched on: it slides in from offset + approach over
+// approach_time seconds (from t = 0), which is also what lets a motion-bootstrapped tracker find it.
 struct StepSpec {
   double distance = 0.56;
   Eigen::Vector2d offset_px = Eigen::Vector2d(75.0, 0.0);
+  Eigen::Vector2d approach_px = Eigen::Vector2d::Zero();
+  double approach_time = 0.0;
 };
 
 struct FaceSpec {
@@ -86,6 +90,8 @@ class Stimuli {
   int target_site_ = -1;
   int face_mocap_ = -1;
   int distractor_mocap_ = -1;
+  int step_mocap_ = -1;
+  Eigen::Vector3d step_from_ = Eigen::Vector3d::Zero(), step_to_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d walk_pos_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d walk_vel_ = Eigen::Vector2d::Zero();
   double walk_t_ = 0.0;

@@ -77,6 +77,8 @@ class DemocraticTracker : public Tracker {
   double y_mean_ = 0.0, y_mean0_ = 0.0;
   // Shape model: a grey template, float.
   cv::Mat template_, template0_;
+  bool shape_bootstrapped_ = false;
+  int held_frames_ = 0;  // consecutive frames with a detection
   std::optional<cv::Point2d> last_, before_last_;
 };
 

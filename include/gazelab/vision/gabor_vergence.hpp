@@ -12,14 +12,15 @@
 namespace gazelab {
 
 struct GaborVergenceOptions {
-  std::vector<double> wavelengths{6.0, 10.0, 16.0};  // px at the processing resolution
+  // px at the processing resolution; short enough that a 10 px ball, not the background, fills the jet
+  std::vector<double> wavelengths{6.0, 8.0, 12.0};
   int orientations = 4;
   int width = 160;  // processing resolution; images are resized to it
   int height = 120;
   int grid_step = 3;        // px between grid jets
-  int grid_half_x = 7;      // grid jets either side of the centre, horizontally
+  int grid_half_x = 8;      // grid jets either side of the centre, horizontally
   int grid_half_y = 2;
-  double min_similarity = 0.75;  // below: no estimate
+  double min_similarity = 0.9;  // below: no estimate
 };
 
 class GaborVergence {
