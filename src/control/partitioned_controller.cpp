@@ -92,6 +92,8 @@ std::vector<JointCommand> PartitionedController::update(const ControlInput& in) 
       return -(in.targets[eye].pixel[i] - centre) * to_tracking;
     };
     const auto left_error = error_of(0);
+    const std::optional<double> previous_left_error = a.previous_left_error;
+    a.previous_left_error = left_error;
     const double m_eye = eye_step(a, left_error, a.last_raw, a.last_error);
     a.eye_ticks = std::clamp(a.eye_ticks + m_eye, a.eye_lo, a.eye_hi);  // eq. 7
 
@@ -126,7 +128,10 @@ std::vector<JointCommand> PartitionedController::update(const ControlInput& in) 
       // Conjugate: the right eye copies the left eye's deviation; vergence adds its own offset.
       // Vergence acts only while the left eye holds the target near its centre: only then does the left image's
       // centre show the target, and the disparity there belong to it.
-      const bool fixated = left_error && std::abs(*left_error) <= options_.vergence_gate_px;
+      // ... and holds it still there: a target sweeping through the centre leaves the disparity of whatever was
+      // behind it.
+      const bool still = previous_left_error && left_error && std::abs(*left_error - *previous_left_error) <= 1.0;
+      const bool fixated = still && std::abs(*left_error) <= options_.vergence_gate_px;
       if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0 && fixated) {
         const double d_full = -(*in.disparity)[i] * static_cast<double>(options_.full_width) / in.cameras.back().width;
         const double dd = a.last_disparity ? d_full - *a.last_disparity : 0.0;

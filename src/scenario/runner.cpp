@@ -200,7 +200,7 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     clock.lap("log");
     recorder.video_frame(images, targets);
     clock.lap("video");
-    if (options.on_frame) options.on_frame({row, roles, images, targets});
+    if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
 
     if (progress && (k % 30 == 0 || k + 1 == frames)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

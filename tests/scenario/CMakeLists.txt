@@ -9,3 +9,4 @@ endfunction()
 
 include(GoogleTest)
 gazelab_scenario_test(test_uc9_core_scenarios)
+gazelab_scenario_test(test_uc9_tracking)

@@ -60,6 +60,7 @@ class PartitionedController : public GazeController {
     double neck_ticks = 0;     // the neck's commanded deviation
     double right_ticks = 0;    // both_eyes mode: the right eye's own estimate
     double vergence_ticks = 0; // vergence mode: the right eye's offset from conjugate
+    std::optional<double> previous_left_error;  // the raw left error one frame back
     std::optional<double> last_error, last_raw, last_right_error, last_right_raw, last_disparity;
   };
   double eye_step(Axis& a, std::optional<double> raw, std::optional<double>& last_raw,

@@ -19,6 +19,7 @@ struct FrameRecord {
   const std::vector<JointRole>& roles;  // the order of row.command and row.position
   const std::vector<Frame>& frames;   // the eyes' images with ground truth
   const std::vector<Target>& targets;
+  const std::vector<std::string>& extra_names;  // the names of row.extra
 };
 
 struct RunOptions {

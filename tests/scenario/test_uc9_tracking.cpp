@@ -1,0 +1,143 @@
+// The 9-DoF head tracks: Democratic Integration, the partitioned eye/neck controller and Gabor vergence, each
+// held against the simulator's ground truth; and each check fails when the part it depends on is switched off.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenario_trace.hpp"
+
+namespace gazelab {
+namespace {
+
+using test::run_trace;
+using test::ScenarioTrace;
+
+double centre_error(const ScenarioTrace& tr, size_t k) {
+  if (std::isnan(tr["left_est_x"][k])) return 1e9;  // lost counts as far off
+  return std::hypot(tr["left_est_x"][k] - tr["left_truth_x"][k], tr["left_est_y"][k] - tr["left_truth_y"][k]);
+}
+
+double share_within(const ScenarioTrace& tr, size_t from, double px) {
+  size_t ok = 0;
+  for (size_t k = from; k < tr.size(); ++k) ok += centre_error(tr, k) <= px;
+  return static_cast<double>(ok) / static_cast<double>(tr.size() - from);
+}
+
+// Step response: settled index (first frame after which the gaze error stays below 1.5 deg), or size() if never.
+size_t settled(const ScenarioTrace& tr, size_t from) {
+  size_t last_bad = from;
+  bool any_bad = false;
+  for (size_t k = from; k < tr.size(); ++k)
+    if (!(tr["left_gaze_err_deg"][k] < 1.5)) {
+      last_bad = k;
+      any_bad = true;
+    }
+  return any_bad ? last_bad + 1 : from;
+}
+
+TEST(Uc9Step, EyeFirstThenNeckSettlesWithoutOvershoot) {
+  const ScenarioTrace tr = run_trace("uc9_step.yaml");
+  const size_t on = tr.at(tr.scenario.controller_start);
+  const size_t done = settled(tr, on);
+  ASSERT_LT(done, tr.size());
+  EXPECT_LE(tr["t"][done] - tr["t"][on], 1.5) << "settled at " << tr["t"][done];
+  // Overshoot of the visual error (the ball starts 75 px right of centre): at most 5 px past the centre.
+  double overshoot = 0;
+  const double cx = 79.5;
+  for (size_t k = on; k < tr.size(); ++k) overshoot = std::max(overshoot, cx - tr["left_truth_x"][k]);
+  EXPECT_LE(overshoot, 5.0);
+  // The eye moves first: within 0.2 s of switch-on it has moved more than the neck.
+  const size_t early = tr.at(tr.scenario.controller_start + 0.2);
+  EXPECT_GT(std::abs(tr["left_eye_pan_pos"][early]), 2.0 * std::abs(tr["neck_pan_pos"][early]));
+  // At the end the neck carries the gaze shift and the eye is back near centre.
+  double eye_peak = 0;
+  for (size_t k = on; k < tr.size(); ++k) eye_peak = std::max(eye_peak, std::abs(tr["left_eye_pan_pos"][k]));
+  const double eye = tr["left_eye_pan_pos"].back(), neck = tr["neck_pan_pos"].back();
+  EXPECT_GE(std::abs(neck), 0.8 * std::abs(eye + neck));
+  EXPECT_LE(std::abs(eye), 0.2 * eye_peak);
+  EXPECT_GT(eye_peak, 10.0);
+}
+
+TEST(Uc9Step, WithoutTheNeckTheEyeStaysDeviated) {
+  const ScenarioTrace tr = run_trace("uc9_step.yaml", {"controller.neck=false"});
+  double eye_peak = 0;
+  for (double e : tr["left_eye_pan_pos"]) eye_peak = std::max(eye_peak, std::abs(e));
+  EXPECT_LT(std::abs(tr["neck_pan_pos"].back()), 0.5);
+  EXPECT_GT(std::abs(tr["left_eye_pan_pos"].back()), 0.2 * eye_peak);
+}
+
+TEST(Uc9Step, WithoutAControllerNothingSettles) {
+  const ScenarioTrace tr = run_trace("uc9_step.yaml", {"controller=none"});
+  EXPECT_EQ(settled(tr, tr.at(1.0)), tr.size());
+}
+
+TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) {
+  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml");
+  const size_t from = tr.at(3.0);
+  EXPECT_GE(share_within(tr, from, 4.0), 0.95);
+  for (size_t k = 0; k < tr.size(); ++k) ASSERT_FALSE(std::isnan(tr["left_truth_x"][k])) << "out of view at " << tr["t"][k];
+  // The eye swings at the pendulum's frequency: the period of its pan angle about its mean.
+  const auto& eye = tr["left_eye_pan_pos"];
+  double mean = 0;
+  for (size_t k = from; k < tr.size(); ++k) mean += eye[k];
+  mean /= static_cast<double>(tr.size() - from);
+  std::vector<double> ups;
+  for (size_t k = from + 1; k < tr.size(); ++k)
+    if (eye[k - 1] < mean && eye[k] >= mean) ups.push_back(tr["t"][k]);
+  ASSERT_GE(ups.size(), 3u);
+  const double period = (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1);
+  EXPECT_NEAR(period, 2.0 * M_PI * std::sqrt(1.0 / 9.81), 0.1);
+  double amplitude = 0;
+  for (size_t k = from; k < tr.size(); ++k) amplitude = std::max(amplitude, std::abs(eye[k] - mean));
+  EXPECT_GT(amplitude, 5.0);
+}
+
+TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
+  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller=none", "duration=4"});
+  for (double e : tr["left_eye_pan_pos"]) ASSERT_LT(std::abs(e), 0.5);
+}
+
+TEST(Uc9Face, MotionCueGivesWayOnceTheHeadMovesAndTheFaceIsHeld) {
+  const ScenarioTrace tr = run_trace("uc9_face.yaml");
+  const size_t on = tr.at(tr.scenario.controller_start);
+  // While the head is still, motion is a useful cue; once it moves, its reliability falls below 0.1 within 1 s
+  // while colour and shape carry the estimate.
+  EXPECT_GT(tr["rel_motion"][on], 0.1);
+  size_t fell = tr.size();
+  for (size_t k = on; k < tr.at(tr.scenario.controller_start + 1.0); ++k)
+    if (tr["rel_motion"][k] < 0.1) {
+      fell = k;
+      break;
+    }
+  ASSERT_LT(fell, tr.size()) << "motion reliability did not fall below 0.1 within 1 s of the head moving";
+  EXPECT_GT(tr["rel_color"][fell] + tr["rel_shape"][fell], 0.5);
+  EXPECT_LE(centre_error(tr, fell), 8.0);
+  EXPECT_GT(std::abs(tr["neck_pan_pos"][tr.at(tr.scenario.controller_start + 3.0)]), 1.0);  // the head did move
+  // The estimate stays on the face while the distractor crosses in front of it.
+  EXPECT_GE(share_within(tr, 0, 8.0), 0.9);
+}
+
+TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
+  const ScenarioTrace tr = run_trace("uc9_face.yaml", {"tracker.disable=[shape, prediction]"});
+  EXPECT_LT(share_within(tr, 0, 8.0), 0.9);
+}
+
+TEST(Uc9Vergence, RightEyeConvergesWithinTenFramesOfLeftFixation) {
+  const ScenarioTrace tr = run_trace("uc9_vergence.yaml");
+  const size_t on = tr.at(tr.scenario.controller_start);
+  ASSERT_LT(tr["left_gaze_err_deg"][on], 1.0);   // the left eye already fixates
+  ASSERT_GT(tr["right_gaze_err_deg"][on], 5.0);  // the right one, parallel, does not
+  double best = 1e9;
+  for (size_t k = on; k <= on + 10; ++k) best = std::min(best, tr["right_gaze_err_deg"][k]);
+  EXPECT_LT(best, 1.0);
+  EXPECT_LT(tr["right_gaze_err_deg"].back(), 1.0);
+}
+
+TEST(Uc9Vergence, WithoutVergenceTheRightEyeStaysOff) {
+  const ScenarioTrace tr = run_trace("uc9_vergence.yaml", {"controller.binocular=none"});
+  EXPECT_GT(tr["right_gaze_err_deg"].back(), 5.0);
+}
+
+}  // namespace
+}  // namespace gazelab
