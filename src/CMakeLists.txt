@@ -7,8 +7,9 @@ add_library(gazelab_sim
   sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp)
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
-add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp)
-target_link_libraries(gazelab_vision PUBLIC gazelab_core PRIVATE opencv_imgproc)
+add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp
+  vision/opencv_tracker.cpp)
+target_link_libraries(gazelab_vision PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_video opencv_tracking)
 
 add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp)
 target_link_libraries(gazelab_control PUBLIC gazelab_core)
@@ -16,16 +17,16 @@ target_link_libraries(gazelab_control PUBLIC gazelab_core)
 add_library(gazelab_hw hw/urdf_limits.cpp)
 target_link_libraries(gazelab_hw PUBLIC gazelab_core PRIVATE urdfdom::urdfdom_model)
 
-add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp)
+add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/tracking_metrics.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
-add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp)
+add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(gazelab_scenario PUBLIC GAZELAB_DATA_DIR="${GAZELAB_DATA_DIR}")
 
 add_executable(gazelab app/main.cpp)
-target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(gazelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,13 +1,16 @@
-// gazelab: run, check (and later report, replay, hw) from the command line.
+// gazelab: run, check and replay from the command line.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "gazelab/core/error.hpp"
+#include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"
@@ -45,6 +48,35 @@ std::pair<Scenario, Rig> load(const Inputs& in) {
   return {s, rig};
 }
 
+// Prints one row per tracker and writes them to RUN_DIR/replay.json.
+int replay_main(const std::string& run_dir, const std::vector<std::string>& trackers) {
+  const auto results = replay(run_dir, trackers);
+  std::printf("%-11s %7s %7s %7s %7s %7s %7s %6s %8s\n", "tracker", "mean", "median", "p95", "prec@2", "prec@5",
+              "prec@10", "lost", "ms/frame");
+  nlohmann::ordered_json j = nlohmann::json::array();
+  for (const auto& r : results) {
+    const auto& s = r.score;
+    std::printf("%-11s %7.2f %7.2f %7.2f %7.3f %7.3f %7.3f %6zu %8.3f\n", r.tracker.c_str(), s.mean, s.median, s.p95,
+                s.precision_2, s.precision_5, s.precision_10, s.lost, r.ms_per_frame);
+    j.push_back({{"tracker", r.tracker},
+                 {"frames", s.frames},
+                 {"centre_error_px", {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}}},
+                 {"precision", {{"2px", s.precision_2}, {"5px", s.precision_5}, {"10px", s.precision_10}}},
+                 {"lost_frames", s.lost},
+                 {"ms_per_frame", r.ms_per_frame}});
+  }
+  const fs::path out = fs::path(run_dir) / "replay.json";
+  const fs::path tmp = out.string() + ".partial";
+  {
+    std::ofstream f(tmp);
+    f << j.dump(2) << "\n";
+    if (!f.flush()) throw std::runtime_error("writing " + tmp.string() + " failed");
+  }
+  fs::rename(tmp, out);
+  std::printf("scores: %s\n", out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -64,6 +96,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "run folder to create (default: runs/NAME-DATE-TIME)");
   CLI::App* check = app.add_subcommand("check", "validate a scenario and its rig without running");
   add_inputs(check);
+  std::string run_dir;
+  std::vector<std::string> replay_trackers;
+  CLI::App* replay_cmd =
+      app.add_subcommand("replay", "run trackers over a run's recorded left-eye frames and score them on its ground truth");
+  replay_cmd->add_option("run_dir", run_dir, "run folder recorded with record.frames: true")->required();
+  replay_cmd->add_option("--tracker", replay_trackers, "democratic, truth, csrt, kcf or mil (repeatable)")->required();
 
   try {
     app.parse(argc, argv);
@@ -72,6 +110,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
     auto [scenario, rig] = load(in);
     if (check->parsed()) {
       std::cout << in.scenario << ": ok (" << scenario.name << ", " << scenario.duration << " s, "

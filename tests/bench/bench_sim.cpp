@@ -10,6 +10,9 @@
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
+#include "gazelab/vision/democratic_tracker.hpp"
+#include "gazelab/vision/gabor_vergence.hpp"
+#include "gazelab/vision/opencv_tracker.hpp"
 
 namespace gazelab {
 namespace {
@@ -118,6 +121,61 @@ void BM_DefaultScenarioVsFloor(benchmark::State& state) {
   state.counters["overhead_pct"] = 100.0 * (floor / stack.loop_real_time_factor - 1.0);
 }
 BENCHMARK(BM_DefaultScenarioVsFloor)->Iterations(3)->UseRealTime()->Unit(benchmark::kSecond);
+
+// Rendered frames of the swinging pendulum seen by the still left eye, at one resolution.
+std::vector<Frame> pendulum_frames(int width, int height, int count) {
+  StimulusSpec spec = pendulum();
+  auto world = pendulum_world();
+  Stimuli stimuli(spec, 1);
+  SimCameras cameras(
+      *world, {"left_eye"}, width, height,
+      [&]() -> std::optional<Eigen::Vector3d> { return stimuli.target_position(*world); }, 0.0335);
+  stimuli.place(*world, world->camera_pose(world->camera_id("left_eye")), cameras.intrinsics(0));
+  std::vector<Frame> frames;
+  for (int k = 0; k < count; ++k) {
+    while (world->time() < k / 30.0) world->step();
+    world->forward();
+    frames.push_back(cameras.render(0, world->time()));
+  }
+  return frames;
+}
+
+// Democratic Integration per frame, tracking at the frame's own resolution (the paper tracks at 160x120).
+void BM_DemocraticTracker(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  const auto frames = pendulum_frames(w, h, 90);
+  DemocraticOptions options;
+  options.width = w;
+  options.height = h;
+  DemocraticTracker tracker(options);
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.track(frames[k]));
+    k = (k + 1) % frames.size();
+  }
+}
+BENCHMARK(BM_DemocraticTracker)->Args({160, 120})->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
+
+// The peers on the same 160x120 frames, each started on the first ground-truth box.
+void BM_OpenCvTracker(benchmark::State& state, const char* kind) {
+  const auto frames = pendulum_frames(160, 120, 90);
+  OpenCvTracker tracker(kind);
+  tracker.track(frames[0]);
+  size_t k = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.track(frames[k]));
+    k = k + 1 < frames.size() ? k + 1 : 1;
+  }
+}
+BENCHMARK_CAPTURE(BM_OpenCvTracker, csrt, "csrt")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OpenCvTracker, kcf, "kcf")->Unit(benchmark::kMillisecond);
+
+void BM_GaborVergence(benchmark::State& state) {
+  const auto frames = pendulum_frames(160, 120, 2);
+  GaborVergence vergence;
+  for (auto _ : state) benchmark::DoNotOptimize(vergence.disparity(frames[0].image, frames[1].image));
+}
+BENCHMARK(BM_GaborVergence)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace gazelab
