@@ -1,2 +1,14 @@
+include(GoogleTest)
+
+# One GoogleTest executable per file; label says which suite (unit, scenario) it belongs to.
+function(gazelab_test name label)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE gazelab_scenario GTest::gtest_main ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
+                                             GAZELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(scenario)
