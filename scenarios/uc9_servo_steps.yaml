@@ -2,7 +2,7 @@
 # time, each held long enough to settle. No target: the script ignores the images.
 head: uc9
 stimulus: {type: none}
-cameras: {width: 160, height: 120, fps: 30}
+cameras: {width: 160, height: 120, fps: 250}   # 4 ms log rows: saccades last tens of ms
 physics: {timestep: 0.001}
 duration: 12
 seed: 1

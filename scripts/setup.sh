@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev
   liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-numpy python3-matplotlib python3-yaml
 )
 
 missing=()

@@ -17,14 +17,15 @@ target_link_libraries(gazelab_control PUBLIC gazelab_core)
 add_library(gazelab_hw hw/urdf_limits.cpp)
 target_link_libraries(gazelab_hw PUBLIC gazelab_core PRIVATE urdfdom::urdfdom_model)
 
-add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/tracking_metrics.cpp)
+add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/tracking_metrics.cpp
+  report/report_builder.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(gazelab_scenario PUBLIC GAZELAB_DATA_DIR="${GAZELAB_DATA_DIR}")
 
 add_executable(gazelab app/main.cpp)

@@ -12,3 +12,11 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(scenario)
+
+# Report metrics and pages: Python (Debian's /usr/bin/python3 with numpy and matplotlib).
+add_test(NAME report.metrics COMMAND /usr/bin/python3 -m unittest -v test_metrics
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+add_test(NAME report.pages COMMAND /usr/bin/python3 -m unittest -v test_report
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+set_tests_properties(report.metrics report.pages PROPERTIES LABELS report)
+set_tests_properties(report.pages PROPERTIES ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")

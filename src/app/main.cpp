@@ -1,4 +1,4 @@
-// gazelab: run, check and replay from the command line.
+// gazelab: run, check, replay and report from the command line.
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gazelab/core/error.hpp"
+#include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
@@ -94,6 +95,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "run a scenario headless and write a run folder");
   add_inputs(run);
   run->add_option("--out", out, "run folder to create (default: runs/NAME-DATE-TIME)");
+  bool no_report = false;
+  run->add_flag("--no-report", no_report, "skip metrics.json, the pictures and report.html");
   CLI::App* check = app.add_subcommand("check", "validate a scenario and its rig without running");
   add_inputs(check);
   std::string run_dir;
@@ -102,6 +105,12 @@ int main(int argc, char** argv) {
       app.add_subcommand("replay", "run trackers over a run's recorded left-eye frames and score them on its ground truth");
   replay_cmd->add_option("run_dir", run_dir, "run folder recorded with record.frames: true")->required();
   replay_cmd->add_option("--tracker", replay_trackers, "democratic, truth, csrt, kcf or mil (repeatable)")->required();
+  std::vector<std::string> report_runs;
+  std::string report_out;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "rebuild a run's report, or overlay several runs (gain A against gain B) into --out");
+  report_cmd->add_option("runs", report_runs, "run folders")->required();
+  report_cmd->add_option("--out", report_out, "folder for a comparison of several runs");
 
   try {
     app.parse(argc, argv);
@@ -111,6 +120,18 @@ int main(int argc, char** argv) {
 
   try {
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
+    if (report_cmd->parsed()) {
+      if (report_runs.size() > 1 && report_out.empty()) throw ConfigError("--out", 0, "", "needed to compare several runs");
+      for (const auto& r : report_runs)
+        if (!fs::is_regular_file(fs::path(r) / "log.csv"))
+          throw ConfigError(r, 0, "", "not a run folder (no log.csv)");
+      std::vector<fs::path> paths(report_runs.begin(), report_runs.end());
+      build_report(data_dir() / "scripts/report/report.py", paths,
+                   report_out.empty() ? std::nullopt : std::optional<fs::path>(report_out));
+      std::cout << "report: " << (fs::path(report_out.empty() ? report_runs[0] : report_out) / "report.html").string()
+                << "\n";
+      return 0;
+    }
     auto [scenario, rig] = load(in);
     if (check->parsed()) {
       std::cout << in.scenario << ": ok (" << scenario.name << ", " << scenario.duration << " s, "
@@ -120,7 +141,8 @@ int main(int argc, char** argv) {
     }
     if (out.empty()) out = default_run_dir(scenario.name);
     if (fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
-    const RunSummary summary = run_scenario(scenario, rig, {.out_dir = out, .progress = true});
+    const RunSummary summary =
+        run_scenario(scenario, rig, {.out_dir = out, .progress = true, .report = !no_report});
     std::fprintf(stderr, "%ld frames, %.2f s simulated in %.2f s (%.1fx real time)\n", summary.frames,
                  summary.sim_seconds, summary.wall_seconds, summary.real_time_factor);
     std::cout << "run folder: " << out << "\n";

@@ -8,12 +8,15 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/report/frame_archive.hpp"
+#include "gazelab/report/report_builder.hpp"
 #include "gazelab/report/recorder.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
@@ -60,6 +63,32 @@ void write_text(const fs::path& file, const std::string& text) {
   std::ofstream out(file);
   out << text;
   if (!out.flush()) throw std::runtime_error("writing " + file.string() + " failed");
+}
+
+// One frame's cue saliency maps and result map as 8-bit PNGs (1.0 = 255) with the reliabilities, for the
+// report's Fig. 9 picture.
+void save_saliency(const DemocraticTracker& di, const Frame& frame, const fs::path& folder) {
+  fs::create_directories(folder);
+  auto write = [&](const std::string& name, const cv::Mat& m) {
+    if (!cv::imwrite((folder / (name + ".png")).string(), m)) throw std::runtime_error("cannot write " + name + ".png");
+  };
+  cv::Mat small;
+  cv::resize(frame.image, small, di.result().size(), 0, 0, cv::INTER_AREA);
+  write("frame", small);
+  nlohmann::ordered_json info;
+  info["t"] = frame.t;
+  for (int c = 0; c < 4; ++c) {
+    const auto cue = static_cast<DemocraticTracker::Cue>(c);
+    cv::Mat m8;
+    di.saliency(cue).convertTo(m8, CV_8U, 255.0);
+    write(DemocraticTracker::kCueNames[c], m8);
+    info["reliability"][DemocraticTracker::kCueNames[c]] = di.reliability(cue);
+  }
+  cv::Mat r8;
+  di.result().convertTo(r8, CV_8U, 255.0);
+  write("result", r8);
+  info["result_max"] = di.result_max();
+  write_text(folder / "info.json", info.dump(2) + "\n");
 }
 
 // Wall time per stage of the loop, so a slow run says where its time went.
@@ -201,6 +230,8 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     recorder.video_frame(images, targets);
     clock.lap("video");
     if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
+    if (k == frames / 2)
+      if (auto* di = dynamic_cast<const DemocraticTracker*>(trackers[0].get())) save_saliency(*di, images[0], dir / "saliency");
 
     if (progress && (k % 30 == 0 || k + 1 == frames)) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -257,7 +288,18 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["cameras"] = {{"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
     j["renderer"] = summary.renderer;
     write_text(partial / "summary.json", j.dump(2) + "\n");
+    // The data are complete here; a failed report must not cost them, so it is reported after the rename.
+    std::string report_error;
+    if (options.report) {
+      try {
+        build_report(data_dir() / "scripts/report/report.py", {partial});
+      } catch (const std::exception& e) {
+        report_error = e.what();
+      }
+    }
     fs::rename(partial, out);
+    if (!report_error.empty())
+      throw std::runtime_error("the run folder " + out.string() + " is complete, but " + report_error);
     return summary;
   } catch (...) {
     std::error_code ec;

@@ -25,6 +25,7 @@ struct FrameRecord {
 struct RunOptions {
   std::filesystem::path out_dir;  // must not exist yet; written as OUT.partial and renamed when complete
   bool progress = false;          // a progress line on stderr
+  bool report = false;            // build metrics.json, pictures and report.html at the end
   std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
 };
 

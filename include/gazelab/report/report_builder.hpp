@@ -1,0 +1,17 @@
+#pragma once
+// Builds metrics.json, the pictures and report.html for run folders with scripts/report/report.py (matplotlib,
+// Debian's /usr/bin/python3; $GAZELAB_PYTHON overrides).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gazelab {
+
+// One run: the report goes into the run folder. Several: overlaid into out. Throws std::runtime_error with the
+// script's own message when it fails.
+void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,
+                  const std::optional<std::filesystem::path>& out = std::nullopt);
+
+}  // namespace gazelab

@@ -1,0 +1,164 @@
+"""Response metrics for gazelab runs, as ../shared/reference/metrics.md defines them.
+
+Step response (python-control step_info / MATLAB stepinfo), oscillatory tracking (least-squares sine fit over whole
+cycles), ground-truth tracking (OTB centre error and precision) and saccades (amplitude, duration, peak velocity).
+Plain numpy; every function takes arrays and returns a dict of floats so it can go straight into metrics.json.
+"""
+
+import math
+
+import numpy as np
+
+
+def _crossing(t, y, level, start=0):
+    """First time at or after index start where y reaches level (linear interpolation between samples)."""
+    for k in range(max(start, 1), len(y)):
+        a, b = y[k - 1], y[k]
+        if (a - level) * (b - level) <= 0 and a != b:
+            return t[k - 1] + (level - a) / (b - a) * (t[k] - t[k - 1])
+        if a == level:
+            return t[k - 1]
+    return math.nan
+
+
+def step_info(t, y, t0=None, reference=None, final_fraction=0.1, settle=0.02):
+    """Step-response figures of y(t) from t0 (default: the first sample).
+
+    y_final is the mean of the last final_fraction of the record; the step is y_final - y(t0). Rise time is the
+    10%-90% time, settling time the first time after which |y - y_final| stays within settle * |step|, overshoot
+    is 100 (peak - y_final) / |step| measured in the step's direction, and steady_state_error is reference -
+    y_final (reference defaults to y_final, so 0)."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    if t0 is not None:
+        keep = t >= t0 - 1e-9
+        t, y = t[keep], y[keep]
+    ok = ~np.isnan(y)
+    t, y = t[ok], y[ok]
+    if len(y) < 3:
+        return {}
+    y0 = y[0]
+    tail = y[-max(1, int(round(final_fraction * len(y)))):]
+    y_final = float(np.mean(tail))
+    step = y_final - y0
+    out = {"t0": float(t[0]), "y_initial": float(y0), "y_final": float(y_final), "final_fraction": final_fraction}
+    if step == 0:
+        return out
+    sign = 1.0 if step > 0 else -1.0
+    u = (y - y0) / step  # 0 at the start, 1 at the end
+    t10 = _crossing(t, u, 0.1)
+    t90 = _crossing(t, u, 0.9)
+    out["rise_time"] = float(t90 - t10)
+    band = settle * abs(step)
+    outside = np.nonzero(np.abs(y - y_final) > band)[0]
+    if len(outside) == 0:
+        out["settling_time"] = 0.0
+    elif outside[-1] == len(y) - 1:
+        out["settling_time"] = math.nan
+    else:
+        k = outside[-1]
+        level = y_final + math.copysign(band, y[k] - y_final)
+        a, b = y[k], y[k + 1]
+        tc = t[k] + (level - a) / (b - a) * (t[k + 1] - t[k]) if a != b else t[k + 1]
+        out["settling_time"] = float(tc - t[0])
+    k_peak = int(np.argmax((y - y0) * sign))
+    out["peak"] = float(y[k_peak])
+    out["peak_time"] = float(t[k_peak] - t[0])
+    out["overshoot_pct"] = float(max(0.0, 100.0 * (y[k_peak] - y_final) * sign / abs(step)))
+    ref = y_final if reference is None else reference
+    out["steady_state_error"] = float(ref - y_final)
+    return out
+
+
+def fit_sine(t, x, f0):
+    """Least-squares x = A sin(2 pi f0 t + phi) + c over the last whole number of cycles.
+    Returns amplitude, phase (rad), offset, and the fitted window."""
+    t = np.asarray(t, float)
+    x = np.asarray(x, float)
+    ok = ~np.isnan(x)
+    t, x = t[ok], x[ok]
+    cycles = math.floor((t[-1] - t[0]) * f0 + 1e-9)
+    if cycles < 1:
+        return {}
+    start = t[-1] - cycles / f0
+    keep = t >= start - 1e-9
+    t, x = t[keep], x[keep]
+    w = 2 * math.pi * f0
+    basis = np.column_stack([np.sin(w * t), np.cos(w * t), np.ones_like(t)])
+    (a, b, c), *_ = np.linalg.lstsq(basis, x, rcond=None)
+    return {"amplitude": float(math.hypot(a, b)), "phase": float(math.atan2(b, a)), "offset": float(c),
+            "cycles": int(cycles), "from": float(t[0]), "to": float(t[-1])}
+
+
+def oscillation(t, stimulus, response, f0, retinal_error=None):
+    """Gain |Y(f0)/R(f0)|, phase lag (deg, response minus stimulus, wrapped) and lag time of response against
+    stimulus, from sine fits over the same whole cycles; RMS of the retinal error over that window."""
+    r = fit_sine(t, stimulus, f0)
+    y = fit_sine(t, response, f0)
+    if not r or not y or r["amplitude"] == 0:
+        return {}
+    phase = math.remainder(y["phase"] - r["phase"], 2 * math.pi)
+    out = {"frequency_hz": f0, "gain": y["amplitude"] / r["amplitude"], "phase_deg": math.degrees(phase),
+           "lag_ms": -phase / (2 * math.pi * f0) * 1000.0, "stimulus_amplitude": r["amplitude"],
+           "response_amplitude": y["amplitude"], "cycles": r["cycles"], "from": r["from"], "to": r["to"]}
+    if retinal_error is not None:
+        t = np.asarray(t, float)
+        e = np.asarray(retinal_error, float)
+        sel = (t >= r["from"] - 1e-9) & ~np.isnan(e)
+        out["rms_retinal_error"] = float(np.sqrt(np.mean(e[sel] ** 2))) if sel.any() else math.nan
+    return out
+
+
+def tracking(est_x, est_y, truth_x, truth_y, thresholds=(2, 5, 10)):
+    """Centre-error statistics over frames with the target in view; lost frames (no estimate) count as misses
+    in precision."""
+    ex, ey, tx, ty = (np.asarray(a, float) for a in (est_x, est_y, truth_x, truth_y))
+    in_view = ~np.isnan(tx) & ~np.isnan(ty)
+    have = in_view & ~np.isnan(ex) & ~np.isnan(ey)
+    err = np.hypot(ex[have] - tx[have], ey[have] - ty[have])
+    n = int(in_view.sum())
+    out = {"frames": n, "lost": int(n - have.sum())}
+    if len(err):
+        out.update(mean=float(err.mean()), median=float(np.median(err)), p95=float(np.percentile(err, 95)))
+    for th in thresholds:
+        out[f"precision_{th}px"] = float((err <= th).sum() / n) if n else math.nan
+    return out
+
+
+def saccades(t, position, detect=50.0, rest=10.0, min_amplitude=0.5):
+    """Saccades in a joint angle trace (deg): runs where |velocity| exceeds detect (deg/s), widened to where it
+    falls below rest. Velocity is the backward difference between samples, so a sample's speed describes the
+    interval that ends at it and the movement starts at the sample before. Returns start, duration, amplitude
+    (signed) and peak velocity for each."""
+    t = np.asarray(t, float)
+    p = np.asarray(position, float)
+    if len(t) < 3:
+        return []
+    v = np.zeros_like(p)
+    v[1:] = np.diff(p) / np.diff(t)
+    fast = np.abs(v) > detect
+    out = []
+    k = 1
+    while k < len(p):
+        if not fast[k]:
+            k += 1
+            continue
+        a = k
+        while a > 1 and abs(v[a - 1]) > rest and np.sign(v[a - 1]) == np.sign(v[k]):
+            a -= 1
+        b = k
+        while b + 1 < len(p) and abs(v[b + 1]) > rest and np.sign(v[b + 1]) == np.sign(v[k]):
+            b += 1
+        start, end = a - 1, b  # interval a-1 .. b covers every fast sample
+        amp = p[end] - p[start]
+        if abs(amp) >= min_amplitude:
+            out.append({"start": float(t[start]), "duration": float(t[end] - t[start]), "amplitude": float(amp),
+                        "peak_velocity": float(np.max(np.abs(v[a:b + 1])))})
+        k = b + 1
+    return out
+
+
+def human_main_sequence(amplitude_deg):
+    """Bahill, Clark & Stark (1975): duration 2.2 ms/deg * A + 21 ms; peak velocity 600 (1 - exp(-A/6)) deg/s."""
+    a = np.abs(np.asarray(amplitude_deg, float))
+    return 2.2e-3 * a + 0.021, 600.0 * (1.0 - np.exp(-a / 6.0))

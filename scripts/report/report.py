@@ -1,0 +1,351 @@
+#!/usr/bin/python3
+"""Builds a gazelab run's report: metrics.json, the pictures (matplotlib) and one report.html.
+
+    report.py RUN_DIR                 metrics, pictures and report.html inside RUN_DIR
+    report.py --out DIR RUN_A RUN_B   runs overlaid on the same axes, metrics side by side, in DIR
+
+Needs Debian's python3-numpy, python3-matplotlib and python3-yaml: run it with /usr/bin/python3.
+"""
+
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import metrics  # noqa: E402
+
+CUES = ("motion", "color", "shape", "prediction")
+EYE_FOVY_DEG = 71.1335  # the uc9 eye cameras (models/heads/uc9.xml)
+
+
+class Run:
+    """One run folder: its resolved scenario, its log columns as float arrays, its summary."""
+
+    def __init__(self, path):
+        self.path = path
+        self.name = os.path.basename(os.path.normpath(path))
+        with open(os.path.join(path, "scenario.yaml")) as f:
+            self.scenario = yaml.safe_load(f)
+        with open(os.path.join(path, "log.csv"), newline="") as f:
+            rows = list(csv.reader(f))
+        header, body = rows[0], rows[1:]
+        self.columns = {h: np.array([float(r[i]) for r in body]) for i, h in enumerate(header)}
+        summary = os.path.join(path, "summary.json")
+        self.summary = json.load(open(summary)) if os.path.exists(summary) else {}
+        cams = self.scenario.get("cameras", {})
+        self.width, self.height = cams.get("width", 160), cams.get("height", 120)
+        self.fy = 0.5 * self.height / math.tan(math.radians(EYE_FOVY_DEG) / 2)
+
+    def has(self, *names):
+        return all(n in self.columns and not np.all(np.isnan(self.columns[n])) for n in names)
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    @property
+    def t(self):
+        return self.columns["t"]
+
+    def controller(self):
+        return self.scenario.get("controller", {}).get("type", "none")
+
+    def stimulus(self):
+        return self.scenario.get("stimulus", {}).get("type", "none")
+
+    def start(self):
+        return float(self.scenario.get("controller_start", 0.0))
+
+    def visual_error_px(self):
+        """Horizontal visual error of the left eye, pixels from the image centre (target right: positive)."""
+        return self["left_truth_x"] - 0.5 * (self.width - 1)
+
+    def retinal_angle_deg(self):
+        """Signed horizontal angle of the target off the left eye's axis, in the joints' sense (left positive)."""
+        return -np.degrees(np.arctan2(self.visual_error_px(), self.fy))
+
+
+def compute_metrics(run):
+    m = {"run": run.name, "scenario": run.scenario.get("name", run.name)}
+    t = run.t
+    if run.controller() == "partitioned" and run.has("left_truth_x"):
+        t0 = run.start()
+        m["step_response"] = {
+            "from_t": t0,
+            "visual_error_px": metrics.step_info(t, run.visual_error_px(), t0, reference=0.0),
+            # The eye goes out and comes back as the neck takes over, so its final value is near zero and its
+            # overshoot, measured against that small step, is large by definition: read its peak instead.
+            "eye_deviation_deg": metrics.step_info(t, run["left_eye_pan_pos"], t0),
+            "neck_deviation_deg": metrics.step_info(t, run["neck_pan_pos"], t0),
+        }
+    if run.stimulus() == "pendulum" and run.controller() == "partitioned" and run.has("left_truth_x"):
+        length = float(run.scenario["stimulus"]["length"])
+        f0 = math.sqrt(9.81 / length) / (2 * math.pi)
+        gaze = run["neck_pan_pos"] + run["left_eye_pan_pos"]
+        target = gaze + run.retinal_angle_deg()  # where the ball is, as a pan angle
+        sel = t >= max(run.start(), 2.0)  # after the start-up transient
+        m["oscillation"] = metrics.oscillation(t[sel], target[sel], gaze[sel], f0,
+                                               retinal_error=run.retinal_angle_deg()[sel])
+        m["oscillation"]["signal"] = "gaze (neck + left eye pan) against target direction, deg"
+    if run.has("left_est_x", "left_truth_x"):
+        m["tracking"] = metrics.tracking(run["left_est_x"], run["left_est_y"], run["left_truth_x"], run["left_truth_y"])
+    found = []
+    for joint in ("left_eye_pan", "left_eye_tilt", "neck_pan", "neck_tilt"):
+        if f"{joint}_pos" in run.columns:
+            for s in metrics.saccades(t, run[f"{joint}_pos"]):
+                s["joint"] = joint
+                found.append(s)
+    m["saccades"] = found
+    if run.summary:
+        m["real_time_factor"] = run.summary.get("real_time_factor")
+    return m
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_deviations(runs, path):
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    for run in runs:
+        label = "" if len(runs) == 1 else f" ({run.name})"
+        a.plot(run.t, run["left_eye_pan_pos"], label="left eye pan" + label)
+        a.plot(run.t, run["neck_pan_pos"], label="neck pan" + label)
+        if run.has("left_truth_x"):
+            b.plot(run.t, run.visual_error_px(), label="visual error" + label)
+    a.set_ylabel("deviation from centre (deg)")
+    b.set_ylabel("visual error (px)")
+    b.set_xlabel("t (s)")
+    for ax in (a, b):
+        ax.axhline(0, color="0.7", lw=0.8)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    a.set_title("Eye and neck deviation, visual error (as Fig. 6)")
+    _save(fig, path)
+
+
+def plot_reliabilities(runs, path):
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for run in runs:
+        suffix = "" if len(runs) == 1 else f" ({run.name})"
+        for cue in CUES:
+            ax.plot(run.t, run[f"rel_{cue}"], label=cue + suffix)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("reliability")
+    ax.set_ylim(0, 1)
+    ax.set_title("Cue reliabilities (as Fig. 7)")
+    ax.legend(fontsize=8, ncol=2)
+    ax.grid(alpha=0.3)
+    _save(fig, path)
+
+
+def plot_truth_estimate(runs, path):
+    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    for run in runs:
+        suffix = "" if len(runs) == 1 else f" ({run.name})"
+        for ax, axis in ((a, "x"), (b, "y")):
+            ax.plot(run.t, run[f"left_truth_{axis}"], label="truth" + suffix)
+            ax.plot(run.t, run[f"left_est_{axis}"], "--", label="estimate" + suffix)
+            ax.set_ylabel(f"left eye {axis} (px)")
+            ax.legend(fontsize=8)
+            ax.grid(alpha=0.3)
+    b.set_xlabel("t (s)")
+    a.set_title("Ground truth and tracker estimate")
+    _save(fig, path)
+
+
+def plot_saliency(run, path):
+    folder = os.path.join(run.path, "saliency")
+    info = json.load(open(os.path.join(folder, "info.json")))
+    names = ["frame"] + list(CUES) + ["result"]
+    fig, axes = plt.subplots(1, len(names), figsize=(2.3 * len(names), 2.6))
+    for ax, name in zip(axes, names):
+        img = plt.imread(os.path.join(folder, f"{name}.png"))
+        ax.imshow(img, cmap=None if name == "frame" else "gray", vmin=0, vmax=1)
+        ax.set_xticks([])
+        ax.set_yticks([])
+        if name in CUES:
+            r = info["reliability"][name]
+            ax.set_title(f"{name}\nr = {r:.2f}", fontsize=9)
+            ax.barh([-0.06 * img.shape[0]], [r * img.shape[1]], height=0.04 * img.shape[0], color="0.5",
+                    clip_on=False)
+        elif name == "result":
+            ax.set_title(f"result\nmax = {info['result_max']:.2f}", fontsize=9)
+        else:
+            ax.set_title(f"frame, t = {info['t']:.2f} s", fontsize=9)
+    fig.suptitle("Per-cue saliency maps and the result map (as Fig. 9)", fontsize=10)
+    _save(fig, path)
+
+
+def plot_main_sequence(runs, all_metrics, path):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.8))
+    top = 1.0
+    for run, m in zip(runs, all_metrics):
+        for joint in ("left_eye_pan", "neck_pan"):
+            s = [x for x in m["saccades"] if x["joint"] == joint]
+            if not s:
+                continue
+            amp = np.abs([x["amplitude"] for x in s])
+            top = max(top, amp.max())
+            suffix = "" if len(runs) == 1 else f" ({run.name})"
+            a.plot(amp, [1000 * x["duration"] for x in s], "o", label=joint + suffix)
+            b.plot(amp, [x["peak_velocity"] for x in s], "o", label=joint + suffix)
+    amps = np.linspace(0.5, top * 1.1, 100)
+    dur, vp = metrics.human_main_sequence(amps)
+    a.plot(amps, 1000 * dur, "k--", label="human: 2.2 ms/deg A + 21 ms")
+    b.plot(amps, vp, "k--", label="human: 600 (1 - exp(-A/6 deg))")
+    a.set_xlabel("amplitude (deg)")
+    a.set_ylabel("duration (ms)")
+    b.set_xlabel("amplitude (deg)")
+    b.set_ylabel("peak velocity (deg/s)")
+    for ax in (a, b):
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Saccade main sequence", fontsize=10)
+    _save(fig, path)
+
+
+def pictures(runs, all_metrics, folder):
+    """Draws every picture the runs have data for; returns [(file, caption)] relative to the report."""
+    os.makedirs(folder, exist_ok=True)
+    made = []
+
+    def add(name, caption, draw):
+        draw(os.path.join(folder, name))
+        made.append((os.path.join(os.path.basename(folder), name), caption))
+
+    if all(r.has("left_eye_pan_pos", "neck_pan_pos") for r in runs):
+        add("deviations.png", "Eye and neck deviation from centre with the visual error (Fig. 6)",
+            lambda p: plot_deviations(runs, p))
+    if all(r.has("rel_motion") for r in runs):
+        add("reliabilities.png", "Cue reliabilities over time (Fig. 7)", lambda p: plot_reliabilities(runs, p))
+    if len(runs) == 1 and os.path.exists(os.path.join(runs[0].path, "saliency", "info.json")):
+        add("saliency.png", "One frame's per-cue saliency maps beside the result map (Fig. 9)",
+            lambda p: plot_saliency(runs[0], p))
+    if all(r.has("left_truth_x") for r in runs) and any(r.has("left_est_x") for r in runs):
+        add("truth_estimate.png", "Ground truth and estimate over time", lambda p: plot_truth_estimate(runs, p))
+    if any(m["saccades"] for m in all_metrics):
+        add("main_sequence.png", "Saccade durations and peak velocities against amplitude, with the human main "
+            "sequence", lambda p: plot_main_sequence(runs, all_metrics, p))
+    return made
+
+
+def _fmt(v):
+    if isinstance(v, float):
+        return "nan" if math.isnan(v) else f"{v:.4g}"
+    return html.escape(str(v))
+
+
+def metric_rows(all_metrics):
+    """(section, metric) -> [value per run], for the scalar metrics every table shows."""
+    rows = {}
+    for i, m in enumerate(all_metrics):
+        flat = []
+        for section in ("step_response", "oscillation", "tracking"):
+            block = m.get(section, {})
+            for key, value in block.items():
+                if isinstance(value, dict):
+                    flat += [(f"{section}.{key}", k, v) for k, v in value.items()]
+                else:
+                    flat.append((section, key, value))
+        flat.append(("saccades", "count", len(m["saccades"])))
+        for section, key, value in flat:
+            rows.setdefault((section, key), [None] * len(all_metrics))[i] = value
+    return rows
+
+
+def write_html(path, runs, all_metrics, pics):
+    title = "gazelab report: " + ", ".join(r.name for r in runs)
+    out = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+           "<style>body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
+           "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;"
+           "font-size:13px}th{background:#f2f2f2}td.num{text-align:right;font-family:monospace}"
+           "img{max-width:100%}figure{margin:1.5em 0}</style></head><body>",
+           f"<h1>{html.escape(title)}</h1>", "<h2>Scenario</h2><table><tr><th></th>"]
+    out += [f"<th>{html.escape(r.name)}</th>" for r in runs]
+    out.append("</tr>")
+    for key in ("name", "head", "duration", "controller_start", "latency", "seed"):
+        out.append(f"<tr><td>{key}</td>" + "".join(f"<td>{_fmt(r.scenario.get(key, ''))}</td>" for r in runs) + "</tr>")
+    for key in ("stimulus", "cameras", "tracker", "controller"):
+        out.append(f"<tr><td>{key}</td>" + "".join(
+            f"<td><code>{html.escape(json.dumps(r.scenario.get(key, {})))}</code></td>" for r in runs) + "</tr>")
+    out.append("<tr><td>video</td>" + "".join(
+        f"<td><a href='{html.escape(os.path.relpath(os.path.join(r.path, 'video.avi'), os.path.dirname(path)))}'>"
+        "video.avi</a></td>" if os.path.exists(os.path.join(r.path, "video.avi")) else "<td></td>" for r in runs)
+        + "</tr></table>")
+    out.append("<h2>Metrics</h2><p>Definitions: step response as python-control's step_info (y_final: mean of the "
+               "last 10% of the record); oscillation from least-squares sine fits over whole cycles; tracking "
+               "against the simulator's ground truth (lost frames count as misses).</p>")
+    out.append("<table id='metrics'><tr><th>section</th><th>metric</th>" +
+               "".join(f"<th>{html.escape(r.name)}</th>" for r in runs) + "</tr>")
+    for (section, key), values in metric_rows(all_metrics).items():
+        cells = "".join(f"<td class='num' data-metric='{html.escape(section)}.{html.escape(key)}'>"
+                        f"{'' if v is None else _fmt(v)}</td>" for v in values)
+        out.append(f"<tr><td>{html.escape(section)}</td><td>{html.escape(key)}</td>{cells}</tr>")
+    out.append("</table>")
+    for i, m in enumerate(all_metrics):
+        if m["saccades"]:
+            out.append(f"<h3>Saccades: {html.escape(runs[i].name)}</h3><table><tr><th>joint</th><th>start (s)</th>"
+                       "<th>amplitude (deg)</th><th>duration (ms)</th><th>peak velocity (deg/s)</th></tr>")
+            for s in m["saccades"]:
+                out.append(f"<tr><td>{s['joint']}</td><td class='num'>{s['start']:.3f}</td><td class='num'>"
+                           f"{s['amplitude']:.2f}</td><td class='num'>{1000 * s['duration']:.1f}</td>"
+                           f"<td class='num'>{s['peak_velocity']:.0f}</td></tr>")
+            out.append("</table>")
+    out.append("<h2>Pictures</h2>")
+    for file, caption in pics:
+        out.append(f"<figure><img src='{html.escape(file)}' alt='{html.escape(caption)}'>"
+                   f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+    out.append("</body></html>")
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write("\n".join(out) + "\n")
+    os.replace(tmp, path)
+
+
+def write_json(path, data):
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=2, allow_nan=True)
+        f.write("\n")
+    os.replace(tmp, path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", help="run folders")
+    ap.add_argument("--out", help="where the report goes (default: the run folder; needed for several runs)")
+    args = ap.parse_args()
+    for path in args.runs:
+        for needed in ("scenario.yaml", "log.csv"):
+            if not os.path.exists(os.path.join(path, needed)):
+                sys.exit(f"{os.path.join(path, needed)}: not a run folder (no {needed})")
+    if len(args.runs) > 1 and not args.out:
+        sys.exit("--out DIR is needed to compare several runs")
+    runs = [Run(p) for p in args.runs]
+    all_metrics = [compute_metrics(r) for r in runs]
+    out = args.out or runs[0].path
+    os.makedirs(out, exist_ok=True)
+    if len(runs) == 1:
+        write_json(os.path.join(out, "metrics.json"), all_metrics[0])
+    else:
+        write_json(os.path.join(out, "metrics.json"), all_metrics)
+    pics = pictures(runs, all_metrics, os.path.join(out, "report"))
+    write_html(os.path.join(out, "report.html"), runs, all_metrics, pics)
+    print(os.path.join(out, "report.html"))
+
+
+if __name__ == "__main__":
+    main()
