@@ -27,7 +27,8 @@ find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 
 # Where models/, scenarios/ and rigs/ live when no GAZELAB_DATA_DIR is set at run time.
 set(GAZELAB_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,3 +1,5 @@
+find_package(Threads REQUIRED)
+
 add_library(gazelab_core
   core/joint.cpp core/camera.cpp core/error.cpp core/rng.cpp)
 target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -14,12 +16,12 @@ target_link_libraries(gazelab_vision PUBLIC gazelab_core PRIVATE opencv_imgproc 
 add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp)
 target_link_libraries(gazelab_control PUBLIC gazelab_core)
 
-add_library(gazelab_hw hw/urdf_limits.cpp)
-target_link_libraries(gazelab_hw PUBLIC gazelab_core PRIVATE urdfdom::urdfdom_model)
+add_library(gazelab_hw hw/urdf_limits.cpp hw/byte_transport.cpp hw/servo_protocols.cpp hw/serial_backends.cpp
+  hw/safe_actuators.cpp)
+target_link_libraries(gazelab_hw PUBLIC gazelab_core Threads::Threads PRIVATE urdfdom::urdfdom_model PkgConfig::SERIALPORT util)
 
 add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/tracking_metrics.cpp
   report/report_builder.cpp)
-find_package(Threads REQUIRED)
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp)

@@ -12,6 +12,8 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(scenario)
+add_subdirectory(hw)
+add_subdirectory(fuzz)
 
 # Report metrics and pages: Python (Debian's /usr/bin/python3 with numpy and matplotlib).
 add_test(NAME report.metrics COMMAND /usr/bin/python3 -m unittest -v test_metrics

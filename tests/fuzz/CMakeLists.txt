@@ -1,0 +1,1 @@
+gazelab_test(test_fuzz_command_stream fuzz)
