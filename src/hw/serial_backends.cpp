@@ -108,6 +108,7 @@ void MiniSscBackend::write(const std::vector<JointCommand>& commands) {
     j.sent = true;
   }
   if (!bytes.empty()) transport_->write(bytes);
+  packets_sent_ += static_cast<long>(bytes.size() / 3);
 }
 
 MaestroBackend::MaestroBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
@@ -129,6 +130,7 @@ void MaestroBackend::write(const std::vector<JointCommand>& commands) {
     j.sent = true;
   }
   if (!bytes.empty()) transport_->write(bytes);
+  packets_sent_ += static_cast<long>(commands.size());
 }
 
 std::vector<JointState> MaestroBackend::read() {

@@ -3,26 +3,105 @@
 #include "yaml_reader.hpp"
 
 namespace gazelab {
+namespace {
+
+using detail::YamlReader;
+
+void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
+  const std::string p = "actuators.joints";
+  if (!n || !n.IsMap() || n.size() == 0) r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {role: {channel, ...}}");
+  const bool ticks = a.type == "minissc";
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string name = it->first.as<std::string>();
+    const std::string jp = p + "." + name;
+    const auto role = parse_role(name);
+    if (!role) r.fail(it->first, jp, "unknown joint role '" + name + "'");
+    const YAML::Node j = it->second;
+    r.allow(j, jp, {"channel", "neutral", "direction", "per_degree", "table"});
+    if (!j["channel"]) r.fail(j, jp + ".channel", "missing");
+    JointCalibration c;
+    c.role = *role;
+    c.channel = static_cast<int>(r.number(j, jp, "channel", 0, 0, ticks ? 254 : 23));
+    c.neutral = r.number(j, jp, "neutral", ticks ? 127.0 : 1500.0, ticks ? 0.0 : 500.0, ticks ? 254.0 : 2500.0);
+    c.direction = r.number(j, jp, "direction", 1.0, -1.0, 1.0);
+    if (c.direction != 1.0 && c.direction != -1.0) r.fail(j["direction"], jp + ".direction", "must be 1 or -1");
+    c.per_degree = r.number(j, jp, "per_degree", ticks ? 1.0 / 0.37 : 10.0, 0.0, 1000.0, true);
+    if (const YAML::Node t = j["table"]) {
+      if (!t.IsSequence() || t.size() < 2) r.fail(t, jp + ".table", "expected [[deg, value], ...] with two or more rows");
+      for (const auto& row : t) {
+        if (!row.IsSequence() || row.size() != 2) r.fail(row, jp + ".table", "each row is [deg, value]");
+        c.table.emplace_back(r.scalar<double>(row[0], jp + ".table", "a number"),
+                             r.scalar<double>(row[1], jp + ".table", "a number"));
+      }
+      for (size_t i = 1; i < c.table.size(); ++i)
+        if (c.table[i].first <= c.table[i - 1].first ||
+            (c.table[i].second - c.table[i - 1].second) * (c.table.back().second - c.table.front().second) <= 0)
+          r.fail(t[i], jp + ".table", "rows must rise in degrees and run one way in value");
+    }
+    for (const auto& other : a.joints)
+      if (other.channel == c.channel) r.fail(j["channel"], jp + ".channel", "channel already used by " + std::string(role_name(other.role)));
+    a.joints.push_back(c);
+  }
+}
+
+}  // namespace
 
 Rig load_rig(const std::filesystem::path& file) {
-  const detail::YamlReader r(file);
+  const YamlReader r(file);
   const YAML::Node root = r.load();
   r.allow(root, "", {"actuators", "cameras"});
   Rig rig;
   rig.file = file;
-  // Either "actuators: sim" or "actuators: {type: sim, ...}"; real backends add their keys to the mapping form.
-  auto backend = [&](const char* key, std::string& out) {
-    const YAML::Node n = root[key];
-    if (!n) return;
+  if (const YAML::Node n = root["actuators"]) {
+    auto& a = rig.actuators;
     const YAML::Node type_node = n.IsMap() ? n["type"] : n;
-    if (n.IsMap()) r.allow(n, key, {"type"});
-    if (!type_node) r.fail(n, std::string(key) + ".type", "missing");
-    out = r.scalar<std::string>(type_node, n.IsMap() ? std::string(key) + ".type" : key, "a backend name");
-    if (out != "sim")
-      r.fail(type_node, key, "backend '" + out + "' is not available in this build (available: sim)");
-  };
-  backend("actuators", rig.actuators);
-  backend("cameras", rig.cameras);
+    if (!type_node) r.fail(n, "actuators.type", "missing");
+    a.type = r.scalar<std::string>(type_node, n.IsMap() ? "actuators.type" : "actuators", "a backend name");
+    if (a.type != "sim" && a.type != "minissc" && a.type != "maestro")
+      r.fail(type_node, "actuators", "backend '" + a.type + "' is not available (available: sim, minissc, maestro)");
+    if (n.IsMap()) {
+      if (a.type == "sim") {
+        r.allow(n, "actuators", {"type"});
+      } else {
+        r.allow(n, "actuators", {"type", "port", "baud", "device", "update_period", "joints"});
+        if (!n["port"]) r.fail(n, "actuators.port", "missing (a serial device, or emulated)");
+        a.port = r.text(n, "actuators", "port", "");
+        a.baud = static_cast<int>(r.number(n, "actuators", "baud", a.baud, 300, 4000000));
+        if (a.type == "minissc" && a.baud != 2400 && a.baud != 9600)
+          r.fail(n["baud"], "actuators.baud", "the Mini SSC II runs at 2400 or 9600 baud");
+        if (n["device"]) {
+          if (a.type != "maestro") r.fail(n["device"], "actuators.device", "only the Maestro has device numbers");
+          a.device = static_cast<int>(r.number(n, "actuators", "device", 12, 0, 127));
+        }
+        a.update_period = r.number(n, "actuators", "update_period", a.update_period, 0.0, 1.0, true);
+        read_joints(r, n["joints"], a);
+      }
+    } else if (a.type != "sim") {
+      r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
+    }
+  }
+  if (const YAML::Node n = root["cameras"]) {
+    auto& c = rig.cameras;
+    const YAML::Node type_node = n.IsMap() ? n["type"] : n;
+    if (!type_node) r.fail(n, "cameras.type", "missing");
+    c.type = r.scalar<std::string>(type_node, n.IsMap() ? "cameras.type" : "cameras", "a camera source");
+    if (c.type != "sim" && c.type != "v4l2" && c.type != "video")
+      r.fail(type_node, "cameras", "backend '" + c.type + "' is not available (available: sim, v4l2, video)");
+    if (n.IsMap()) {
+      const char* list = c.type == "v4l2" ? "devices" : "files";
+      if (c.type == "sim") {
+        r.allow(n, "cameras", {"type"});
+      } else {
+        r.allow(n, "cameras", {"type", list});
+        const YAML::Node s = n[list];
+        if (!s || !s.IsSequence() || s.size() < 1 || s.size() > 2)
+          r.fail(s ? s : n, std::string("cameras.") + list, "expected a list of one or two (left, right)");
+        for (const auto& e : s) c.sources.push_back(r.scalar<std::string>(e, std::string("cameras.") + list, "a path"));
+      }
+    } else if (c.type != "sim") {
+      r.fail(n, "cameras", "a real camera source needs {type, devices or files}");
+    }
+  }
   return rig;
 }
 

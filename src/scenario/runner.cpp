@@ -11,8 +11,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <thread>
 
 #include "gazelab/control/partitioned_controller.hpp"
+#include "gazelab/core/error.hpp"
+#include "gazelab/hw/safe_actuators.hpp"
+#include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/report/frame_archive.hpp"
@@ -48,6 +52,8 @@ std::unique_ptr<GazeController> make_controller(const Scenario& s, const std::ve
   if (s.controller.type == "none") return std::make_unique<NoController>();
   throw std::invalid_argument("unknown controller " + s.controller.type);
 }
+
+fs::path urdf_of(const fs::path& head_file) { return fs::path(head_file).replace_extension(".urdf"); }
 
 bool wants_vergence(const Scenario& s) {
   return s.controller.type == "partitioned" &&
@@ -109,7 +115,7 @@ class StageClock {
   std::vector<std::pair<std::string, double>> totals_;
 };
 
-RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& options) {
+RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
   const bool progress = options.progress;
   const auto wall_start = std::chrono::steady_clock::now();
   World world({.models_dir = data_dir() / "models",
@@ -129,10 +135,55 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
       },
       stimuli.target_radius());
   stimuli.place(world, world.camera_pose(world.camera_id(eyes[0])), cameras.intrinsics(0));
-  SimActuators actuators(world);
-  for (JointRole r : make_controller(s, actuators.capabilities())->required_roles())
+  // The actuation chain: controller -> SafeActuators -> backend. The backend is the simulated servos, or a serial
+  // board's protocol over a pseudo-terminal whose emulator's decoded positions drive those servos
+  // (hardware in the loop, every command through real serial bytes).
+  SimActuators servos(world);
+  std::unique_ptr<EmulatorThread> board;
+  std::unique_ptr<SerialServoBackend> serial;
+  Actuators* backend = &servos;
+  double tick_period = servos.update_period();
+  if (rig.actuators.type != "sim") {
+    if (!rig.actuators.emulated() || rig.actuators.type != "minissc")
+      throw ConfigError(rig.file.string(), 0, "actuators.port",
+                        "a scenario run drives the simulated head: only the emulated Mini SSC (port: emulated) "
+                        "can stand in for its servos");
+    auto pty = PtyPair::open();
+    board = std::make_unique<EmulatorThread>(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
+    std::vector<JointCapabilities> limits;
+    for (const auto& [role, l] : read_urdf_limits(urdf_of(s.head_file)))
+      limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+    serial = std::make_unique<MiniSscBackend>(std::move(pty.host), rig.actuators.joints, limits);
+    backend = serial.get();
+    tick_period = rig.actuators.update_period;
+  }
+  for (JointRole r : make_controller(s, backend->capabilities())->required_roles())
     if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
-  auto controller = make_controller(s, actuators.capabilities());
+  auto controller = make_controller(s, backend->capabilities());
+  // A one-way board cannot be asked where its servos are: the safety layer assumes the scenario's initial pose.
+  std::map<JointRole, double> assumed;
+  for (JointRole r : world.roles()) assumed[r] = world.joint_position(r);
+  SafeActuators actuators(*backend, read_urdf_limits(urdf_of(s.head_file)), world.roles(), controller->required_roles(),
+                          [&world] { return world.time(); }, SafetyOptions{},
+                          serial ? std::optional(assumed) : std::nullopt);
+  // Where the emulated board's servos stand, in joint angles, handed to the simulated servos.
+  long packets_seen = 0;
+  auto follow_board = [&] {
+    if (!board) return;
+    const long sent = serial->packets_sent();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (board->packets() < sent) {
+      if (std::chrono::steady_clock::now() > deadline) throw TransportError(serial->transport().describe() +
+                                                                            ": the board stopped reading");
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    if (sent == packets_seen) return;
+    packets_seen = sent;
+    std::vector<JointCommand> pose;
+    for (const auto& c : rig.actuators.joints)
+      if (auto v = board->mini_ssc_position(c.channel)) pose.push_back({c.role, CommandMode::position, c.to_joint(*v)});
+    servos.write(pose);
+  };
   // The dominant (left) eye always has a tracker; the right one only in the two-tracker scheme of Sec. 4.2.
   std::vector<std::unique_ptr<Tracker>> trackers;
   trackers.push_back(make_tracker(s, 0));
@@ -162,23 +213,38 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
   for (JointRole r : roles) commanded[static_cast<size_t>(r)] = world.joint_position(r);
 
   const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
+  std::string summary_note;
   const double dt = world.timestep();
   long steps = 0;
   std::vector<Intrinsics> intrinsics{cameras.intrinsics(0), cameras.intrinsics(1)};
   LogRow row;
   StageClock clock;
   const auto loop_start = std::chrono::steady_clock::now();
-  for (long k = 0; k < frames; ++k) {
+  double next_tick = world.time();
+  long k = 0;
+  try {
+  for (; k < frames; ++k) {
+    if (options.interrupt && options.interrupt->load()) {
+      summary_note = "interrupted";
+      break;
+    }
     const double t_frame = static_cast<double>(k) / s.cameras.fps;
     clock.start();
     while (world.time() < t_frame - 0.5 * dt) {
+      if (board && world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
       while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
         actuators.write(pending.front().commands);
         for (const auto& c : pending.front().commands) commanded[static_cast<size_t>(c.role)] = c.value;
         pending.pop_front();
       }
+      // One round of commands per update period, as the serial line allows.
+      if (world.time() >= next_tick - 1e-9) {
+        actuators.tick();
+        next_tick += tick_period;
+      }
+      follow_board();
       stimuli.update(world, world.time());
-      actuators.advance();
+      servos.advance();
       world.step();
       ++steps;
     }
@@ -197,7 +263,7 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
     std::optional<Eigen::Vector2d> disparity;
     if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
     clock.lap("vergence");
-    const auto states = actuators.read();
+    const auto states = servos.read();
     if (t >= s.controller_start - 1e-9) {
       auto commands = controller->update(
           {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
@@ -239,6 +305,19 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
                    t, s.duration, wall > 0 ? t / wall : 0.0);
     }
   }
+  } catch (const TransportError& e) {
+    // The line is gone: stop what can be stopped, keep what was recorded, and say so.
+    summary_note = std::string("stopped: ") + e.what();
+    servos.stop();
+  }
+  if (summary_note == "interrupted") {
+    try {
+      actuators.rest();
+      follow_board();
+    } catch (const TransportError&) {
+      servos.stop();
+    }
+  }
   if (progress) std::fprintf(stderr, "\n");
   recorder.finish();
   if (archive) {
@@ -253,7 +332,8 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
   summary.setup_seconds = std::chrono::duration<double>(loop_start - wall_start).count();
   const double loop_seconds = std::chrono::duration<double>(end - loop_start).count();
   summary.loop_real_time_factor = loop_seconds > 0 ? summary.sim_seconds / loop_seconds : 0.0;
-  summary.frames = frames;
+  summary.frames = k;
+  summary.note = summary_note;
   summary.physics_steps = steps;
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = cameras.context_description();
@@ -264,8 +344,9 @@ RunSummary run_in(const Scenario& s, const fs::path& dir, const RunOptions& opti
 }  // namespace
 
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
-  if (rig.actuators != "sim" || rig.cameras != "sim")
-    throw std::invalid_argument("only the sim rig is available in this build");
+  if (rig.cameras.type != "sim")
+    throw ConfigError(rig.file.string(), 0, "cameras",
+                      "a scenario run renders the simulated eyes; real cameras need the hardware loop (not built yet)");
   const fs::path out = options.out_dir;
   if (fs::exists(out)) throw std::invalid_argument("run folder already exists: " + out.string());
   const fs::path partial = out.string() + ".partial";
@@ -273,7 +354,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   fs::create_directories(partial);
   try {
     write_text(partial / "scenario.yaml", to_yaml(scenario));
-    RunSummary summary = run_in(scenario, partial, options);
+    RunSummary summary = run_in(scenario, rig, partial, options);
     nlohmann::ordered_json j;
     j["scenario"] = scenario.name;
     j["sim_seconds"] = summary.sim_seconds;
@@ -287,6 +368,9 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["seed"] = scenario.seed;
     j["cameras"] = {{"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
     j["renderer"] = summary.renderer;
+    j["rig"] = rig.file.string();
+    j["actuators"] = rig.actuators.type + (rig.actuators.emulated() ? " (emulated)" : "");
+    if (!summary.note.empty()) j["note"] = summary.note;
     write_text(partial / "summary.json", j.dump(2) + "\n");
     // The data are complete here; a failed report must not cost them, so it is reported after the rename.
     std::string report_error;
@@ -298,6 +382,9 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
       }
     }
     fs::rename(partial, out);
+    if (summary.note.rfind("stopped: ", 0) == 0)
+      throw std::runtime_error("the run stopped early (" + summary.note.substr(9) + "); what it recorded is in " +
+                               out.string());
     if (!report_error.empty())
       throw std::runtime_error("the run folder " + out.string() + " is complete, but " + report_error);
     return summary;

@@ -317,6 +317,9 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   s.head_file = resolve(head_value, file);
   if (!fs::is_regular_file(s.head_file)) r.fail(head_node, "head", "head model not found: " + s.head_file.string());
   World::check_head(s.head_file);
+  // The safety layer takes its limits from the hardware description beside the model.
+  if (!fs::is_regular_file(fs::path(s.head_file).replace_extension(".urdf")))
+    r.fail(head_node, "head", "no URDF beside the head model: " + fs::path(s.head_file).replace_extension(".urdf").string());
   char err[1024] = "";
   mjModel* head = mj_loadXML(s.head_file.c_str(), nullptr, err, sizeof err);
   struct Free {

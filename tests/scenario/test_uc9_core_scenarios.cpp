@@ -62,9 +62,11 @@ TEST(Uc9PendulumWatch, BallSwingsFortyPixelsAtThePendulumPeriodAndStaysInView) {
   ASSERT_GE(crossings.size(), 4u);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
   EXPECT_NEAR(period, 2.0 * M_PI * std::sqrt(1.0 / 9.81), 0.02 * 2.006);
-  // The head holds still.
+  // The head holds still: at most the one servo tick (0.71 deg at most, Table 1) between its initial pose and
+  // the nearest position the safety layer's first command can reach.
   for (const auto& q : tr.position)
-    for (double v : q) ASSERT_LT(std::abs(v), deg2rad(0.2));
+    for (double v : q) ASSERT_LT(std::abs(v), deg2rad(0.75));
+  for (size_t j = 0; j < tr.position[0].size(); ++j) EXPECT_NEAR(tr.position.back()[j], tr.position[30][j], deg2rad(0.05));
 }
 
 TEST(Uc9ServoSteps, EveryStepSettlesOnItsTickBeforeTheNext) {

@@ -39,6 +39,7 @@ class SerialServoBackend : public Actuators {
   std::vector<JointState> read() override;
   void stop() override;
   ByteTransport& transport() { return *transport_; }
+  long packets_sent() const { return packets_sent_; }  // command packets written so far
 
  protected:
   struct Joint {
@@ -54,6 +55,7 @@ class SerialServoBackend : public Actuators {
   std::unique_ptr<ByteTransport> transport_;
   std::vector<Joint> joints_;
   double device_min_, device_max_;
+  long packets_sent_ = 0;
 };
 
 // Mini SSC II: one-way, FF servo position. Channels across chained boards are just servo numbers 0..15.

@@ -2,14 +2,33 @@
 // A rig file: where commands go and where images come from (the backend switch).
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "gazelab/hw/serial_backends.hpp"
 
 namespace gazelab {
 
+struct ActuatorRig {
+  std::string type = "sim";   // sim | minissc | maestro
+  std::string port;           // a serial device, or "emulated": the board's emulator on a pseudo-terminal
+  int baud = 9600;
+  std::optional<int> device;  // Maestro: the Pololu-protocol device number (none: compact protocol)
+  double update_period = 0.0225;  // s between command rounds on the line (9 servos at 9600 baud)
+  std::vector<JointCalibration> joints;
+  bool emulated() const { return port == "emulated"; }
+};
+
+struct CameraRig {
+  std::string type = "sim";          // sim | v4l2 | video
+  std::vector<std::string> sources;  // v4l2 devices or video files / image sequences (left first)
+};
+
 struct Rig {
   std::filesystem::path file;
-  std::string actuators = "sim";
-  std::string cameras = "sim";
+  ActuatorRig actuators;
+  CameraRig cameras;
 };
 
 // Throws ConfigError naming file, line and key.

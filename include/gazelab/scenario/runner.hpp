@@ -1,7 +1,9 @@
 #pragma once
 // The loop: stimuli, physics, cameras, tracker, controller and actuators in lockstep, recorded into a run folder.
 
+#include <atomic>
 #include <filesystem>
+#include <limits>
 #include <functional>
 #include <string>
 #include <utility>
@@ -27,6 +29,9 @@ struct RunOptions {
   bool progress = false;          // a progress line on stderr
   bool report = false;            // build metrics.json, pictures and report.html at the end
   std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
+  const std::atomic<bool>* interrupt = nullptr;  // set (Ctrl-C): rest pose, then a complete, shorter run folder
+  // Fault injection for tests: at this simulated time an emulated board's line is cut (its pty end closes).
+  double unplug_at = std::numeric_limits<double>::infinity();
 };
 
 struct RunSummary {
@@ -39,9 +44,12 @@ struct RunSummary {
   long physics_steps = 0;
   std::string renderer;
   std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
+  std::string note;  // "interrupted", or "stopped: <why>" when the line to the board failed
 };
 
-// Runs a scenario to its end. On any error the partial folder is removed and the error rethrown.
+// Runs a scenario to its end. A failed serial line stops the head and still leaves a complete run folder (then
+// throws); an interrupt ends the run early with a rest pose. On any other error the partial folder is removed and
+// the error rethrown.
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options);
 
 }  // namespace gazelab
