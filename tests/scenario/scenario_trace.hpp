@@ -24,9 +24,11 @@ struct ScenarioTrace {
   }
 };
 
-inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<std::string>& sets = {}) {
+inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<std::string>& sets = {},
+                               const std::string& rig = "") {
   ScenarioTrace tr;
   tr.scenario = load_scenario(data_dir() / "scenarios" / scenario, sets);
+  if (!rig.empty()) tr.scenario.rig = data_dir() / "rigs" / rig;
   const auto dir = scratch_dir("trace");
   RunOptions options{.out_dir = dir / "run"};
   options.on_frame = [&](const FrameRecord& r) {

@@ -72,8 +72,9 @@ TEST(Uc9Step, WithoutAControllerNothingSettles) {
   EXPECT_EQ(settled(tr, tr.at(1.0)), tr.size());
 }
 
-TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) {
-  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml");
+// The pendulum checks, for the simulated servos and for hardware in the loop (the Mini SSC II protocol over a
+// pseudo-terminal to its emulator, whose decoded positions drive the simulated head).
+void check_pendulum(const ScenarioTrace& tr) {
   const size_t from = tr.at(3.0);
   EXPECT_GE(share_within(tr, from, 4.0), 0.95);
   for (size_t k = 0; k < tr.size(); ++k) ASSERT_FALSE(std::isnan(tr["left_truth_x"][k])) << "out of view at " << tr["t"][k];
@@ -91,6 +92,12 @@ TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) {
   double amplitude = 0;
   for (size_t k = from; k < tr.size(); ++k) amplitude = std::max(amplitude, std::abs(eye[k] - mean));
   EXPECT_GT(amplitude, 5.0);
+}
+
+TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) { check_pendulum(run_trace("uc9_pendulum.yaml")); }
+
+TEST(Uc9Pendulum, SameChecksWithTheEmulatedMiniSscInTheLoop) {
+  check_pendulum(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml"));
 }
 
 TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
