@@ -17,8 +17,9 @@ add_library(gazelab_control control/script_controller.cpp control/partitioned_co
 target_link_libraries(gazelab_control PUBLIC gazelab_core)
 
 add_library(gazelab_hw hw/urdf_limits.cpp hw/byte_transport.cpp hw/servo_protocols.cpp hw/serial_backends.cpp
-  hw/safe_actuators.cpp)
-target_link_libraries(gazelab_hw PUBLIC gazelab_core Threads::Threads PRIVATE urdfdom::urdfdom_model PkgConfig::SERIALPORT util)
+  hw/safe_actuators.cpp hw/video_cameras.cpp)
+target_link_libraries(gazelab_hw PUBLIC gazelab_core Threads::Threads PRIVATE urdfdom::urdfdom_model PkgConfig::SERIALPORT util
+  opencv_videoio opencv_imgproc)
 
 add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/tracking_metrics.cpp
   report/report_builder.cpp)

@@ -16,6 +16,7 @@
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
+#include "gazelab/hw/video_cameras.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
@@ -341,12 +342,128 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   return summary;
 }
 
+// The hardware loop: real (or recorded) cameras, a serial board, the wall clock. No simulator, so no ground truth.
+RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (rig.actuators.type == "sim")
+    throw ConfigError(rig.file.string(), 0, "actuators", "real cameras drive a real (or emulated) board, not the simulator");
+  if (s.tracker.type == "truth")
+    throw ConfigError(s.file.string(), 0, "tracker", "real cameras have no ground truth: use the democratic tracker");
+  // The head's description: its URDF for limits, its MJCF for the eyes' field of view.
+  const auto urdf = read_urdf_limits(urdf_of(s.head_file));
+  char err[512] = "";
+  mjModel* head = mj_loadXML(s.head_file.c_str(), nullptr, err, sizeof err);
+  if (!head) throw ConfigError(s.head_file.string(), 0, "", err);
+  const double fovy = head->cam_fovy[mj_name2id(head, mjOBJ_CAMERA, "left_eye")] * M_PI / 180.0;
+  mj_deleteModel(head);
+  VideoCameras cameras(rig.cameras.sources, rig.cameras.type == "v4l2", s.cameras.width, s.cameras.height,
+                       s.cameras.fps, fovy);
+
+  std::vector<JointCapabilities> limits;
+  std::vector<JointRole> roles;
+  for (const auto& [role, l] : urdf) {
+    limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+    roles.push_back(role);
+  }
+  std::unique_ptr<EmulatorThread> board;
+  std::unique_ptr<ByteTransport> line;
+  if (rig.actuators.emulated()) {
+    auto pty = PtyPair::open();
+    board = std::make_unique<EmulatorThread>(
+        rig.actuators.type == "minissc" ? EmulatorThread::Kind::mini_ssc : EmulatorThread::Kind::maestro,
+        std::move(pty.device), rig.actuators.device.value_or(12));
+    line = std::move(pty.host);
+  } else {
+    line = open_serial_port(rig.actuators.port, rig.actuators.baud);
+  }
+  std::unique_ptr<SerialServoBackend> backend;
+  if (rig.actuators.type == "minissc")
+    backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
+  else
+    backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits, rig.actuators.device);
+  auto controller = make_controller(s, backend->capabilities());
+  const auto clock = [wall_start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  SafeActuators actuators(*backend, urdf, roles, controller->required_roles(), clock, SafetyOptions{}, s.initial_pose);
+
+  std::vector<std::unique_ptr<Tracker>> trackers;
+  trackers.push_back(make_tracker(s, 0));
+  std::optional<GaborVergence> vergence;
+  if (wants_vergence(s) && cameras.names().size() > 1) vergence.emplace();
+  std::vector<std::string> extra = trackers[0]->diagnostic_names();
+  for (const char* name : {"vergence_disp_x", "vergence_disp_y"}) extra.push_back(name);
+  std::vector<JointRole> mapped;
+  for (const auto& c : backend->capabilities()) mapped.push_back(c.role);
+  Recorder recorder(dir, mapped, {"left_eye", "right_eye"}, s.cameras.fps, s.record_video, extra);
+
+  std::string note;
+  long k = 0;
+  LogRow row;
+  try {
+    for (; clock() < s.duration; ++k) {
+      if (options.interrupt && options.interrupt->load()) {
+        note = "interrupted";
+        break;
+      }
+      std::vector<Frame> images = cameras.grab(clock());
+      if (images.empty()) {
+        note = "the video ended";
+        break;
+      }
+      std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
+      std::optional<Eigen::Vector2d> disparity;
+      if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
+      std::vector<Intrinsics> intrinsics;
+      for (const auto& f : images) intrinsics.push_back(f.K);
+      const double t = images[0].t;
+      if (t >= s.controller_start - 1e-9)
+        actuators.write(controller->update(
+            {.t = t, .targets = targets, .cameras = intrinsics, .joints = backend->read(), .disparity = disparity}));
+      actuators.tick();
+      row.t = t;
+      row.command.clear();
+      row.position.clear();
+      for (const auto& st : backend->read()) {
+        row.command.push_back(actuators.sent(st.role));
+        row.position.push_back(st.position);
+      }
+      row.truth = {std::nullopt, std::nullopt};
+      row.estimate.clear();
+      for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
+      row.extra = trackers[0]->diagnostics();
+      row.extra.push_back(disparity ? disparity->x() : std::nan(""));
+      row.extra.push_back(disparity ? disparity->y() : std::nan(""));
+      recorder.write(row);
+      recorder.video_frame(images, targets);
+      if (options.on_frame) options.on_frame({row, mapped, images, targets, extra});
+    }
+  } catch (const TransportError& e) {
+    note = std::string("stopped: ") + e.what();
+  }
+  if (note.rfind("stopped: ", 0) != 0) {
+    try {
+      actuators.rest();
+    } catch (const TransportError& e) {
+      note = std::string("stopped: ") + e.what();
+    }
+  }
+  recorder.finish();
+  RunSummary summary;
+  summary.wall_seconds = clock();
+  summary.sim_seconds = 0.0;
+  summary.frames = k;
+  summary.note = note;
+  summary.renderer = rig.cameras.type + ": " + rig.cameras.sources[0];
+  return summary;
+}
+
 }  // namespace
 
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
-  if (rig.cameras.type != "sim")
+  if (rig.cameras.type == "sim" && rig.actuators.type != "sim" && !rig.actuators.emulated())
     throw ConfigError(rig.file.string(), 0, "cameras",
-                      "a scenario run renders the simulated eyes; real cameras need the hardware loop (not built yet)");
+                      "a real board moves a real head: its cameras must be real too (v4l2, or video to replay)");
   const fs::path out = options.out_dir;
   if (fs::exists(out)) throw std::invalid_argument("run folder already exists: " + out.string());
   const fs::path partial = out.string() + ".partial";
@@ -354,7 +471,8 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   fs::create_directories(partial);
   try {
     write_text(partial / "scenario.yaml", to_yaml(scenario));
-    RunSummary summary = run_in(scenario, rig, partial, options);
+    RunSummary summary = rig.cameras.type == "sim" ? run_in(scenario, rig, partial, options)
+                                                   : run_hardware_in(scenario, rig, partial, options);
     nlohmann::ordered_json j;
     j["scenario"] = scenario.name;
     j["sim_seconds"] = summary.sim_seconds;

@@ -77,11 +77,57 @@ TEST(HardwareLoop, InterruptEndsTheRunEarlyWithACompleteFolder) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(HardwareLoop, ScenarioRunsRefuseARealPort) {
-  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=1"});
+TEST(HardwareLoop, SimulatedEyesCannotDriveARealBoard) {
   const auto dir = test::scratch_dir("hil-real");
-  EXPECT_THROW(run_scenario(s, load_rig(data_dir() / "rigs/uc9_minissc.yaml"), {.out_dir = dir / "run"}), ConfigError);
+  Rig rig = load_rig(data_dir() / "rigs/uc9_minissc.yaml");
+  rig.cameras = CameraRig{};  // sim cameras with a real port: the board would move a head the eyes are not on
+  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=1"});
+  EXPECT_THROW(run_scenario(s, rig, {.out_dir = dir / "run"}), ConfigError);
   EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
+  const auto dir = test::scratch_dir("hw-video");
+  const Scenario watch = load_scenario(data_dir() / "scenarios/uc9_pendulum_watch.yaml",
+                                       {"duration=4", "record.frames=true", "record.video=false"});
+  run_scenario(watch, load_rig(watch.rig), {.out_dir = dir / "sim"});
+  // The same head, now on the hardware loop: frames from the recording, commands to the emulated Mini SSC.
+  Rig rig = load_rig(data_dir() / "rigs/uc9_emulated.yaml");
+  rig.cameras.type = "video";
+  rig.cameras.sources = {(dir / "sim/frames/%06d.png").string(), (dir / "sim/frames_right/%06d.png").string()};
+  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=60"});
+  std::vector<std::optional<Eigen::Vector2d>> estimates;
+  std::vector<double> eye_commands;
+  RunOptions options{.out_dir = dir / "hw"};
+  options.on_frame = [&](const FrameRecord& r) {
+    estimates.push_back(r.row.estimate[0]);
+    const auto at = std::find(r.roles.begin(), r.roles.end(), JointRole::left_eye_pan) - r.roles.begin();
+    eye_commands.push_back(r.row.command[static_cast<size_t>(at)]);
+  };
+  const RunSummary summary = run_scenario(s, rig, options);
+  EXPECT_EQ(summary.note, "the video ended");
+  ASSERT_EQ(estimates.size(), 120u);
+  // Scored against the truth the simulator recorded with the frames.
+  const auto truth = nlohmann::json::parse(test::read_file(dir / "sim/frames/index.json"))["frames"];
+  size_t close = 0;
+  for (size_t k = 0; k < estimates.size(); ++k) {
+    if (!estimates[k]) continue;
+    const Eigen::Vector2d t(truth[k]["truth"]["x"].get<double>(), truth[k]["truth"]["y"].get<double>());
+    close += (*estimates[k] - t).norm() <= 5.0;
+  }
+  EXPECT_GE(close, 110u);
+  // The controller drove the (emulated) eye through the safety layer, within the URDF's range.
+  double lo = 0, hi = 0;
+  for (double c : eye_commands) {
+    lo = std::min(lo, c);
+    hi = std::max(hi, c);
+  }
+  EXPECT_GT(hi - lo, 0.05);
+  EXPECT_GE(lo, -0.3735 - 1e-6);
+  EXPECT_LE(hi, 0.3735 + 1e-6);
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "hw/log.csv"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
