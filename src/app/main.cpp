@@ -1,6 +1,8 @@
-// gazelab: run, check, replay and report from the command line.
+// gazelab: run, check, replay, report and hw from the command line.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -11,6 +13,7 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/report/report_builder.hpp"
+#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
@@ -22,6 +25,9 @@ using namespace gazelab;
 namespace {
 
 constexpr int kBadInput = 2;
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted = true; }
 
 std::string default_run_dir(const std::string& name) {
   const std::time_t now = std::time(nullptr);
@@ -107,11 +113,25 @@ int main(int argc, char** argv) {
   replay_cmd->add_option("--tracker", replay_trackers, "democratic, truth, csrt, kcf or mil (repeatable)")->required();
   std::vector<std::string> report_runs;
   std::string report_out;
+  CLI::App* hw = app.add_subcommand("hw", "talk to a rig's servo board");
+  hw->require_subcommand(1);
+  std::string hw_rig, hw_joint;
+  double hw_deg = 0.0;
+  CLI::App* probe = hw->add_subcommand("probe", "check that the port opens and the board answers; moves nothing");
+  probe->add_option("--rig", hw_rig, "rig file")->required();
+  CLI::App* jog = hw->add_subcommand("jog", "move one joint through the safety layer");
+  jog->add_option("--rig", hw_rig, "rig file")->required();
+  jog->add_option("--joint", hw_joint, "joint role")->required();
+  jog->add_option("--deg", hw_deg, "target angle in degrees")->required();
+  std::string hw_head = "uc9";
+  for (CLI::App* c : {probe, jog}) c->add_option("--head", hw_head, "head name or URDF file (default uc9)");
   CLI::App* report_cmd = app.add_subcommand(
       "report", "rebuild a run's report, or overlay several runs (gain A against gain B) into --out");
   report_cmd->add_option("runs", report_runs, "run folders")->required();
   report_cmd->add_option("--out", report_out, "folder for a comparison of several runs");
 
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -120,6 +140,19 @@ int main(int argc, char** argv) {
 
   try {
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
+    if (hw->parsed()) {
+      const Rig rig = load_rig(hw_rig);
+      const fs::path urdf = hw_head.ends_with(".urdf") ? fs::path(hw_head)
+                                                       : data_dir() / "models/heads" / (hw_head + ".urdf");
+      if (probe->parsed()) {
+        probe_rig(rig, urdf, std::cout);
+      } else {
+        const auto role = parse_role(hw_joint);
+        if (!role) throw ConfigError("--joint", 0, hw_joint, "unknown joint role");
+        jog_joint(rig, urdf, *role, hw_deg, std::cout);
+      }
+      return 0;
+    }
     if (report_cmd->parsed()) {
       if (report_runs.size() > 1 && report_out.empty()) throw ConfigError("--out", 0, "", "needed to compare several runs");
       for (const auto& r : report_runs)
@@ -142,10 +175,14 @@ int main(int argc, char** argv) {
     if (out.empty()) out = default_run_dir(scenario.name);
     if (fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
     const RunSummary summary =
-        run_scenario(scenario, rig, {.out_dir = out, .progress = true, .report = !no_report});
+        run_scenario(scenario, rig, {.out_dir = out, .progress = true, .report = !no_report, .interrupt = &interrupted});
     std::fprintf(stderr, "%ld frames, %.2f s simulated in %.2f s (%.1fx real time)\n", summary.frames,
                  summary.sim_seconds, summary.wall_seconds, summary.real_time_factor);
     std::cout << "run folder: " << out << "\n";
+    if (summary.note == "interrupted") {
+      std::cerr << "interrupted: the head was sent its rest pose; the run folder holds what ran\n";
+      return 130;
+    }
     return 0;
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -1,0 +1,20 @@
+#pragma once
+// gazelab hw: probe a rig's board without moving anything, and jog one joint through the safety layer.
+
+#include <filesystem>
+#include <iosfwd>
+
+#include "gazelab/core/joint.hpp"
+#include "gazelab/scenario/rig.hpp"
+
+namespace gazelab {
+
+// Opens the rig's port and asks the board what it can tell (Maestro: errors and positions; the Mini SSC II never
+// answers). Writes a report to out; throws TransportError or ConfigError.
+void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out);
+
+// Ramps one joint to deg at its URDF speed through SafeActuators, then holds it. On a one-way board the other
+// mapped joints are held at 0 deg, the pose it must assume.
+void jog_joint(const Rig& rig, const std::filesystem::path& urdf, JointRole joint, double deg, std::ostream& out);
+
+}  // namespace gazelab

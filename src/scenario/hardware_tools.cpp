@@ -1,0 +1,82 @@
+#include "gazelab/scenario/hardware_tools.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <thread>
+
+#include "gazelab/core/error.hpp"
+#include "gazelab/core/units.hpp"
+#include "gazelab/hw/safe_actuators.hpp"
+#include "gazelab/hw/serial_backends.hpp"
+#include "gazelab/hw/urdf_limits.hpp"
+
+namespace gazelab {
+namespace {
+
+struct Connection {
+  std::unique_ptr<EmulatorThread> board;  // only for port: emulated
+  std::unique_ptr<SerialServoBackend> backend;
+};
+
+Connection connect(const Rig& rig, const std::filesystem::path& urdf) {
+  if (rig.actuators.type == "sim") throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
+  std::vector<JointCapabilities> limits;
+  for (const auto& [role, l] : read_urdf_limits(urdf))
+    limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+  Connection c;
+  std::unique_ptr<ByteTransport> line;
+  if (rig.actuators.emulated()) {
+    auto pty = PtyPair::open();
+    c.board = std::make_unique<EmulatorThread>(
+        rig.actuators.type == "minissc" ? EmulatorThread::Kind::mini_ssc : EmulatorThread::Kind::maestro,
+        std::move(pty.device), rig.actuators.device.value_or(12));
+    line = std::move(pty.host);
+  } else {
+    line = open_serial_port(rig.actuators.port, rig.actuators.baud);
+  }
+  if (rig.actuators.type == "minissc")
+    c.backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
+  else
+    c.backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits, rig.actuators.device);
+  return c;
+}
+
+}  // namespace
+
+void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out) {
+  Connection c = connect(rig, urdf);
+  out << rig.actuators.type << " on " << c.backend->transport().describe() << " at " << rig.actuators.baud
+      << " baud: port open\n";
+  if (auto* maestro = dynamic_cast<MaestroBackend*>(c.backend.get())) {
+    const std::uint16_t errors = maestro->errors();
+    out << "errors: 0x" << std::hex << errors << std::dec << (errors ? " (see the Maestro's error bits)" : " (none)")
+        << "\n";
+    for (const auto& s : maestro->read())
+      out << "  " << role_name(s.role) << ": " << rad2deg(s.position) << " deg\n";
+  } else {
+    out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
+  }
+}
+
+void jog_joint(const Rig& rig, const std::filesystem::path& urdf, JointRole joint, double deg, std::ostream& out) {
+  Connection c = connect(rig, urdf);
+  const auto limits = read_urdf_limits(urdf);
+  const auto start = std::chrono::steady_clock::now();
+  auto clock = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::vector<JointRole> mapped;
+  for (const auto& cap : c.backend->capabilities()) mapped.push_back(cap.role);
+  std::optional<std::map<JointRole, double>> assumed;
+  if (dynamic_cast<MiniSscBackend*>(c.backend.get())) assumed.emplace();  // unknown pose: 0 deg
+  SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);
+  const double target = deg2rad(deg);
+  const double reachable = std::clamp(target, limits.at(joint).lower, limits.at(joint).upper);
+  while (std::abs(safe.sent(joint) - reachable) > 1e-9) {
+    safe.write({{joint, CommandMode::position, target}});
+    std::this_thread::sleep_for(std::chrono::duration<double>(rig.actuators.update_period));
+  }
+  out << role_name(joint) << ": " << rad2deg(safe.sent(joint)) << " deg"
+      << (reachable != target ? " (clamped to the URDF's limit)" : "") << " after " << clock() << " s\n";
+}
+
+}  // namespace gazelab

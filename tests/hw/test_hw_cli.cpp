@@ -1,0 +1,52 @@
+// gazelab hw probe and jog against the emulated boards, and their errors.
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "test_support.hpp"
+
+namespace gazelab {
+namespace {
+
+std::string rig(const std::string& name) { return (data_dir() / "rigs" / name).string(); }
+
+TEST(HwCli, ProbeOpensThePortAndMovesNothing) {
+  auto p = test::run_gazelab("hw probe --rig " + rig("uc9_emulated.yaml"));
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.output.find("port open"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("one-way"), std::string::npos) << p.output;
+
+  const auto dir = test::scratch_dir("hwcli");
+  std::ofstream(dir / "maestro.yaml") << "actuators:\n  type: maestro\n  port: emulated\n  device: 12\n  joints:\n"
+                                         "    neck_pan: {channel: 0}\n    left_eye_pan: {channel: 2, per_degree: 8}\n";
+  p = test::run_gazelab("hw probe --rig " + (dir / "maestro.yaml").string());
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.output.find("errors: 0x0 (none)"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("left_eye_pan:"), std::string::npos) << p.output;
+}
+
+TEST(HwCli, JogRampsOneJointAndClampsToTheUrdf) {
+  auto p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint left_eye_pan --deg 10");
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_TRUE(std::regex_search(p.output, std::regex(R"(left_eye_pan: 10 deg after 0\.[0-9]+ s)"))) << p.output;
+  p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint neck_tilt --deg 90");
+  EXPECT_NE(p.output.find("neck_tilt: 20.1 deg (clamped to the URDF's limit)"), std::string::npos) << p.output;
+}
+
+TEST(HwCli, ErrorsNameThePortTheFileOrTheJoint) {
+  auto p = test::run_gazelab("hw probe --rig " + rig("uc9_minissc.yaml"));
+  EXPECT_EQ(p.exit_code, 1) << p.output;
+  EXPECT_NE(p.output.find("/dev/ttyUSB0"), std::string::npos) << p.output;
+  p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint tail --deg 3");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  const auto dir = test::scratch_dir("hwcli-bad");
+  std::ofstream(dir / "bad.yaml") << "actuators:\n  type: minissc\n  port: emulated\n  baud: 19200\n  joints:\n"
+                                     "    neck_pan: {channel: 0}\n";
+  p = test::run_gazelab("hw probe --rig " + (dir / "bad.yaml").string());
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find((dir / "bad.yaml").string() + ":4: actuators.baud:"), std::string::npos) << p.output;
+}
+
+}  // namespace
+}  // namespace gazelab
