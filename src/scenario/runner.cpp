@@ -440,6 +440,13 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
     }
   } catch (const TransportError& e) {
     note = std::string("stopped: ") + e.what();
+  } catch (const std::exception& e) {
+    // Anything else on real hardware: the head still goes to rest and the run folder still closes.
+    note = std::string("stopped: ") + e.what();
+    try {
+      actuators.rest();
+    } catch (const TransportError&) {
+    }
   }
   if (note.rfind("stopped: ", 0) != 0) {
     try {

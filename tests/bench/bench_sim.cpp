@@ -107,11 +107,13 @@ RunSummary stack_run() {
 // One figure pair: uc9_pendulum_watch (two 160x120 eyes at 30 Hz, 10 s) through the whole stack (truth tracker,
 // servos, log.csv and video.avi) against the floor for the same cameras. Target: stack >= 5x, overhead <= 25%.
 void BM_DefaultScenarioVsFloor(benchmark::State& state) {
+  // Best of the iterations for each, alternating them: other load on a 2-core machine only ever slows a run.
   RunSummary stack;
   double floor = 0;
   for (auto _ : state) {
-    stack = stack_run();
-    floor = floor_real_time_factor(10.0, 160, 120, 30.0);
+    const RunSummary run = stack_run();
+    if (run.loop_real_time_factor > stack.loop_real_time_factor) stack = run;
+    floor = std::max(floor, floor_real_time_factor(10.0, 160, 120, 30.0));
   }
   // rtf_stack counts the whole run, set-up included; the overhead compares loop with loop.
   state.counters["rtf_stack"] = stack.real_time_factor;
@@ -120,7 +122,7 @@ void BM_DefaultScenarioVsFloor(benchmark::State& state) {
   state.counters["rtf_floor"] = floor;
   state.counters["overhead_pct"] = 100.0 * (floor / stack.loop_real_time_factor - 1.0);
 }
-BENCHMARK(BM_DefaultScenarioVsFloor)->Iterations(3)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_DefaultScenarioVsFloor)->Iterations(5)->UseRealTime()->Unit(benchmark::kSecond);
 
 // Rendered frames of the swinging pendulum seen by the still left eye, at one resolution.
 std::vector<Frame> pendulum_frames(int width, int height, int count) {
