@@ -12,19 +12,12 @@
 #include "gazelab/hw/urdf_limits.hpp"
 
 namespace gazelab {
-namespace {
-
-struct Connection {
-  std::unique_ptr<EmulatorThread> board;  // only for port: emulated
-  std::unique_ptr<SerialServoBackend> backend;
-};
-
-Connection connect(const Rig& rig, const std::filesystem::path& urdf) {
+SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf) {
   if (rig.actuators.type == "sim") throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
   std::vector<JointCapabilities> limits;
   for (const auto& [role, l] : read_urdf_limits(urdf))
     limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
-  Connection c;
+  SerialConnection c;
   std::unique_ptr<ByteTransport> line;
   if (rig.actuators.emulated()) {
     auto pty = PtyPair::open();
@@ -42,10 +35,8 @@ Connection connect(const Rig& rig, const std::filesystem::path& urdf) {
   return c;
 }
 
-}  // namespace
-
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out) {
-  Connection c = connect(rig, urdf);
+  SerialConnection c = connect_rig(rig, urdf);
   out << rig.actuators.type << " on " << c.backend->transport().describe() << " at " << rig.actuators.baud
       << " baud: port open\n";
   if (auto* maestro = dynamic_cast<MaestroBackend*>(c.backend.get())) {
@@ -60,7 +51,7 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
 }
 
 void jog_joint(const Rig& rig, const std::filesystem::path& urdf, JointRole joint, double deg, std::ostream& out) {
-  Connection c = connect(rig, urdf);
+  SerialConnection c = connect_rig(rig, urdf);
   const auto limits = read_urdf_limits(urdf);
   const auto start = std::chrono::steady_clock::now();
   auto clock = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };

@@ -22,6 +22,7 @@
 #include "gazelab/core/units.hpp"
 #include "gazelab/report/frame_archive.hpp"
 #include "gazelab/report/report_builder.hpp"
+#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/report/recorder.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
@@ -359,28 +360,10 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
   VideoCameras cameras(rig.cameras.sources, rig.cameras.type == "v4l2", s.cameras.width, s.cameras.height,
                        s.cameras.fps, fovy);
 
-  std::vector<JointCapabilities> limits;
   std::vector<JointRole> roles;
-  for (const auto& [role, l] : urdf) {
-    limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
-    roles.push_back(role);
-  }
-  std::unique_ptr<EmulatorThread> board;
-  std::unique_ptr<ByteTransport> line;
-  if (rig.actuators.emulated()) {
-    auto pty = PtyPair::open();
-    board = std::make_unique<EmulatorThread>(
-        rig.actuators.type == "minissc" ? EmulatorThread::Kind::mini_ssc : EmulatorThread::Kind::maestro,
-        std::move(pty.device), rig.actuators.device.value_or(12));
-    line = std::move(pty.host);
-  } else {
-    line = open_serial_port(rig.actuators.port, rig.actuators.baud);
-  }
-  std::unique_ptr<SerialServoBackend> backend;
-  if (rig.actuators.type == "minissc")
-    backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
-  else
-    backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits, rig.actuators.device);
+  for (const auto& entry : urdf) roles.push_back(entry.first);
+  SerialConnection connection = connect_rig(rig, urdf_of(s.head_file));
+  SerialServoBackend* backend = connection.backend.get();
   auto controller = make_controller(s, backend->capabilities());
   const auto clock = [wall_start] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

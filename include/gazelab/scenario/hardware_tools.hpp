@@ -3,11 +3,20 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 
 #include "gazelab/core/joint.hpp"
 #include "gazelab/scenario/rig.hpp"
 
 namespace gazelab {
+
+// A rig's serial board, opened: the backend on its line, and the emulator when the port is "emulated".
+struct SerialConnection {
+  std::unique_ptr<EmulatorThread> board;
+  std::unique_ptr<SerialServoBackend> backend;
+};
+// Limits come from the head's URDF. Throws ConfigError for the sim rig, TransportError for a port that fails.
+SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf);
 
 // Opens the rig's port and asks the board what it can tell (Maestro: errors and positions; the Mini SSC II never
 // answers). Writes a report to out; throws TransportError or ConfigError.
