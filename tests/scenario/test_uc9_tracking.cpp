@@ -100,6 +100,21 @@ TEST(Uc9Pendulum, SameChecksWithTheEmulatedMiniSscInTheLoop) {
   check_pendulum(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml"));
 }
 
+TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
+  // Sec. 4.2's alternative: a tracker per eye, the right one sharing the left one's models, each eye on its own
+  // error and the neck on their mean. Both eyes then hold the ball alike.
+  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller.binocular=both_eyes", "tracker.eyes=both"});
+  const size_t from = tr.at(3.0);
+  size_t ok = 0;
+  for (size_t k = from; k < tr.size(); ++k) {
+    const double e = std::hypot(tr["right_est_x"][k] - tr["right_truth_x"][k], tr["right_est_y"][k] - tr["right_truth_y"][k]);
+    ok += e <= 4.0;
+    EXPECT_LT(std::abs(tr["right_gaze_err_deg"][k] - tr["left_gaze_err_deg"][k]), 3.0) << "t = " << tr["t"][k];
+  }
+  EXPECT_GE(static_cast<double>(ok) / static_cast<double>(tr.size() - from), 0.95);
+  EXPECT_GE(share_within(tr, from, 4.0), 0.95);
+}
+
 TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
   const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller=none", "duration=4"});
   for (double e : tr["left_eye_pan_pos"]) ASSERT_LT(std::abs(e), 0.5);
