@@ -14,16 +14,16 @@
 #include <thread>
 
 #include "gazelab/control/partitioned_controller.hpp"
-#include "gazelab/core/error.hpp"
-#include "gazelab/hw/safe_actuators.hpp"
-#include "gazelab/hw/video_cameras.hpp"
-#include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/control/script_controller.hpp"
+#include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
+#include "gazelab/hw/safe_actuators.hpp"
+#include "gazelab/hw/urdf_limits.hpp"
+#include "gazelab/hw/video_cameras.hpp"
 #include "gazelab/report/frame_archive.hpp"
+#include "gazelab/report/recorder.hpp"
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
-#include "gazelab/report/recorder.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
@@ -141,8 +141,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   // board's protocol over a pseudo-terminal whose emulator's decoded positions drive those servos
   // (hardware in the loop, every command through real serial bytes).
   SimActuators servos(world);
-  std::unique_ptr<EmulatorThread> board;
-  std::unique_ptr<SerialServoBackend> serial;
+  SerialConnection connection;
   Actuators* backend = &servos;
   double tick_period = servos.update_period();
   if (rig.actuators.type != "sim") {
@@ -150,18 +149,15 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       throw ConfigError(rig.file.string(), 0, "actuators.port",
                         "a scenario run drives the simulated head: only the emulated Mini SSC (port: emulated) "
                         "can stand in for its servos");
-    auto pty = PtyPair::open();
-    board = std::make_unique<EmulatorThread>(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
-    std::vector<JointCapabilities> limits;
-    for (const auto& [role, l] : read_urdf_limits(urdf_of(s.head_file)))
-      limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
-    serial = std::make_unique<MiniSscBackend>(std::move(pty.host), rig.actuators.joints, limits);
-    backend = serial.get();
+    connection = connect_rig(rig, urdf_of(s.head_file));
+    backend = connection.backend.get();
     tick_period = rig.actuators.update_period;
   }
-  for (JointRole r : make_controller(s, backend->capabilities())->required_roles())
-    if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
+  SerialServoBackend* serial = connection.backend.get();
+  std::unique_ptr<EmulatorThread>& board = connection.board;
   auto controller = make_controller(s, backend->capabilities());
+  for (JointRole r : controller->required_roles())
+    if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
   // A one-way board cannot be asked where its servos are: the safety layer assumes the scenario's initial pose.
   std::map<JointRole, double> assumed;
   for (JointRole r : world.roles()) assumed[r] = world.joint_position(r);
