@@ -161,9 +161,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   // A one-way board cannot be asked where its servos are: the safety layer assumes the scenario's initial pose.
   std::map<JointRole, double> assumed;
   for (JointRole r : world.roles()) assumed[r] = world.joint_position(r);
-  SafeActuators actuators(*backend, read_urdf_limits(urdf_of(s.head_file)), world.roles(), controller->required_roles(),
-                          [&world] { return world.time(); }, SafetyOptions{},
-                          serial ? std::optional(assumed) : std::nullopt);
+  SafeActuators actuators(
+      *backend, read_urdf_limits(urdf_of(s.head_file)), world.roles(), controller->required_roles(),
+      [&world] { return world.time(); }, SafetyOptions{}, serial ? std::optional(assumed) : std::nullopt);
   // Where the emulated board's servos stand, in joint angles, handed to the simulated servos.
   long packets_seen = 0;
   auto follow_board = [&] {
@@ -171,8 +171,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     const long sent = serial->packets_sent();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (board->packets() < sent) {
-      if (std::chrono::steady_clock::now() > deadline) throw TransportError(serial->transport().describe() +
-                                                                            ": the board stopped reading");
+      if (std::chrono::steady_clock::now() > deadline)
+        throw TransportError(serial->transport().describe() + ": the board stopped reading");
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
     if (sent == packets_seen) return;
@@ -221,88 +221,89 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   double next_tick = world.time();
   long k = 0;
   try {
-  for (; k < frames; ++k) {
-    if (options.interrupt && options.interrupt->load()) {
-      summary_note = "interrupted";
-      break;
-    }
-    const double t_frame = static_cast<double>(k) / s.cameras.fps;
-    clock.start();
-    while (world.time() < t_frame - 0.5 * dt) {
-      if (board && world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
-      while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
-        actuators.write(pending.front().commands);
-        for (const auto& c : pending.front().commands) commanded[static_cast<size_t>(c.role)] = c.value;
-        pending.pop_front();
+    for (; k < frames; ++k) {
+      if (options.interrupt && options.interrupt->load()) {
+        summary_note = "interrupted";
+        break;
       }
-      // One round of commands per update period, as the serial line allows.
-      if (world.time() >= next_tick - 1e-9) {
-        actuators.tick();
-        next_tick += tick_period;
+      const double t_frame = static_cast<double>(k) / s.cameras.fps;
+      clock.start();
+      while (world.time() < t_frame - 0.5 * dt) {
+        if (board && world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
+        while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
+          actuators.write(pending.front().commands);
+          for (const auto& c : pending.front().commands) commanded[static_cast<size_t>(c.role)] = c.value;
+          pending.pop_front();
+        }
+        // One round of commands per update period, as the serial line allows.
+        if (world.time() >= next_tick - 1e-9) {
+          actuators.tick();
+          next_tick += tick_period;
+        }
+        follow_board();
+        stimuli.update(world, world.time());
+        servos.advance();
+        world.step();
+        ++steps;
       }
-      follow_board();
-      stimuli.update(world, world.time());
-      servos.advance();
-      world.step();
-      ++steps;
-    }
-    world.forward();  // camera poses and sites at this instant
-    clock.lap("physics");
-    const double t = world.time();
-    std::vector<Frame> images = cameras.grab(t);
-    clock.lap("render");
-    std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
-    if (trackers.size() > 1) {
-      if (auto* left = dynamic_cast<DemocraticTracker*>(trackers[0].get()))
-        static_cast<DemocraticTracker*>(trackers[1].get())->share_models_from(*left);
-      targets[1] = trackers[1]->track(images[1]);
-    }
-    clock.lap("track");
-    std::optional<Eigen::Vector2d> disparity;
-    if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
-    clock.lap("vergence");
-    const auto states = servos.read();
-    if (t >= s.controller_start - 1e-9) {
-      auto commands = controller->update(
-          {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
-      if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
-    }
-    clock.lap("control");
+      world.forward();  // camera poses and sites at this instant
+      clock.lap("physics");
+      const double t = world.time();
+      std::vector<Frame> images = cameras.grab(t);
+      clock.lap("render");
+      std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
+      if (trackers.size() > 1) {
+        if (auto* left = dynamic_cast<DemocraticTracker*>(trackers[0].get()))
+          static_cast<DemocraticTracker*>(trackers[1].get())->share_models_from(*left);
+        targets[1] = trackers[1]->track(images[1]);
+      }
+      clock.lap("track");
+      std::optional<Eigen::Vector2d> disparity;
+      if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
+      clock.lap("vergence");
+      const auto states = servos.read();
+      if (t >= s.controller_start - 1e-9) {
+        auto commands = controller->update(
+            {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
+        if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+      }
+      clock.lap("control");
 
-    row.t = t;
-    row.command.clear();
-    row.position.clear();
-    for (JointRole r : roles) {
-      row.command.push_back(commanded[static_cast<size_t>(r)]);
-      row.position.push_back(world.joint_position(r));
-    }
-    row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
-    row.estimate.clear();
-    for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
-    row.extra = trackers[0]->diagnostics();
-    row.extra.resize(diagnostics, std::nan(""));
-    row.extra.push_back(disparity ? disparity->x() : std::nan(""));
-    row.extra.push_back(disparity ? disparity->y() : std::nan(""));
-    for (const Frame& f : images)
-      row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
-    recorder.write(row);
-    if (archive) {
-      archive->add(images[0]);
-      archive_right->add(images[1]);
-    }
-    clock.lap("log");
-    recorder.video_frame(images, targets);
-    clock.lap("video");
-    if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
-    if (k == frames / 2)
-      if (auto* di = dynamic_cast<const DemocraticTracker*>(trackers[0].get())) save_saliency(*di, images[0], dir / "saliency");
+      row.t = t;
+      row.command.clear();
+      row.position.clear();
+      for (JointRole r : roles) {
+        row.command.push_back(commanded[static_cast<size_t>(r)]);
+        row.position.push_back(world.joint_position(r));
+      }
+      row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
+      row.estimate.clear();
+      for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
+      row.extra = trackers[0]->diagnostics();
+      row.extra.resize(diagnostics, std::nan(""));
+      row.extra.push_back(disparity ? disparity->x() : std::nan(""));
+      row.extra.push_back(disparity ? disparity->y() : std::nan(""));
+      for (const Frame& f : images)
+        row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
+      recorder.write(row);
+      if (archive) {
+        archive->add(images[0]);
+        archive_right->add(images[1]);
+      }
+      clock.lap("log");
+      recorder.video_frame(images, targets);
+      clock.lap("video");
+      if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
+      if (k == frames / 2)
+        if (auto* di = dynamic_cast<const DemocraticTracker*>(trackers[0].get()))
+          save_saliency(*di, images[0], dir / "saliency");
 
-    if (progress && (k % 30 == 0 || k + 1 == frames)) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ", static_cast<int>(100 * (k + 1) / frames),
-                   t, s.duration, wall > 0 ? t / wall : 0.0);
+      if (progress && (k % 30 == 0 || k + 1 == frames)) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ", static_cast<int>(100 * (k + 1) / frames),
+                     t, s.duration, wall > 0 ? t / wall : 0.0);
+      }
     }
-  }
   } catch (const TransportError& e) {
     // The line is gone: stop what can be stopped, keep what was recorded, and say so.
     summary_note = std::string("stopped: ") + e.what();
@@ -343,7 +344,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
 RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (rig.actuators.type == "sim")
-    throw ConfigError(rig.file.string(), 0, "actuators", "real cameras drive a real (or emulated) board, not the simulator");
+    throw ConfigError(rig.file.string(), 0, "actuators",
+                      "real cameras drive a real (or emulated) board, not the simulator");
   if (s.tracker.type == "truth")
     throw ConfigError(s.file.string(), 0, "tracker", "real cameras have no ground truth: use the democratic tracker");
   // The head's description: its URDF for limits, its MJCF for the eyes' field of view.
@@ -470,7 +472,8 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["physics_steps"] = summary.physics_steps;
     for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
     j["seed"] = scenario.seed;
-    j["cameras"] = {{"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
+    j["cameras"] = {
+        {"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
     j["renderer"] = summary.renderer;
     j["rig"] = rig.file.string();
     j["actuators"] = rig.actuators.type + (rig.actuators.emulated() ? " (emulated)" : "");
