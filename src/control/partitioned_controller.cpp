@@ -125,11 +125,9 @@ std::vector<JointCommand> PartitionedController::update(const ControlInput& in) 
     if (both) {
       right = a.right0 + a.right_ticks * a.right_tick;
     } else {
-      // Conjugate: the right eye copies the left eye's deviation; vergence adds its own offset.
-      // Vergence acts only while the left eye holds the target near its centre: only then does the left image's
-      // centre show the target, and the disparity there belong to it.
-      // ... and holds it still there: a target sweeping through the centre leaves the disparity of whatever was
-      // behind it.
+      // Conjugate: the right eye copies the left eye's deviation; vergence adds its own offset. It acts only while
+      // the left eye holds the target still near its centre: only then does the left image's centre show the
+      // target (a target sweeping through the centre leaves the disparity of whatever was behind it).
       const bool still = previous_left_error && left_error && std::abs(*left_error - *previous_left_error) <= 1.0;
       const bool fixated = still && std::abs(*left_error) <= options_.vergence_gate_px;
       if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0 && fixated) {
