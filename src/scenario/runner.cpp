@@ -350,11 +350,7 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
     throw ConfigError(s.file.string(), 0, "tracker", "real cameras have no ground truth: use the democratic tracker");
   // The head's description: its URDF for limits, its MJCF for the eyes' field of view.
   const auto urdf = read_urdf_limits(urdf_of(s.head_file));
-  char err[512] = "";
-  mjModel* head = mj_loadXML(s.head_file.c_str(), nullptr, err, sizeof err);
-  if (!head) throw ConfigError(s.head_file.string(), 0, "", err);
-  const double fovy = head->cam_fovy[mj_name2id(head, mjOBJ_CAMERA, "left_eye")] * M_PI / 180.0;
-  mj_deleteModel(head);
+  const double fovy = World::describe_head(s.head_file).camera_fovy.at("left_eye");
   VideoCameras cameras(rig.cameras.sources, rig.cameras.type == "v4l2", s.cameras.width, s.cameras.height,
                        s.cameras.fps, fovy);
 

@@ -60,11 +60,11 @@ Eigen::Vector2d pair_of(const YamlReader& r, const YAML::Node& map, const std::s
   return {r.scalar<double>(n[0], k, "a number"), r.scalar<double>(n[1], k, "a number")};
 }
 
-JointRole joint_of(const YamlReader& r, const YAML::Node& n, const std::string& key, const mjModel* head) {
+JointRole joint_of(const YamlReader& r, const YAML::Node& n, const std::string& key, const HeadDescription& head) {
   const auto name = r.scalar<std::string>(n, key, "a joint role");
   const auto role = parse_role(name);
   if (!role) r.fail(n, key, "unknown joint role '" + name + "'");
-  if (mj_name2id(head, mjOBJ_JOINT, name.c_str()) < 0) r.fail(n, key, "the head has no joint '" + name + "'");
+  if (!head.has_role(*role)) r.fail(n, key, "the head has no joint '" + name + "'");
   return *role;
 }
 
@@ -141,7 +141,7 @@ void read_distractor(const YamlReader& r, const YAML::Node& root, Scenario& s) {
   d.v = r.number(n, p, "v", d.v);
 }
 
-void read_controller(const YamlReader& r, const YAML::Node& root, Scenario& s, const mjModel* head) {
+void read_controller(const YamlReader& r, const YAML::Node& root, Scenario& s, const HeadDescription& head) {
   const YAML::Node n = root["controller"];
   if (!n) return;
   const std::string p = "controller";
@@ -316,16 +316,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   const fs::path head_value = s.head.ends_with(".xml") ? fs::path(s.head) : fs::path("models/heads") / (s.head + ".xml");
   s.head_file = resolve(head_value, file);
   if (!fs::is_regular_file(s.head_file)) r.fail(head_node, "head", "head model not found: " + s.head_file.string());
-  World::check_head(s.head_file);
+  const HeadDescription head = World::describe_head(s.head_file);
   // The safety layer takes its limits from the hardware description beside the model.
   if (!fs::is_regular_file(fs::path(s.head_file).replace_extension(".urdf")))
     r.fail(head_node, "head", "no URDF beside the head model: " + fs::path(s.head_file).replace_extension(".urdf").string());
-  char err[1024] = "";
-  mjModel* head = mj_loadXML(s.head_file.c_str(), nullptr, err, sizeof err);
-  struct Free {
-    mjModel* m;
-    ~Free() { mj_deleteModel(m); }
-  } free_head{head};
 
   if (const YAML::Node pose = root["initial_pose"]) {
     if (!pose.IsMap()) r.fail(pose, "initial_pose", "expected a mapping of joint: degrees");
@@ -333,8 +327,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       const std::string key = "initial_pose." + it->first.as<std::string>();
       const JointRole role = joint_of(r, it->first, key, head);
       const double q = deg2rad(r.scalar<double>(it->second, key, "degrees"));
-      const int j = mj_name2id(head, mjOBJ_JOINT, std::string(role_name(role)).c_str());
-      if (q < head->jnt_range[2 * j] - 1e-9 || q > head->jnt_range[2 * j + 1] + 1e-9)
+      const auto [lo, hi] = head.ranges.at(role);
+      if (q < lo - 1e-9 || q > hi + 1e-9)
         r.fail(it->second, key, "outside the joint's range");
       s.initial_pose[role] = q;
     }
@@ -348,7 +342,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     s.cameras.width = static_cast<int>(r.number(c, "cameras", "width", s.cameras.width, 1.0));
     s.cameras.height = static_cast<int>(r.number(c, "cameras", "height", s.cameras.height, 1.0));
     s.cameras.fps = r.number(c, "cameras", "fps", s.cameras.fps, 0.0, 1000.0, true);
-    const int ow = head->vis.global.offwidth, oh = head->vis.global.offheight;
+    const int ow = head.offscreen_width, oh = head.offscreen_height;
     if (s.cameras.width > ow || s.cameras.height > oh) {
       const YAML::Node bad = s.cameras.width > ow ? c["width"] : c["height"];
       r.fail(bad, s.cameras.width > ow ? "cameras.width" : "cameras.height",
@@ -358,7 +352,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     }
   }
   for (const char* eye : {"left_eye", "right_eye"})
-    if (mj_name2id(head, mjOBJ_CAMERA, eye) < 0) r.fail(head_node, "head", std::string("the head has no camera ") + eye);
+    if (!head.camera_fovy.count(eye)) r.fail(head_node, "head", std::string("the head has no camera ") + eye);
 
   if (const YAML::Node ph = root["physics"]) {
     r.allow(ph, "physics", {"timestep"});

@@ -36,17 +36,22 @@ mjModel* load_file(const std::filesystem::path& file) {
 
 }  // namespace
 
-void World::check_head(const std::filesystem::path& head_file) { mj_deleteModel(load_file(head_file)); }
-
-std::pair<int, int> World::offscreen_size(const std::filesystem::path& head_file) {
+HeadDescription World::describe_head(const std::filesystem::path& head_file) {
   mjModel* m = load_file(head_file);
-  std::pair<int, int> size{m->vis.global.offwidth, m->vis.global.offheight};
+  HeadDescription d;
+  for (JointRole role : kAllRoles) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, std::string(role_name(role)).c_str());
+    if (j >= 0) d.ranges[role] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
+  }
+  for (int c = 0; c < m->ncam; ++c) d.camera_fovy[mj_id2name(m, mjOBJ_CAMERA, c)] = m->cam_fovy[c] * mjPI / 180.0;
+  d.offscreen_width = m->vis.global.offwidth;
+  d.offscreen_height = m->vis.global.offheight;
   mj_deleteModel(m);
-  return size;
+  return d;
 }
 
 World::World(const SceneSpec& spec) {
-  check_head(spec.head_file);
+  describe_head(spec.head_file);  // a bad head file is reported against itself, not the composed scene
   // The scene is composed in memory: a main file that includes the head and the room and adds the stimuli. Its
   // name places it in models_dir, so includes and textures resolve relative to that folder.
   const auto head = std::filesystem::relative(std::filesystem::absolute(spec.head_file),

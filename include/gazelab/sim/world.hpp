@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,15 @@ struct CameraPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: camera x (right), y (down), z (forward)
 };
 
+// What a head file declares, read once: for checking scenarios and for the hardware loop without a simulation.
+struct HeadDescription {
+  std::map<JointRole, std::pair<double, double>> ranges;  // joint range per role the head has, rad
+  std::map<std::string, double> camera_fovy;             // rad, by camera name
+  int offscreen_width = 0;                               // <visual><global offwidth offheight>
+  int offscreen_height = 0;
+  bool has_role(JointRole role) const { return ranges.count(role) > 0; }
+};
+
 class World {
  public:
   explicit World(const SceneSpec& spec);  // throws ConfigError naming the head file on a bad model
@@ -31,10 +41,8 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // Loads a head file alone to check it; throws ConfigError with MuJoCo's line and element.
-  static void check_head(const std::filesystem::path& head_file);
-  // The off-screen buffer size the head file declares (<visual><global offwidth offheight>).
-  static std::pair<int, int> offscreen_size(const std::filesystem::path& head_file);
+  // Loads a head file alone; throws ConfigError with MuJoCo's line and element for a bad one.
+  static HeadDescription describe_head(const std::filesystem::path& head_file);
 
   const mjModel* model() const { return model_; }
   mjModel* model() { return model_; }
