@@ -44,6 +44,22 @@ void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
   }
 }
 
+// A backend is named either as "key: NAME" or as "key: {type: NAME, ...}"; only the listed names are built here.
+std::string backend_type(const YamlReader& r, const YAML::Node& n, const std::string& key,
+                         std::initializer_list<std::string_view> available) {
+  const YAML::Node type_node = n.IsMap() ? n["type"] : n;
+  if (!type_node) r.fail(n, key + ".type", "missing");
+  const auto type = r.scalar<std::string>(type_node, n.IsMap() ? key + ".type" : key, "a backend name");
+  std::string list;
+  bool known = false;
+  for (auto name : available) {
+    list += (list.empty() ? "" : ", ") + std::string(name);
+    known = known || name == type;
+  }
+  if (!known) r.fail(type_node, key, "backend '" + type + "' is not available (available: " + list + ")");
+  return type;
+}
+
 }  // namespace
 
 Rig load_rig(const std::filesystem::path& file) {
@@ -54,11 +70,7 @@ Rig load_rig(const std::filesystem::path& file) {
   rig.file = file;
   if (const YAML::Node n = root["actuators"]) {
     auto& a = rig.actuators;
-    const YAML::Node type_node = n.IsMap() ? n["type"] : n;
-    if (!type_node) r.fail(n, "actuators.type", "missing");
-    a.type = r.scalar<std::string>(type_node, n.IsMap() ? "actuators.type" : "actuators", "a backend name");
-    if (a.type != "sim" && a.type != "minissc" && a.type != "maestro")
-      r.fail(type_node, "actuators", "backend '" + a.type + "' is not available (available: sim, minissc, maestro)");
+    a.type = backend_type(r, n, "actuators", {"sim", "minissc", "maestro"});
     if (n.IsMap()) {
       if (a.type == "sim") {
         r.allow(n, "actuators", {"type"});
@@ -82,11 +94,7 @@ Rig load_rig(const std::filesystem::path& file) {
   }
   if (const YAML::Node n = root["cameras"]) {
     auto& c = rig.cameras;
-    const YAML::Node type_node = n.IsMap() ? n["type"] : n;
-    if (!type_node) r.fail(n, "cameras.type", "missing");
-    c.type = r.scalar<std::string>(type_node, n.IsMap() ? "cameras.type" : "cameras", "a camera source");
-    if (c.type != "sim" && c.type != "v4l2" && c.type != "video")
-      r.fail(type_node, "cameras", "backend '" + c.type + "' is not available (available: sim, v4l2, video)");
+    c.type = backend_type(r, n, "cameras", {"sim", "v4l2", "video"});
     if (n.IsMap()) {
       const char* list = c.type == "v4l2" ? "devices" : "files";
       if (c.type == "sim") {
