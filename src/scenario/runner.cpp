@@ -117,6 +117,58 @@ class StageClock {
   std::vector<std::pair<std::string, double>> totals_;
 };
 
+// What the loop sees in one frame, shared by the simulated and the hardware loop: the dominant (left) eye's
+// tracker, the right eye's in the two-tracker scheme of Sec. 4.2, and the vergence disparity.
+class Perception {
+ public:
+  Perception(const Scenario& s, size_t eyes) {
+    trackers_.push_back(make_tracker(s, 0));
+    if (s.tracker.both_eyes && eyes > 1) trackers_.push_back(make_tracker(s, 1));
+    if (wants_vergence(s) && eyes > 1) vergence_.emplace();
+    columns_ = trackers_[0]->diagnostic_names();
+    diagnostics_ = columns_.size();
+    columns_.insert(columns_.end(), {"vergence_disp_x", "vergence_disp_y"});
+  }
+
+  // The log columns it fills, in order.
+  const std::vector<std::string>& columns() const { return columns_; }
+  const Tracker& dominant() const { return *trackers_[0]; }
+
+  void see(const std::vector<Frame>& images, StageClock& clock) {
+    targets_.assign(2, Target{});
+    targets_[0] = trackers_[0]->track(images[0]);
+    if (trackers_.size() > 1) {
+      if (auto* left = dynamic_cast<DemocraticTracker*>(trackers_[0].get()))
+        static_cast<DemocraticTracker*>(trackers_[1].get())->share_models_from(*left);
+      targets_[1] = trackers_[1]->track(images[1]);
+    }
+    clock.lap("track");
+    disparity_.reset();
+    if (vergence_) disparity_ = vergence_->disparity(images[0].image, images[1].image);
+    clock.lap("vergence");
+  }
+  const std::vector<Target>& targets() const { return targets_; }
+  const std::optional<Eigen::Vector2d>& disparity() const { return disparity_; }
+
+  // Estimates and this object's columns into a log row (its extra values start here).
+  void log(LogRow& row) const {
+    row.estimate.clear();
+    for (const auto& t : targets_) row.estimate.push_back(t.valid ? std::optional(t.pixel) : std::nullopt);
+    row.extra = trackers_[0]->diagnostics();
+    row.extra.resize(diagnostics_, std::nan(""));
+    row.extra.push_back(disparity_ ? disparity_->x() : std::nan(""));
+    row.extra.push_back(disparity_ ? disparity_->y() : std::nan(""));
+  }
+
+ private:
+  std::vector<std::unique_ptr<Tracker>> trackers_;
+  std::optional<GaborVergence> vergence_;
+  std::vector<std::string> columns_;
+  size_t diagnostics_ = 0;
+  std::vector<Target> targets_;
+  std::optional<Eigen::Vector2d> disparity_;
+};
+
 RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
   const bool progress = options.progress;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -183,11 +235,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     servos.write(pose);
   };
   // The dominant (left) eye always has a tracker; the right one only in the two-tracker scheme of Sec. 4.2.
-  std::vector<std::unique_ptr<Tracker>> trackers;
-  trackers.push_back(make_tracker(s, 0));
-  if (s.tracker.both_eyes) trackers.push_back(make_tracker(s, 1));
-  std::optional<GaborVergence> vergence;
-  if (wants_vergence(s)) vergence.emplace();
+  Perception perception(s, eyes.size());
   std::optional<FrameArchiveWriter> archive, archive_right;
   if (s.record_frames) {
     archive.emplace(dir / "frames");
@@ -195,10 +243,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   }
 
   const auto roles = world.roles();
-  std::vector<std::string> extra = trackers[0]->diagnostic_names();
-  const size_t diagnostics = extra.size();
-  for (const char* name : {"vergence_disp_x", "vergence_disp_y", "left_gaze_err_deg", "right_gaze_err_deg"})
-    extra.push_back(name);
+  std::vector<std::string> extra = perception.columns();
+  extra.insert(extra.end(), {"left_gaze_err_deg", "right_gaze_err_deg"});
   Recorder recorder(dir, roles, eyes, s.cameras.fps, s.record_video, extra);
 
   // Commands reach the actuators one processing latency after the frame that caused them.
@@ -251,16 +297,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       const double t = world.time();
       std::vector<Frame> images = cameras.grab(t);
       clock.lap("render");
-      std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
-      if (trackers.size() > 1) {
-        if (auto* left = dynamic_cast<DemocraticTracker*>(trackers[0].get()))
-          static_cast<DemocraticTracker*>(trackers[1].get())->share_models_from(*left);
-        targets[1] = trackers[1]->track(images[1]);
-      }
-      clock.lap("track");
-      std::optional<Eigen::Vector2d> disparity;
-      if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
-      clock.lap("vergence");
+      perception.see(images, clock);
+      const auto& targets = perception.targets();
+      const auto& disparity = perception.disparity();
       const auto states = servos.read();
       if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update(
@@ -277,12 +316,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         row.position.push_back(world.joint_position(r));
       }
       row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
-      row.estimate.clear();
-      for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
-      row.extra = trackers[0]->diagnostics();
-      row.extra.resize(diagnostics, std::nan(""));
-      row.extra.push_back(disparity ? disparity->x() : std::nan(""));
-      row.extra.push_back(disparity ? disparity->y() : std::nan(""));
+      perception.log(row);
       for (const Frame& f : images)
         row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
       recorder.write(row);
@@ -295,7 +329,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       clock.lap("video");
       if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
       if (k == frames / 2)
-        if (auto* di = dynamic_cast<const DemocraticTracker*>(trackers[0].get()))
+        if (auto* di = dynamic_cast<const DemocraticTracker*>(&perception.dominant()))
           save_saliency(*di, images[0], dir / "saliency");
 
       if (progress && (k % 30 == 0 || k + 1 == frames)) {
@@ -364,12 +398,9 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
   };
   SafeActuators actuators(*backend, urdf, roles, controller->required_roles(), clock, SafetyOptions{}, s.initial_pose);
 
-  std::vector<std::unique_ptr<Tracker>> trackers;
-  trackers.push_back(make_tracker(s, 0));
-  std::optional<GaborVergence> vergence;
-  if (wants_vergence(s) && cameras.names().size() > 1) vergence.emplace();
-  std::vector<std::string> extra = trackers[0]->diagnostic_names();
-  for (const char* name : {"vergence_disp_x", "vergence_disp_y"}) extra.push_back(name);
+  Perception perception(s, cameras.names().size());
+  const std::vector<std::string>& extra = perception.columns();
+  StageClock stages;
   std::vector<JointRole> mapped;
   for (const auto& c : backend->capabilities()) mapped.push_back(c.role);
   Recorder recorder(dir, mapped, {"left_eye", "right_eye"}, s.cameras.fps, s.record_video, extra);
@@ -388,9 +419,10 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
         note = "the video ended";
         break;
       }
-      std::vector<Target> targets{trackers[0]->track(images[0]), Target{}};
-      std::optional<Eigen::Vector2d> disparity;
-      if (vergence) disparity = vergence->disparity(images[0].image, images[1].image);
+      stages.start();
+      perception.see(images, stages);
+      const auto& targets = perception.targets();
+      const auto& disparity = perception.disparity();
       std::vector<Intrinsics> intrinsics;
       for (const auto& f : images) intrinsics.push_back(f.K);
       const double t = images[0].t;
@@ -406,11 +438,7 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
         row.position.push_back(st.position);
       }
       row.truth = {std::nullopt, std::nullopt};
-      row.estimate.clear();
-      for (const auto& tg : targets) row.estimate.push_back(tg.valid ? std::optional(tg.pixel) : std::nullopt);
-      row.extra = trackers[0]->diagnostics();
-      row.extra.push_back(disparity ? disparity->x() : std::nan(""));
-      row.extra.push_back(disparity ? disparity->y() : std::nan(""));
+      perception.log(row);
       recorder.write(row);
       recorder.video_frame(images, targets);
       if (options.on_frame) options.on_frame({row, mapped, images, targets, extra});
@@ -439,6 +467,7 @@ RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& di
   summary.frames = k;
   summary.note = note;
   summary.renderer = rig.cameras.type + ": " + rig.cameras.sources[0];
+  summary.stage_seconds = stages.totals();
   return summary;
 }
 
