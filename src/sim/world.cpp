@@ -51,7 +51,6 @@ HeadDescription World::describe_head(const std::filesystem::path& head_file) {
 }
 
 World::World(const SceneSpec& spec) {
-  describe_head(spec.head_file);  // a bad head file is reported against itself, not the composed scene
   // The scene is composed in memory: a main file that includes the head and the room and adds the stimuli. Its
   // name places it in models_dir, so includes and textures resolve relative to that folder.
   const auto head = std::filesystem::relative(std::filesystem::absolute(spec.head_file),
@@ -71,7 +70,10 @@ World::World(const SceneSpec& spec) {
   char err[2048] = "";
   model_ = mj_loadXML(main_name.c_str(), vfs.get(), err, sizeof err);
   mj_deleteVFS(vfs.get());
-  if (!model_) throw model_error(spec.head_file, std::string("in the composed scene: ") + err);
+  if (!model_) {
+    describe_head(spec.head_file);  // a bad head file is reported against its own lines, not the composed scene's
+    throw model_error(spec.head_file, std::string("in the composed scene: ") + err);
+  }
   model_->opt.timestep = spec.timestep;
   data_ = mj_makeData(model_);
 
