@@ -26,4 +26,11 @@ std::map<JointRole, JointLimits> read_urdf_limits(const std::filesystem::path& u
   return out;
 }
 
+std::vector<JointCapabilities> capabilities_of(const std::map<JointRole, JointLimits>& limits) {
+  std::vector<JointCapabilities> caps;
+  for (const auto& [role, l] : limits)
+    caps.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+  return caps;
+}
+
 }  // namespace gazelab

@@ -14,9 +14,7 @@
 namespace gazelab {
 SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf) {
   if (rig.actuators.type == "sim") throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
-  std::vector<JointCapabilities> limits;
-  for (const auto& [role, l] : read_urdf_limits(urdf))
-    limits.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+  const std::vector<JointCapabilities> limits = capabilities_of(read_urdf_limits(urdf));
   SerialConnection c;
   std::unique_ptr<ByteTransport> line;
   if (rig.actuators.emulated()) {

@@ -27,9 +27,7 @@ class RecordingTransport : public ByteTransport {
 
 TEST(Fuzz, NoOutOfLimitValueOrSyncByteReachesTheWire) {
   const auto limits = read_urdf_limits(data_dir() / "models/heads/uc9.urdf");
-  std::vector<JointCapabilities> caps;
-  for (const auto& [role, l] : limits)
-    caps.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
+  const std::vector<JointCapabilities> caps = capabilities_of(limits);
   const std::vector<JointCalibration> cal{{JointRole::neck_pan, 0, 127, 1, 1 / 0.71},
                                           {JointRole::neck_tilt, 1, 127, -1, 1 / 0.17},
                                           {JointRole::left_eye_pan, 2, 127, 1, 1 / 0.37},

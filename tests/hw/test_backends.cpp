@@ -20,12 +20,7 @@ using namespace std::chrono_literals;
 const std::vector<JointRole> kEyesAndNeck{JointRole::neck_pan, JointRole::neck_tilt, JointRole::left_eye_pan,
                                           JointRole::left_eye_tilt};
 
-std::vector<JointCapabilities> urdf_caps() {
-  std::vector<JointCapabilities> caps;
-  for (const auto& [role, l] : read_urdf_limits(data_dir() / "models/heads/uc9.urdf"))
-    caps.push_back({.role = role, .min_position = l.lower, .max_position = l.upper, .max_velocity = l.velocity});
-  return caps;
-}
+std::vector<JointCapabilities> urdf_caps() { return capabilities_of(read_urdf_limits(data_dir() / "models/heads/uc9.urdf")); }
 
 // Table 1 resolutions as ticks per degree around the Mini SSC's centre 127; 10 us per degree on a Maestro.
 std::vector<JointCalibration> mini_ssc_calibration() {

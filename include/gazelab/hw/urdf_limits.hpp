@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <map>
+#include <vector>
 
 #include "gazelab/core/joint.hpp"
 
@@ -17,5 +18,8 @@ struct JointLimits {
 
 // Limits of every joint named by a role; throws ConfigError for an unreadable file or a joint without limits.
 std::map<JointRole, JointLimits> read_urdf_limits(const std::filesystem::path& urdf);
+
+// The same limits as backend capabilities (range and speed; the backend adds resolution and modes).
+std::vector<JointCapabilities> capabilities_of(const std::map<JointRole, JointLimits>& limits);
 
 }  // namespace gazelab
