@@ -2,6 +2,7 @@
 # bytes as the board does; its decoded servo positions drive the simulated head. The same calibration as
 # rigs/uc9_minissc.yaml, so every command crosses real serial framing.
 #   gazelab run scenarios/uc9_pendulum.yaml --rig rigs/uc9_emulated.yaml
+head: uc9
 actuators:
   type: minissc
   port: emulated

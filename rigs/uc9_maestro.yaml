@@ -1,4 +1,5 @@
 # The 9-DoF head on a Pololu Maestro (USB: the command port is /dev/ttyACM0; its baud setting is ignored).
+head: uc9
 actuators:
   type: maestro
   port: /dev/ttyACM0

@@ -1,5 +1,6 @@
 # The real 9-DoF head: hobby servos on two chained Mini SSC II boards at 9600 baud, two USB cameras.
 #   gazelab hw probe --rig rigs/uc9_minissc.yaml
+head: uc9
 actuators:
   type: minissc
   port: /dev/ttyUSB0

@@ -1,7 +1,7 @@
 find_package(Threads REQUIRED)
 
 add_library(gazelab_core
-  core/joint.cpp core/camera.cpp core/error.cpp core/rng.cpp)
+  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp)
 target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
 
@@ -13,7 +13,8 @@ add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cp
   vision/opencv_tracker.cpp)
 target_link_libraries(gazelab_vision PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_video opencv_tracking)
 
-add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp)
+add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp
+  control/centring_controller.cpp)
 target_link_libraries(gazelab_control PUBLIC gazelab_core)
 
 add_library(gazelab_hw hw/urdf_limits.cpp hw/byte_transport.cpp hw/servo_protocols.cpp hw/serial_backends.cpp
@@ -26,7 +27,7 @@ add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/t
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
-  scenario/hardware_tools.cpp)
+  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)

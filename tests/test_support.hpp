@@ -10,7 +10,10 @@
 #include <sstream>
 #include <string>
 
+#include "gazelab/scenario/components.hpp"
+#include "gazelab/scenario/head_file.hpp"
 #include "gazelab/scenario/scenario.hpp"
+#include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/stimuli.hpp"
 #include "gazelab/sim/world.hpp"
 
@@ -24,13 +27,27 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return dir;
 }
 
-inline std::filesystem::path uc9_head() { return data_dir() / "models/heads/uc9.xml"; }
+// A head from models/heads/, read once.
+inline const HeadSpec& head(const std::string& name = "uc9") {
+  static std::map<std::string, HeadSpec> heads;
+  auto it = heads.find(name);
+  if (it == heads.end()) it = heads.emplace(name, load_head(name)).first;
+  return it->second;
+}
+inline std::filesystem::path uc9_head() { return head().mjcf; }
 
-inline std::unique_ptr<World> make_world(const StimulusSpec& stimulus, double timestep = 0.001) {
+inline std::unique_ptr<World> make_world(const StimulusSpec& stimulus, double timestep = 0.001,
+                                         const HeadSpec& h = head()) {
   return std::make_unique<World>(SceneSpec{.models_dir = data_dir() / "models",
-                                           .head_file = uc9_head(),
+                                           .head_file = h.mjcf,
+                                           .joints = h.joint_names(),
                                            .stimulus_mjcf = Stimuli::mjcf(stimulus),
                                            .timestep = timestep});
+}
+
+// The head's simulated drives, as its description builds them.
+inline std::unique_ptr<SimActuators> drives(World& world, const HeadSpec& h = head()) {
+  return std::make_unique<SimActuators>(world, make_drives(h, world));
 }
 
 // The head in its room with no stimulus.

@@ -24,13 +24,13 @@ import yaml  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import metrics  # noqa: E402
+from head import Head  # noqa: E402
 
 CUES = ("motion", "color", "shape", "prediction")
-EYE_FOVY_DEG = 71.1335  # the uc9 eye cameras (models/heads/uc9.xml)
 
 
 class Run:
-    """One run folder: its resolved scenario, its log columns as float arrays, its summary."""
+    """One run folder: its resolved scenario, its head, its log columns as float arrays, its summary."""
 
     def __init__(self, path):
         self.path = path
@@ -43,12 +43,18 @@ class Run:
         self.columns = {h: np.array([float(r[i]) for r in body]) for i, h in enumerate(header)}
         summary = os.path.join(path, "summary.json")
         self.summary = json.load(open(summary)) if os.path.exists(summary) else {}
-        cams = self.scenario.get("cameras", {})
-        self.width, self.height = cams.get("width", 160), cams.get("height", 120)
-        self.fy = 0.5 * self.height / math.tan(math.radians(EYE_FOVY_DEG) / 2)
+        self.head = Head.of_run(path)
+        cam, cams = self.head.dominant, self.scenario.get("cameras", {})
+        self.width = cam.get("width") or cams.get("width", 160)
+        self.height = cam.get("height") or cams.get("height", 120)
+        self.fy = 0.5 * self.height / math.tan(math.radians(cam["fovy_deg"]) / 2)
 
     def has(self, *names):
         return all(n in self.columns and not np.all(np.isnan(self.columns[n])) for n in names)
+
+    def logs(self, joint):
+        """Whether the log has the joint's position column (a joint the head lacks, None, has none)."""
+        return joint is not None and f"{joint}_pos" in self.columns
 
     def __getitem__(self, name):
         return self.columns[name]
@@ -66,42 +72,55 @@ class Run:
     def start(self):
         return float(self.scenario.get("controller_start", 0.0))
 
+    def cam(self, column):
+        """The dominant camera's log column: cam("truth_x") is left_truth_x for uc9."""
+        return f"{self.head.dominant['log_prefix']}_{column}"
+
     def visual_error_px(self):
-        """Horizontal visual error of the left eye, pixels from the image centre (target right: positive)."""
-        return self["left_truth_x"] - 0.5 * (self.width - 1)
+        """Horizontal visual error of the dominant camera, pixels from the image centre (target right: positive)."""
+        return self[self.cam("truth_x")] - 0.5 * (self.width - 1)
 
     def retinal_angle_deg(self):
-        """Signed horizontal angle of the target off the left eye's axis, in the joints' sense (left positive)."""
+        """Signed horizontal angle of the target off the dominant camera's axis, in the joints' sense (left
+        positive)."""
         return -np.degrees(np.arctan2(self.visual_error_px(), self.fy))
+
+
+def _gaze_label(joints):
+    """'neck + left eye pan' for neck_pan and left_eye_pan."""
+    stems = [j.removesuffix("_pan").replace("_", " ") for j in joints]
+    return " + ".join(stems) + (" pan" if all(j.endswith("_pan") for j in joints) else "")
 
 
 def compute_metrics(run):
     m = {"run": run.name, "scenario": run.scenario.get("name", run.name)}
     t = run.t
-    if run.controller() == "partitioned" and run.has("left_truth_x"):
+    gaze_joints = run.head.pan_chain()
+    if run.controller() == "partitioned" and run.has(run.cam("truth_x")):
         t0 = run.start()
-        m["step_response"] = {
-            "from_t": t0,
-            "visual_error_px": metrics.step_info(t, run.visual_error_px(), t0, reference=0.0),
-            # The eye goes out and comes back as the neck takes over, so its final value is near zero and its
-            # overshoot, measured against that small step, is large by definition: read its peak instead.
-            "eye_deviation_deg": metrics.step_info(t, run["left_eye_pan_pos"], t0),
-            "neck_deviation_deg": metrics.step_info(t, run["neck_pan_pos"], t0),
-        }
-    if run.stimulus() == "pendulum" and run.controller() == "partitioned" and run.has("left_truth_x"):
+        m["step_response"] = {"from_t": t0,
+                              "visual_error_px": metrics.step_info(t, run.visual_error_px(), t0, reference=0.0)}
+        # The eye goes out and comes back as the neck takes over, so its final value is near zero and its
+        # overshoot, measured against that small step, is large by definition: read its peak instead.
+        for key, joint in (("eye_deviation_deg", run.head.camera_joint("pan")),
+                           ("neck_deviation_deg", run.head.joint("neck", "pan"))):
+            if run.logs(joint):
+                m["step_response"][key] = metrics.step_info(t, run[f"{joint}_pos"], t0)
+    if (run.stimulus() == "pendulum" and run.controller() == "partitioned" and run.has(run.cam("truth_x"))
+            and gaze_joints and all(run.logs(j) for j in gaze_joints)):
         length = float(run.scenario["stimulus"]["length"])
         f0 = math.sqrt(9.81 / length) / (2 * math.pi)
-        gaze = run["neck_pan_pos"] + run["left_eye_pan_pos"]
+        gaze = sum(run[f"{j}_pos"] for j in gaze_joints)
         target = gaze + run.retinal_angle_deg()  # where the ball is, as a pan angle
         sel = t >= max(run.start(), 2.0)  # after the start-up transient
         m["oscillation"] = metrics.oscillation(t[sel], target[sel], gaze[sel], f0,
                                                retinal_error=run.retinal_angle_deg()[sel])
-        m["oscillation"]["signal"] = "gaze (neck + left eye pan) against target direction, deg"
-    if run.has("left_est_x", "left_truth_x"):
-        m["tracking"] = metrics.tracking(run["left_est_x"], run["left_est_y"], run["left_truth_x"], run["left_truth_y"])
+        m["oscillation"]["signal"] = f"gaze ({_gaze_label(gaze_joints)}) against target direction, deg"
+    if run.has(run.cam("est_x"), run.cam("truth_x")):
+        m["tracking"] = metrics.tracking(*(run[run.cam(c)] for c in ("est_x", "est_y", "truth_x", "truth_y")))
     found = []
-    for joint in ("left_eye_pan", "left_eye_tilt", "neck_pan", "neck_tilt"):
-        if f"{joint}_pos" in run.columns:
+    for joint in run.head.gaze_joints():
+        if run.logs(joint):
             for s in metrics.saccades(t, run[f"{joint}_pos"]):
                 s["joint"] = joint
                 found.append(s)
@@ -117,13 +136,17 @@ def _save(fig, path):
     plt.close(fig)
 
 
+def _deviating(runs):
+    return "Eye and neck" if any(r.head.joint("neck", "pan") for r in runs) else "Eye"
+
+
 def plot_deviations(runs, path):
     fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
     for run in runs:
         label = "" if len(runs) == 1 else f" ({run.name})"
-        a.plot(run.t, run["left_eye_pan_pos"], label="left eye pan" + label)
-        a.plot(run.t, run["neck_pan_pos"], label="neck pan" + label)
-        if run.has("left_truth_x"):
+        for joint in reversed(run.head.pan_chain()):  # the eye's own first
+            a.plot(run.t, run[f"{joint}_pos"], label=joint.replace("_", " ") + label)
+        if run.has(run.cam("truth_x")):
             b.plot(run.t, run.visual_error_px(), label="visual error" + label)
     a.set_ylabel("deviation from centre (deg)")
     b.set_ylabel("visual error (px)")
@@ -132,7 +155,7 @@ def plot_deviations(runs, path):
         ax.axhline(0, color="0.7", lw=0.8)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
-    a.set_title("Eye and neck deviation, visual error (as Fig. 6)")
+    a.set_title(f"{_deviating(runs)} deviation, visual error (as Fig. 6)")
     _save(fig, path)
 
 
@@ -156,9 +179,9 @@ def plot_truth_estimate(runs, path):
     for run in runs:
         suffix = "" if len(runs) == 1 else f" ({run.name})"
         for ax, axis in ((a, "x"), (b, "y")):
-            ax.plot(run.t, run[f"left_truth_{axis}"], label="truth" + suffix)
-            ax.plot(run.t, run[f"left_est_{axis}"], "--", label="estimate" + suffix)
-            ax.set_ylabel(f"left eye {axis} (px)")
+            ax.plot(run.t, run[run.cam(f"truth_{axis}")], label="truth" + suffix)
+            ax.plot(run.t, run[run.cam(f"est_{axis}")], "--", label="estimate" + suffix)
+            ax.set_ylabel(f"{run.head.dominant['name'].replace('_', ' ')} {axis} (px)")
             ax.legend(fontsize=8)
             ax.grid(alpha=0.3)
     b.set_xlabel("t (s)")
@@ -193,7 +216,7 @@ def plot_main_sequence(runs, all_metrics, path):
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.8))
     top = 1.0
     for run, m in zip(runs, all_metrics):
-        for joint in ("left_eye_pan", "neck_pan"):
+        for joint in reversed(run.head.pan_chain()):
             s = [x for x in m["saccades"] if x["joint"] == joint]
             if not s:
                 continue
@@ -226,15 +249,15 @@ def pictures(runs, all_metrics, folder):
         draw(os.path.join(folder, name))
         made.append((os.path.join(os.path.basename(folder), name), caption))
 
-    if all(r.has("left_eye_pan_pos", "neck_pan_pos") for r in runs):
-        add("deviations.png", "Eye and neck deviation from centre with the visual error (Fig. 6)",
+    if all(r.head.pan_chain() and r.has(*(f"{j}_pos" for j in r.head.pan_chain())) for r in runs):
+        add("deviations.png", f"{_deviating(runs)} deviation from centre with the visual error (Fig. 6)",
             lambda p: plot_deviations(runs, p))
     if all(r.has("rel_motion") for r in runs):
         add("reliabilities.png", "Cue reliabilities over time (Fig. 7)", lambda p: plot_reliabilities(runs, p))
     if len(runs) == 1 and os.path.exists(os.path.join(runs[0].path, "saliency", "info.json")):
         add("saliency.png", "One frame's per-cue saliency maps beside the result map (Fig. 9)",
             lambda p: plot_saliency(runs[0], p))
-    if all(r.has("left_truth_x") for r in runs) and any(r.has("left_est_x") for r in runs):
+    if all(r.has(r.cam("truth_x")) for r in runs) and any(r.has(r.cam("est_x")) for r in runs):
         add("truth_estimate.png", "Ground truth and estimate over time", lambda p: plot_truth_estimate(runs, p))
     if any(m["saccades"] for m in all_metrics):
         add("main_sequence.png", "Saccade durations and peak velocities against amplitude, with the human main "

@@ -14,6 +14,7 @@
 #include "gazelab/core/error.hpp"
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/scenario/head_file.hpp"
 #include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
@@ -52,6 +53,7 @@ std::pair<Scenario, Rig> load(const Inputs& in) {
   Scenario s = load_scenario(in.scenario, sets);
   if (!in.rig.empty()) s.rig = in.rig;
   Rig rig = load_rig(s.rig);
+  check_rig(s, rig);
   return {s, rig};
 }
 
@@ -121,10 +123,10 @@ int main(int argc, char** argv) {
   probe->add_option("--rig", hw_rig, "rig file")->required();
   CLI::App* jog = hw->add_subcommand("jog", "move one joint through the safety layer");
   jog->add_option("--rig", hw_rig, "rig file")->required();
-  jog->add_option("--joint", hw_joint, "joint role")->required();
+  jog->add_option("--joint", hw_joint, "joint name")->required();
   jog->add_option("--deg", hw_deg, "target angle in degrees")->required();
-  std::string hw_head = "uc9";
-  for (CLI::App* c : {probe, jog}) c->add_option("--head", hw_head, "head name or URDF file (default uc9)");
+  std::string hw_head;
+  for (CLI::App* c : {probe, jog}) c->add_option("--head", hw_head, "head name or folder (default: the rig's head)");
   CLI::App* report_cmd = app.add_subcommand(
       "report", "rebuild a run's report, or overlay several runs (gain A against gain B) into --out");
   report_cmd->add_option("runs", report_runs, "run folders")->required();
@@ -142,14 +144,13 @@ int main(int argc, char** argv) {
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
     if (hw->parsed()) {
       const Rig rig = load_rig(hw_rig);
-      const fs::path urdf = hw_head.ends_with(".urdf") ? fs::path(hw_head)
-                                                       : data_dir() / "models/heads" / (hw_head + ".urdf");
+      if (hw_head.empty()) hw_head = rig.head;
+      if (hw_head.empty()) throw ConfigError(rig.file.string(), 0, "head", "the rig names no head: give --head");
+      const fs::path urdf = load_head(hw_head, rig.file).urdf;
       if (probe->parsed()) {
         probe_rig(rig, urdf, std::cout);
       } else {
-        const auto role = parse_role(hw_joint);
-        if (!role) throw ConfigError("--joint", 0, hw_joint, "unknown joint role");
-        jog_joint(rig, urdf, *role, hw_deg, std::cout);
+        jog_joint(rig, urdf, hw_joint, hw_deg, std::cout);
       }
       return 0;
     }
@@ -167,7 +168,8 @@ int main(int argc, char** argv) {
     }
     auto [scenario, rig] = load(in);
     if (check->parsed()) {
-      std::cout << in.scenario << ": ok (" << scenario.name << ", " << scenario.duration << " s, "
+      std::cout << in.scenario << ": ok (" << scenario.name << ", head " << scenario.head.name << ", "
+                << scenario.duration << " s, "
                 << scenario.cameras.width << "x" << scenario.cameras.height << " at " << scenario.cameras.fps
                 << " Hz, rig " << rig.file.string() << ")\n";
       return 0;

@@ -7,13 +7,17 @@
 namespace gazelab {
 namespace {
 
-const JointCapabilities& cap_of(const std::vector<JointCapabilities>& caps, JointRole role) {
+const JointCapabilities& cap_of(const std::vector<JointCapabilities>& caps, const JointName& joint) {
   for (const auto& c : caps)
-    if (c.role == role) return c;
-  throw std::invalid_argument("the partitioned controller needs joint " + std::string(role_name(role)));
+    if (c.joint == joint) {
+      // Table 2's gains are in servo ticks: a continuous joint has none to scale them by.
+      if (c.resolution <= 0) throw std::invalid_argument("the partitioned controller needs a tick size for " + joint);
+      return c;
+    }
+  throw std::invalid_argument("the partitioned controller needs joint " + joint);
 }
 
-double initial_of(const std::map<JointRole, double>& initial, JointRole role) {
+double initial_of(const std::map<JointName, double>& initial, const JointName& role) {
   auto it = initial.find(role);
   return it == initial.end() ? 0.0 : it->second;
 }
@@ -21,10 +25,8 @@ double initial_of(const std::map<JointRole, double>& initial, JointRole role) {
 }  // namespace
 
 PartitionedController::PartitionedController(PartitionedOptions options, const std::vector<JointCapabilities>& caps,
-                                             const std::map<JointRole, double>& initial)
+                                             const std::map<JointName, double>& initial, Joints roles)
     : options_(options) {
-  const JointRole roles[2][3] = {{JointRole::left_eye_pan, JointRole::neck_pan, JointRole::right_eye_pan},
-                                 {JointRole::left_eye_tilt, JointRole::neck_tilt, JointRole::right_eye_tilt}};
   for (int i = 0; i < 2; ++i) {
     Axis& a = axes_[i];
     a.eye = roles[i][0];
@@ -51,9 +53,8 @@ PartitionedController::PartitionedController(PartitionedOptions options, const s
   }
 }
 
-std::vector<JointRole> PartitionedController::required_roles() const {
-  return {JointRole::neck_pan,      JointRole::neck_tilt,     JointRole::left_eye_pan,
-          JointRole::left_eye_tilt, JointRole::right_eye_pan, JointRole::right_eye_tilt};
+std::vector<JointName> PartitionedController::required_joints() const {
+  return {axes_[0].neck, axes_[1].neck, axes_[0].eye, axes_[1].eye, axes_[0].right_eye, axes_[1].right_eye};
 }
 
 // eq. 6 with the predictor in front and the dead zone F1: the eye's motor command in ticks for this frame.
@@ -75,7 +76,7 @@ double PartitionedController::eye_step(Axis& a, std::optional<double> raw, std::
   return a.eye_gains.kp * e + a.eye_gains.kd * de;
 }
 
-std::vector<JointCommand> PartitionedController::update(const ControlInput& in) {
+std::vector<JointCommand> PartitionedController::update(const Percept& in) {
   if (in.targets.empty() || in.cameras.empty()) throw std::invalid_argument("the partitioned controller needs a target");
   const Intrinsics& K = in.cameras[0];
   const double to_tracking = static_cast<double>(options_.tracking_width) / K.width;

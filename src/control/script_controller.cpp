@@ -7,10 +7,10 @@
 namespace gazelab {
 
 ScriptController::ScriptController(std::vector<ScriptStep> steps, std::vector<ScriptSine> sines,
-                                   std::map<JointRole, double> initial)
+                                   std::map<JointName, double> initial)
     : steps_(std::move(steps)), sines_(std::move(sines)), initial_(std::move(initial)) {
   std::stable_sort(steps_.begin(), steps_.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
-  auto add = [&](JointRole r) {
+  auto add = [&](const JointName& r) {
     if (std::find(joints_.begin(), joints_.end(), r) == joints_.end()) joints_.push_back(r);
   };
   for (const auto& s : steps_) add(s.joint);
@@ -18,9 +18,9 @@ ScriptController::ScriptController(std::vector<ScriptStep> steps, std::vector<Sc
   std::sort(joints_.begin(), joints_.end());
 }
 
-std::vector<JointRole> ScriptController::required_roles() const { return joints_; }
+std::vector<JointName> ScriptController::required_joints() const { return joints_; }
 
-double ScriptController::angle(JointRole joint, double t) const {
+double ScriptController::angle(const JointName& joint, double t) const {
   auto it = initial_.find(joint);
   double q = it == initial_.end() ? 0.0 : it->second;
   for (const auto& s : steps_)
@@ -31,9 +31,9 @@ double ScriptController::angle(JointRole joint, double t) const {
   return q;
 }
 
-std::vector<JointCommand> ScriptController::update(const ControlInput& input) {
+std::vector<JointCommand> ScriptController::update(const Percept& input) {
   std::vector<JointCommand> out;
-  for (JointRole r : joints_) out.push_back({r, CommandMode::position, angle(r, input.t)});
+  for (const JointName& r : joints_) out.push_back({r, CommandMode::position, angle(r, input.t)});
   return out;
 }
 

@@ -8,60 +8,83 @@
 namespace gazelab {
 namespace {
 
-bool contains(const std::vector<JointRole>& v, JointRole r) { return std::find(v.begin(), v.end(), r) != v.end(); }
+bool contains(const std::vector<JointName>& v, const JointName& r) { return std::find(v.begin(), v.end(), r) != v.end(); }
 
 }  // namespace
 
-SafeActuators::SafeActuators(Actuators& backend, std::map<JointRole, JointLimits> limits,
-                             const std::vector<JointRole>& head_roles, const std::vector<JointRole>& required,
+SafeActuators::SafeActuators(Actuators& backend, std::map<JointName, JointLimits> limits,
+                             const std::vector<JointName>& head_joints, const std::vector<JointName>& required,
                              std::function<double()> clock, SafetyOptions options,
-                             std::optional<std::map<JointRole, double>> initial)
+                             std::optional<std::map<JointName, double>> initial)
     : backend_(backend), clock_(std::move(clock)), options_(std::move(options)) {
-  std::vector<JointRole> mapped;
-  for (const auto& c : backend_.capabilities()) mapped.push_back(c.role);
-  for (JointRole r : mapped)
-    if (!contains(head_roles, r))
-      throw std::invalid_argument("the rig maps joint " + std::string(role_name(r)) + ", which the head lacks");
-  for (JointRole r : required)
+  const auto caps = backend_.capabilities();
+  std::vector<JointName> mapped;
+  for (const auto& c : caps) mapped.push_back(c.joint);
+  for (const JointName& r : mapped)
+    if (!contains(head_joints, r)) throw std::invalid_argument("the rig maps joint " + r + ", which the head lacks");
+  for (const JointName& r : required)
     if (!contains(mapped, r))
-      throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)) +
-                                  ", which the rig does not map");
-  std::map<JointRole, double> start;
+      throw std::invalid_argument("the controller needs joint " + r + ", which the rig does not map");
+  std::map<JointName, double> start;
   if (initial) {
     start = *initial;
   } else {
-    for (const auto& s : backend_.read()) start[s.role] = s.position;
+    for (const auto& s : backend_.read()) start[s.joint] = s.position;
   }
-  for (JointRole r : mapped) {
-    auto it = limits.find(r);
-    if (it == limits.end()) throw std::invalid_argument("the URDF has no limits for joint " + std::string(role_name(r)));
-    Joint j{r, it->second};
-    const auto s = start.find(r);
+  for (const auto& c : caps) {
+    auto it = limits.find(c.joint);
+    if (it == limits.end()) throw std::invalid_argument("the URDF has no limits for joint " + c.joint);
+    Joint j{.name = c.joint, .limits = it->second, .caps = c};
+    j.mode = c.position_mode ? CommandMode::position : CommandMode::velocity;
+    const auto s = start.find(c.joint);
     j.current = std::clamp(s == start.end() ? 0.0 : s->second, j.limits.lower, j.limits.upper);
     j.target = j.current;
+    j.speed = j.limits.velocity;
     joints_.push_back(j);
   }
   last_write_ = last_tick_ = clock_();
+}
+
+SafeActuators::Joint& SafeActuators::joint(const JointName& name) {
+  for (auto& j : joints_)
+    if (j.name == name) return j;
+  throw std::invalid_argument("no joint " + name);
 }
 
 std::vector<JointCapabilities> SafeActuators::capabilities() const {
   auto caps = backend_.capabilities();
   for (auto& c : caps)
     for (const auto& j : joints_)
-      if (j.role == c.role) {
+      if (j.name == c.joint) {
         c.min_position = std::max(c.min_position, j.limits.lower);
         c.max_position = std::min(c.max_position, j.limits.upper);
         c.max_velocity = c.max_velocity > 0 ? std::min(c.max_velocity, j.limits.velocity) : j.limits.velocity;
+        // The layer ramps positions itself, so any position joint takes a speed.
+        c.speed_mode = c.speed_mode || c.position_mode;
       }
   return caps;
 }
 
 void SafeActuators::write(const std::vector<JointCommand>& commands) {
   for (const auto& c : commands) {
-    if (c.mode != CommandMode::position) throw std::invalid_argument("the safety layer passes position commands");
-    if (!std::isfinite(c.value)) continue;  // never forward a NaN
-    for (auto& j : joints_)
-      if (j.role == c.role) j.target = std::clamp(c.value, j.limits.lower, j.limits.upper);
+    if (!std::isfinite(c.value) || (c.mode == CommandMode::position_speed && !std::isfinite(c.speed)))
+      continue;  // never forward a NaN
+    for (auto& j : joints_) {
+      if (j.name != c.joint) continue;
+      const bool position_like = c.mode != CommandMode::velocity;
+      if (position_like ? !j.caps.position_mode : !j.caps.velocity_mode)
+        throw std::invalid_argument("joint " + j.name + " does not take " + mode_name(c.mode) + " commands");
+      if (j.mode == CommandMode::velocity && position_like) j.target = j.current;
+      j.mode = c.mode;
+      if (position_like) {
+        j.target = std::clamp(c.value, j.limits.lower, j.limits.upper);
+        j.speed = c.mode == CommandMode::position_speed ? std::clamp(std::abs(c.speed), 0.0, j.limits.velocity)
+                                                        : j.limits.velocity;
+        j.rate = 0.0;
+      } else {
+        j.rate = std::clamp(c.value, -j.limits.velocity, j.limits.velocity);
+      }
+    }
   }
   last_write_ = clock_();
   stopped_ = false;
@@ -74,23 +97,46 @@ void SafeActuators::tick() {
   last_tick_ = now;
   if (stopped_) return;
   if (now - last_write_ > options_.stale_after) {
-    // Stale: hold where the joints are now and tell the backend to stop.
-    for (auto& j : joints_) j.target = j.current;
+    // Stale: hold where the joints are now, zero every rate, and tell the backend to stop.
+    std::vector<JointCommand> zero;
+    for (auto& j : joints_) {
+      j.target = j.current;
+      if (j.mode == CommandMode::velocity) zero.push_back({j.name, CommandMode::velocity, 0.0});
+      j.rate = 0.0;
+    }
+    if (!zero.empty()) backend_.write(zero);
     backend_.stop();
     stopped_ = true;
     return;
   }
+  bool any_velocity = false;
+  for (const auto& j : joints_) any_velocity = any_velocity || j.mode == CommandMode::velocity;
+  if (any_velocity)
+    for (const auto& s : backend_.read())
+      for (auto& j : joints_)
+        if (j.name == s.joint && j.mode == CommandMode::velocity) j.current = s.position;
   std::vector<JointCommand> out;
   for (auto& j : joints_) {
-    const double step = j.limits.velocity * dt;
+    if (j.mode == CommandMode::velocity) {
+      // Never drive further into a limit: the rate that would cross it in this tick is cut to what reaches it.
+      double v = j.rate;
+      if (v > 0 && j.current >= j.limits.upper) v = 0;
+      if (v < 0 && j.current <= j.limits.lower) v = 0;
+      out.push_back({j.name, CommandMode::velocity, v});
+      continue;
+    }
+    const double step = j.speed * dt;
     j.current += std::clamp(j.target - j.current, -step, step);
-    out.push_back({j.role, CommandMode::position, j.current});
+    out.push_back({j.name, CommandMode::position, j.current});
   }
   backend_.write(out);
 }
 
 void SafeActuators::stop() {
-  for (auto& j : joints_) j.target = j.current;
+  for (auto& j : joints_) {
+    j.target = j.current;
+    j.rate = 0.0;
+  }
   backend_.stop();
   stopped_ = true;
 }
@@ -98,17 +144,23 @@ void SafeActuators::stop() {
 void SafeActuators::rest() {
   std::vector<JointCommand> out;
   for (auto& j : joints_) {
-    const auto it = options_.rest.find(j.role);
+    j.rate = 0.0;
+    if (!j.caps.position_mode) {
+      out.push_back({j.name, CommandMode::velocity, 0.0});
+      continue;
+    }
+    const auto it = options_.rest.find(j.name);
+    j.mode = CommandMode::position;
     j.current = j.target = std::clamp(it == options_.rest.end() ? 0.0 : it->second, j.limits.lower, j.limits.upper);
-    out.push_back({j.role, CommandMode::position, j.current});
+    out.push_back({j.name, CommandMode::position, j.current});
   }
   backend_.write(out);
 }
 
-double SafeActuators::sent(JointRole role) const {
-  for (const auto& j : joints_)
-    if (j.role == role) return j.current;
-  throw std::invalid_argument("no joint " + std::string(role_name(role)));
+double SafeActuators::sent(const JointName& name) const { return const_cast<SafeActuators*>(this)->joint(name).current; }
+
+double SafeActuators::sent_velocity(const JointName& name) const {
+  return const_cast<SafeActuators*>(this)->joint(name).rate;
 }
 
 }  // namespace gazelab

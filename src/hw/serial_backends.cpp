@@ -40,14 +40,14 @@ SerialServoBackend::SerialServoBackend(std::unique_ptr<ByteTransport> transport,
                                        std::vector<JointCapabilities> limits, double device_min, double device_max)
     : transport_(std::move(transport)), device_min_(device_min), device_max_(device_max) {
   for (const auto& cal : joints) {
-    auto it = std::find_if(limits.begin(), limits.end(), [&](const auto& c) { return c.role == cal.role; });
+    auto it = std::find_if(limits.begin(), limits.end(), [&](const auto& c) { return c.joint == cal.joint; });
     if (it == limits.end())
-      throw std::invalid_argument("no limits for joint " + std::string(role_name(cal.role)) + " in the head's URDF");
+      throw std::invalid_argument("no limits for joint " + cal.joint + " in the head's URDF");
     if (cal.table.size() == 1) throw std::invalid_argument("a calibration table needs at least two entries");
     for (size_t i = 1; i < cal.table.size(); ++i)
       if (!(cal.table[i].first > cal.table[i - 1].first) ||
           (cal.table[i].second - cal.table[i - 1].second) * (cal.table.back().second - cal.table.front().second) <= 0)
-        throw std::invalid_argument("the calibration table of " + std::string(role_name(cal.role)) +
+        throw std::invalid_argument("the calibration table of " + cal.joint +
                                     " must be monotonic");
     Joint j{cal, *it};
     j.caps.resolution = deg2rad(1.0 / std::abs(cal.per_degree));
@@ -57,10 +57,10 @@ SerialServoBackend::SerialServoBackend(std::unique_ptr<ByteTransport> transport,
   }
 }
 
-SerialServoBackend::Joint& SerialServoBackend::joint(JointRole role) {
+SerialServoBackend::Joint& SerialServoBackend::joint(const JointName& role) {
   for (auto& j : joints_)
-    if (j.cal.role == role) return j;
-  throw std::invalid_argument("the rig maps no channel to joint " + std::string(role_name(role)));
+    if (j.cal.joint == role) return j;
+  throw std::invalid_argument("the rig maps no channel to joint " + role);
 }
 
 int SerialServoBackend::device_value(const Joint& j, double angle) const {
@@ -77,7 +77,7 @@ std::vector<JointCapabilities> SerialServoBackend::capabilities() const {
 std::vector<JointState> SerialServoBackend::read() {
   // A one-way board cannot tell where its servos are: report what was commanded.
   std::vector<JointState> out;
-  for (const auto& j : joints_) out.push_back({j.cal.role, j.commanded, 0.0});
+  for (const auto& j : joints_) out.push_back({j.cal.joint, j.commanded, 0.0});
   return out;
 }
 
@@ -85,7 +85,7 @@ void SerialServoBackend::stop() {
   // Hobby servos hold the last pulse width: re-send it so the board holds where it was told to be.
   std::vector<JointCommand> hold;
   for (const auto& j : joints_)
-    if (j.sent) hold.push_back({j.cal.role, CommandMode::position, j.commanded});
+    if (j.sent) hold.push_back({j.cal.joint, CommandMode::position, j.commanded});
   write(hold);
 }
 
@@ -100,7 +100,7 @@ void MiniSscBackend::write(const std::vector<JointCommand>& commands) {
   std::vector<std::uint8_t> bytes;
   for (const auto& c : commands) {
     if (c.mode != CommandMode::position) throw std::invalid_argument("the Mini SSC takes position commands only");
-    Joint& j = joint(c.role);
+    Joint& j = joint(c.joint);
     const int v = device_value(j, c.value);
     const auto packet = mini_ssc_packet(j.cal.channel, v);
     bytes.insert(bytes.end(), packet.begin(), packet.end());
@@ -120,7 +120,7 @@ void MaestroBackend::write(const std::vector<JointCommand>& commands) {
   std::vector<std::uint8_t> bytes;
   for (const auto& c : commands) {
     if (c.mode != CommandMode::position) throw std::invalid_argument("the Maestro backend takes position commands");
-    Joint& j = joint(c.role);
+    Joint& j = joint(c.joint);
     const double us = std::clamp(j.cal.to_device(std::clamp(c.value, j.caps.min_position, j.caps.max_position)),
                                  device_min_, device_max_);
     const int quarter = static_cast<int>(std::lround(4.0 * us));
@@ -140,12 +140,12 @@ std::vector<JointState> MaestroBackend::read() {
     const auto reply = transport_->read(2, std::chrono::milliseconds(200));
     if (reply.size() != 2) throw TransportError(transport_->describe() + ": no answer to Get Position");
     const int quarter = reply[0] | (reply[1] << 8);
-    out.push_back({j.cal.role, quarter == 0 ? j.commanded : j.cal.to_joint(quarter / 4.0), 0.0});
+    out.push_back({j.cal.joint, quarter == 0 ? j.commanded : j.cal.to_joint(quarter / 4.0), 0.0});
   }
   return out;
 }
 
-void MaestroBackend::set_speed(JointRole role, int speed) {
+void MaestroBackend::set_speed(const JointName& role, int speed) {
   transport_->write(maestro::set_speed(joint(role).cal.channel, speed, device_));
 }
 

@@ -8,11 +8,15 @@
 
 namespace gazelab {
 
-VideoCameras::VideoCameras(const std::vector<std::string>& sources, bool devices, int width, int height, double fps,
-                           double fovy)
-    : sources_(sources), devices_(devices), width_(width), height_(height), fps_(fps),
+VideoCameras::VideoCameras(const std::vector<std::string>& sources, std::vector<std::string> names, bool devices,
+                           int width, int height, double fps, double fovy)
+    : sources_(sources),
+      names_(std::move(names)),
+      devices_(devices), width_(width), height_(height), fps_(fps),
       K_(Intrinsics::from_fovy(width, height, fovy)), start_(std::chrono::steady_clock::now()) {
-  if (sources.empty() || sources.size() > 2) throw std::invalid_argument("one or two camera sources");
+  if (sources.empty() || sources.size() > names_.size())
+    throw std::invalid_argument("one source per camera, at most " + std::to_string(names_.size()));
+  names_.resize(sources.size());
   for (const auto& src : sources) {
     auto cap = std::make_unique<cv::VideoCapture>();
     const bool ok = devices ? cap->open(src, cv::CAP_V4L2) : cap->open(src);
@@ -28,11 +32,7 @@ VideoCameras::VideoCameras(const std::vector<std::string>& sources, bool devices
 
 VideoCameras::~VideoCameras() = default;
 
-std::vector<std::string> VideoCameras::names() const {
-  std::vector<std::string> n{"left_eye"};
-  if (captures_.size() > 1) n.push_back("right_eye");
-  return n;
-}
+std::vector<std::string> VideoCameras::names() const { return names_; }
 
 std::vector<Frame> VideoCameras::grab(double) {
   std::vector<Frame> frames;

@@ -29,24 +29,18 @@ void append_point(std::string& line, const std::optional<Eigen::Vector2d>& p) {
 
 }  // namespace
 
-std::string Recorder::column_prefix(const std::string& camera) {
-  const std::string suffix = "_eye";
-  if (camera.size() > suffix.size() && camera.ends_with(suffix)) return camera.substr(0, camera.size() - suffix.size());
-  return camera;
-}
-
-Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
+Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointName> roles, std::vector<std::string> cameras,
                    double fps, bool video, std::vector<std::string> extra)
     : dir_(dir), roles_(std::move(roles)), cameras_(cameras.size()), extra_(extra.size()), fps_(fps), video_(video) {
   csv_ = std::fopen((dir_ / "log.csv").c_str(), "w");
   if (!csv_) throw std::runtime_error("cannot write " + (dir_ / "log.csv").string());
   std::vector<std::string> columns{"t"};
-  for (JointRole r : roles_) {
-    columns.push_back(std::string(role_name(r)) + "_cmd");
-    columns.push_back(std::string(role_name(r)) + "_pos");
+  for (const JointName& r : roles_) {
+    columns.push_back(r + "_cmd");
+    columns.push_back(r + "_pos");
   }
   for (const auto& c : cameras)
-    for (const char* suffix : {"_truth_x", "_truth_y", "_est_x", "_est_y"}) columns.push_back(column_prefix(c) + suffix);
+    for (const char* suffix : {"_truth_x", "_truth_y", "_est_x", "_est_y"}) columns.push_back(c + suffix);
   columns.insert(columns.end(), extra.begin(), extra.end());
   std::string header;
   for (const auto& c : columns) header.append(header.empty() ? "" : ",").append(c);

@@ -42,20 +42,21 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
     out << "errors: 0x" << std::hex << errors << std::dec << (errors ? " (see the Maestro's error bits)" : " (none)")
         << "\n";
     for (const auto& s : maestro->read())
-      out << "  " << role_name(s.role) << ": " << rad2deg(s.position) << " deg\n";
+      out << "  " << s.joint << ": " << rad2deg(s.position) << " deg\n";
   } else {
     out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
   }
 }
 
-void jog_joint(const Rig& rig, const std::filesystem::path& urdf, JointRole joint, double deg, std::ostream& out) {
+void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out) {
   SerialConnection c = connect_rig(rig, urdf);
   const auto limits = read_urdf_limits(urdf);
   const auto start = std::chrono::steady_clock::now();
   auto clock = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::vector<JointRole> mapped;
-  for (const auto& cap : c.backend->capabilities()) mapped.push_back(cap.role);
-  std::optional<std::map<JointRole, double>> assumed;
+  std::vector<JointName> mapped;
+  for (const auto& cap : c.backend->capabilities()) mapped.push_back(cap.joint);
+  if (!limits.count(joint)) throw ConfigError("--joint", 0, joint, "the head's URDF has no such joint");
+  std::optional<std::map<JointName, double>> assumed;
   if (dynamic_cast<MiniSscBackend*>(c.backend.get())) assumed.emplace();  // unknown pose: 0 deg
   SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);
   const double target = deg2rad(deg);
@@ -64,7 +65,7 @@ void jog_joint(const Rig& rig, const std::filesystem::path& urdf, JointRole join
     safe.write({{joint, CommandMode::position, target}});
     std::this_thread::sleep_for(std::chrono::duration<double>(rig.actuators.update_period));
   }
-  out << role_name(joint) << ": " << rad2deg(safe.sent(joint)) << " deg"
+  out << joint << ": " << rad2deg(safe.sent(joint)) << " deg"
       << (reachable != target ? " (clamped to the URDF's limit)" : "") << " after " << clock() << " s\n";
 }
 

@@ -5,36 +5,34 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/report/frame_archive.hpp"
+#include "gazelab/scenario/components.hpp"
 #include "gazelab/scenario/scenario.hpp"
-#include "gazelab/vision/democratic_tracker.hpp"
-#include "gazelab/vision/opencv_tracker.hpp"
-#include "gazelab/vision/truth_tracker.hpp"
 
 namespace gazelab {
 
 std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers) {
+  const auto names = component_names(ComponentKind::tracker);
   for (const auto& name : trackers)
-    if (name != "democratic" && name != "truth" && !OpenCvTracker::known(name))
-      throw ConfigError("--tracker", 0, name, "unknown tracker (democratic, truth, csrt, kcf, mil)");
-  const std::vector<Frame> frames = read_frame_archive(run_dir / "frames");
-  DemocraticOptions di;
-  if (std::filesystem::exists(run_dir / "scenario.yaml")) {
-    const Scenario s = load_scenario(run_dir / "scenario.yaml");
-    if (s.tracker.type == "democratic") di = s.tracker.democratic;
-  }
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw ConfigError("--tracker", 0, name, "unknown tracker (" + list + ")");
+    }
+  if (!std::filesystem::exists(run_dir / "scenario.yaml"))
+    throw ConfigError(run_dir.string(), 0, "", "not a run folder (no scenario.yaml)");
+  const Scenario s = load_scenario(run_dir / "scenario.yaml");
+  const auto& camera = s.head.dominant();
+  const std::vector<Frame> frames = read_frame_archive(run_dir / "frames" / camera.name);
   std::vector<std::optional<Eigen::Vector2d>> truth;
   for (const Frame& f : frames)
     truth.push_back(f.truth && f.truth->in_view ? std::optional(f.truth->pixel) : std::nullopt);
 
   std::vector<ReplayResult> results;
   for (const auto& name : trackers) {
-    std::unique_ptr<Tracker> tracker;
-    if (name == "democratic")
-      tracker = std::make_unique<DemocraticTracker>(di);
-    else if (name == "truth")
-      tracker = std::make_unique<TruthTracker>(TruthTrackerOptions{}, 1);
-    else
-      tracker = std::make_unique<OpenCvTracker>(name);
+    // The run's own tracker keeps the run's settings; any other starts from its defaults.
+    const ComponentChoice choice = name == s.tracker.type ? s.tracker : default_component(ComponentKind::tracker, name);
+    const TrackerContext ctx{.camera = 0, .width = s.cameras.width, .height = s.cameras.height, .seed = 1};
+    std::unique_ptr<Tracker> tracker = make_tracker(choice, ctx);
     std::vector<std::optional<Eigen::Vector2d>> estimate;
     double seconds = 0;
     for (const Frame& f : frames) {

@@ -9,18 +9,17 @@ using detail::YamlReader;
 
 void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
   const std::string p = "actuators.joints";
-  if (!n || !n.IsMap() || n.size() == 0) r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {role: {channel, ...}}");
+  if (!n || !n.IsMap() || n.size() == 0) r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {joint: {channel, ...}}");
   const bool ticks = a.type == "minissc";
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string name = it->first.as<std::string>();
     const std::string jp = p + "." + name;
-    const auto role = parse_role(name);
-    if (!role) r.fail(it->first, jp, "unknown joint role '" + name + "'");
     const YAML::Node j = it->second;
     r.allow(j, jp, {"channel", "neutral", "direction", "per_degree", "table"});
     if (!j["channel"]) r.fail(j, jp + ".channel", "missing");
     JointCalibration c;
-    c.role = *role;
+    c.joint = name;
+    c.line = YamlReader::line(it->first);
     c.channel = static_cast<int>(r.number(j, jp, "channel", 0, 0, ticks ? 254 : 23));
     c.neutral = r.number(j, jp, "neutral", ticks ? 127.0 : 1500.0, ticks ? 0.0 : 500.0, ticks ? 254.0 : 2500.0);
     c.direction = r.number(j, jp, "direction", 1.0, -1.0, 1.0);
@@ -39,7 +38,7 @@ void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
           r.fail(t[i], jp + ".table", "rows must rise in degrees and run one way in value");
     }
     for (const auto& other : a.joints)
-      if (other.channel == c.channel) r.fail(j["channel"], jp + ".channel", "channel already used by " + std::string(role_name(other.role)));
+      if (other.channel == c.channel) r.fail(j["channel"], jp + ".channel", "channel already used by " + other.joint);
     a.joints.push_back(c);
   }
 }
@@ -65,12 +64,14 @@ std::string backend_type(const YamlReader& r, const YAML::Node& n, const std::st
 Rig load_rig(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node root = r.load();
-  r.allow(root, "", {"actuators", "cameras"});
+  r.allow(root, "", {"head", "actuators", "cameras"});
   Rig rig;
   rig.file = file;
+  rig.head = r.text(root, "", "head", "");
   if (const YAML::Node n = root["actuators"]) {
     auto& a = rig.actuators;
     a.type = backend_type(r, n, "actuators", {"sim", "minissc", "maestro"});
+    a.line = YamlReader::line(n);
     if (n.IsMap()) {
       if (a.type == "sim") {
         r.allow(n, "actuators", {"type"});
@@ -86,6 +87,7 @@ Rig load_rig(const std::filesystem::path& file) {
           a.device = static_cast<int>(r.number(n, "actuators", "device", 12, 0, 127));
         }
         a.update_period = r.number(n, "actuators", "update_period", a.update_period, 0.0, 1.0, true);
+        a.joints_line = YamlReader::line(n["joints"] ? n["joints"] : n);
         read_joints(r, n["joints"], a);
       }
     } else if (a.type != "sim") {
@@ -95,6 +97,7 @@ Rig load_rig(const std::filesystem::path& file) {
   if (const YAML::Node n = root["cameras"]) {
     auto& c = rig.cameras;
     c.type = backend_type(r, n, "cameras", {"sim", "v4l2", "video"});
+    c.line = YamlReader::line(n);
     if (n.IsMap()) {
       const char* list = c.type == "v4l2" ? "devices" : "files";
       if (c.type == "sim") {
@@ -102,8 +105,8 @@ Rig load_rig(const std::filesystem::path& file) {
       } else {
         r.allow(n, "cameras", {"type", list});
         const YAML::Node s = n[list];
-        if (!s || !s.IsSequence() || s.size() < 1 || s.size() > 2)
-          r.fail(s ? s : n, std::string("cameras.") + list, "expected a list of one or two (left, right)");
+        if (!s || !s.IsSequence() || s.size() < 1)
+          r.fail(s ? s : n, std::string("cameras.") + list, "expected a list, one per camera of the head, in its order");
         for (const auto& e : s) c.sources.push_back(r.scalar<std::string>(e, std::string("cameras.") + list, "a path"));
       }
     } else if (c.type != "sim") {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -13,8 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
+#include "gazelab/core/delay_line.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
@@ -24,43 +23,18 @@
 #include "gazelab/report/recorder.hpp"
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/scenario/head_file.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
 #include "gazelab/sim/world.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/gabor_vergence.hpp"
-#include "gazelab/vision/truth_tracker.hpp"
 
 namespace gazelab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::unique_ptr<Tracker> make_tracker(const Scenario& s, int eye) {
-  if (s.tracker.type == "truth") return std::make_unique<TruthTracker>(s.tracker.truth, s.seed + eye);
-  if (s.tracker.type == "democratic") return std::make_unique<DemocraticTracker>(s.tracker.democratic);
-  throw std::invalid_argument("unknown tracker " + s.tracker.type);
-}
-
-std::unique_ptr<GazeController> make_controller(const Scenario& s, const std::vector<JointCapabilities>& caps) {
-  if (s.controller.type == "script")
-    return std::make_unique<ScriptController>(s.controller.steps, s.controller.sines, s.initial_pose);
-  if (s.controller.type == "partitioned") {
-    PartitionedOptions o = s.controller.partitioned;
-    o.tracking_width = s.tracker.type == "democratic" ? s.tracker.democratic.width : s.cameras.width;
-    return std::make_unique<PartitionedController>(o, caps, s.initial_pose);
-  }
-  if (s.controller.type == "none") return std::make_unique<NoController>();
-  throw std::invalid_argument("unknown controller " + s.controller.type);
-}
-
-fs::path urdf_of(const fs::path& head_file) { return fs::path(head_file).replace_extension(".urdf"); }
-
-bool wants_vergence(const Scenario& s) {
-  return s.controller.type == "partitioned" &&
-         s.controller.partitioned.binocular == PartitionedOptions::Binocular::vergence;
-}
 
 std::optional<Eigen::Vector2d> in_view_pixel(const Frame& f) {
   if (f.truth && f.truth->in_view) return f.truth->pixel;
@@ -117,34 +91,41 @@ class StageClock {
   std::vector<std::pair<std::string, double>> totals_;
 };
 
-// What the loop sees in one frame, shared by the simulated and the hardware loop: the dominant (left) eye's
-// tracker, the right eye's in the two-tracker scheme of Sec. 4.2, and the vergence disparity.
+// What the loop sees in one frame: a tracker for the dominant camera, one for every other camera in the
+// two-tracker scheme of Sec. 4.2 (sharing the dominant one's models), and the binocular disparity.
 class Perception {
  public:
-  Perception(const Scenario& s, size_t eyes) {
-    trackers_.push_back(make_tracker(s, 0));
-    if (s.tracker.both_eyes && eyes > 1) trackers_.push_back(make_tracker(s, 1));
-    if (wants_vergence(s) && eyes > 1) vergence_.emplace();
-    columns_ = trackers_[0]->diagnostic_names();
+  Perception(const Scenario& s, size_t cameras, int width, int height) : dominant_(s.head.dominant_index()) {
+    trackers_.resize(cameras);
+    for (size_t c = 0; c < cameras; ++c)
+      if (c == dominant_ || tracks_every_camera(s.tracker))
+        trackers_[c] = make_tracker(s.tracker, {.camera = c, .width = width, .height = height, .seed = s.seed});
+    for (size_t c = 0; c < cameras && !second_; ++c)
+      if (c != dominant_) second_ = c;
+    if (controller_wants_disparity(s.controller) && second_) vergence_.emplace();
+    columns_ = trackers_[dominant_]->diagnostic_names();
     diagnostics_ = columns_.size();
     columns_.insert(columns_.end(), {"vergence_disp_x", "vergence_disp_y"});
   }
 
   // The log columns it fills, in order.
   const std::vector<std::string>& columns() const { return columns_; }
-  const Tracker& dominant() const { return *trackers_[0]; }
+  const Tracker& dominant() const { return *trackers_[dominant_]; }
+  size_t dominant_index() const { return dominant_; }
 
   void see(const std::vector<Frame>& images, StageClock& clock) {
-    targets_.assign(2, Target{});
-    targets_[0] = trackers_[0]->track(images[0]);
-    if (trackers_.size() > 1) {
-      if (auto* left = dynamic_cast<DemocraticTracker*>(trackers_[0].get()))
-        static_cast<DemocraticTracker*>(trackers_[1].get())->share_models_from(*left);
-      targets_[1] = trackers_[1]->track(images[1]);
+    targets_.assign(trackers_.size(), Target{});
+    auto* lead = dynamic_cast<DemocraticTracker*>(trackers_[dominant_].get());
+    targets_[dominant_] = trackers_[dominant_]->track(images[dominant_]);
+    for (size_t c = 0; c < trackers_.size() && c < images.size(); ++c) {
+      if (c == dominant_ || !trackers_[c]) continue;
+      if (auto* di = dynamic_cast<DemocraticTracker*>(trackers_[c].get()); di && lead) di->share_models_from(*lead);
+      targets_[c] = trackers_[c]->track(images[c]);
     }
     clock.lap("track");
     disparity_.reset();
-    if (vergence_) disparity_ = vergence_->disparity(images[0].image, images[1].image);
+    if (vergence_ && *second_ < images.size())
+      disparity_ = vergence_->disparity(images[dominant_].image, images[*second_].image);
     clock.lap("vergence");
   }
   const std::vector<Target>& targets() const { return targets_; }
@@ -154,13 +135,15 @@ class Perception {
   void log(LogRow& row) const {
     row.estimate.clear();
     for (const auto& t : targets_) row.estimate.push_back(t.valid ? std::optional(t.pixel) : std::nullopt);
-    row.extra = trackers_[0]->diagnostics();
+    row.extra = trackers_[dominant_]->diagnostics();
     row.extra.resize(diagnostics_, std::nan(""));
     row.extra.push_back(disparity_ ? disparity_->x() : std::nan(""));
     row.extra.push_back(disparity_ ? disparity_->y() : std::nan(""));
   }
 
  private:
+  size_t dominant_;
+  std::optional<size_t> second_;
   std::vector<std::unique_ptr<Tracker>> trackers_;
   std::optional<GaborVergence> vergence_;
   std::vector<std::string> columns_;
@@ -169,57 +152,107 @@ class Perception {
   std::optional<Eigen::Vector2d> disparity_;
 };
 
-RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
-  const bool progress = options.progress;
-  const auto wall_start = std::chrono::steady_clock::now();
-  World world({.models_dir = data_dir() / "models",
-               .head_file = s.head_file,
-               .stimulus_mjcf = Stimuli::mjcf(s.stimulus),
-               .timestep = s.timestep});
-  for (const auto& [role, q] : s.initial_pose) world.set_joint_position(role, q);
-  world.forward();
+std::vector<std::string> camera_names(const HeadSpec& head) {
+  std::vector<std::string> out;
+  for (const auto& c : head.cameras) out.push_back(c.name);
+  return out;
+}
 
-  Stimuli stimuli(s.stimulus, s.seed);
-  const std::vector<std::string> eyes{"left_eye", "right_eye"};
-  SimCameras cameras(
-      world, eyes, s.cameras.width, s.cameras.height,
-      [&]() -> std::optional<Eigen::Vector3d> {
-        if (!stimuli.has_target()) return std::nullopt;
-        return stimuli.target_position(world);
-      },
-      stimuli.target_radius());
-  stimuli.place(world, world.camera_pose(world.camera_id(eyes[0])), cameras.intrinsics(0));
-  // The actuation chain: controller -> SafeActuators -> backend. The backend is the simulated servos, or a serial
-  // board's protocol over a pseudo-terminal whose emulator's decoded positions drive those servos
-  // (hardware in the loop, every command through real serial bytes).
-  SimActuators servos(world);
+std::vector<std::string> log_prefixes(const HeadSpec& head) {
+  std::vector<std::string> out;
+  for (const auto& c : head.cameras) out.push_back(c.log_prefix);
+  return out;
+}
+
+// The simulated side of a run: the world, its stimuli, rendered cameras and drives.
+struct Simulation {
+  Simulation(const Scenario& s)
+      : world({.models_dir = data_dir() / "models",
+               .head_file = s.head.mjcf,
+               .joints = s.head.joint_names(),
+               .stimulus_mjcf = Stimuli::mjcf(s.stimulus_spec()),
+               .timestep = s.timestep}),
+        stimuli(s.stimulus_spec(), s.seed) {
+    for (const auto& [joint, q] : s.initial_pose) world.set_joint_position(joint, q);
+    world.forward();
+    cameras = std::make_unique<SimCameras>(
+        world, camera_names(s.head), s.cameras.width, s.cameras.height,
+        [this]() -> std::optional<Eigen::Vector3d> {
+          if (!stimuli.has_target()) return std::nullopt;
+          return stimuli.target_position(world);
+        },
+        stimuli.target_radius());
+    const size_t dom = s.head.dominant_index();
+    stimuli.place(world, world.camera_pose(world.camera_id(s.head.cameras[dom].name)), cameras->intrinsics(dom));
+    drives = std::make_unique<SimActuators>(world, make_drives(s.head, world));
+  }
+  World world;
+  Stimuli stimuli;
+  std::unique_ptr<SimCameras> cameras;
+  std::unique_ptr<SimActuators> drives;
+};
+
+RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool lockstep = rig.cameras.type == "sim";
+  const HeadSpec& head = s.head;
+
+  // Sense: the simulator's cameras (and its world, in lockstep), or real or recorded ones on the wall clock.
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<VideoCameras> video;
+  Cameras* cameras = nullptr;
+  if (lockstep) {
+    sim = std::make_unique<Simulation>(s);
+    cameras = sim->cameras.get();
+  } else {
+    video = std::make_unique<VideoCameras>(rig.cameras.sources, camera_names(head), rig.cameras.type == "v4l2",
+                                           s.cameras.width, s.cameras.height, s.cameras.fps, head.dominant().fovy);
+    cameras = video.get();
+  }
+  const auto wall = [wall_start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  const auto now = [&] { return lockstep ? sim->world.time() : wall(); };
+
+  // Actuate: the simulated drives, or a serial board (emulated on a pty, or real). In simulation the emulated
+  // board's decoded positions drive the simulated servos: hardware in the loop, every command as real bytes.
   SerialConnection connection;
-  Actuators* backend = &servos;
-  double tick_period = servos.update_period();
+  Actuators* backend = sim ? static_cast<Actuators*>(sim->drives.get()) : nullptr;
+  double tick_period = sim ? sim->drives->update_period() : 0.0;
   if (rig.actuators.type != "sim") {
-    if (!rig.actuators.emulated() || rig.actuators.type != "minissc")
-      throw ConfigError(rig.file.string(), 0, "actuators.port",
-                        "a scenario run drives the simulated head: only the emulated Mini SSC (port: emulated) "
-                        "can stand in for its servos");
-    connection = connect_rig(rig, urdf_of(s.head_file));
+    connection = connect_rig(rig, head.urdf);
     backend = connection.backend.get();
     tick_period = rig.actuators.update_period;
   }
   SerialServoBackend* serial = connection.backend.get();
   std::unique_ptr<EmulatorThread>& board = connection.board;
-  auto controller = make_controller(s, backend->capabilities());
-  for (JointRole r : controller->required_roles())
-    if (!world.has_role(r)) throw std::invalid_argument("the controller needs joint " + std::string(role_name(r)));
+
+  std::vector<JointName> joints;  // the head's joints the backend drives, in the head's order
+  for (const auto& j : head.joints)
+    for (const auto& c : backend->capabilities())
+      if (c.joint == j.name) joints.push_back(j.name);
   // A one-way board cannot be asked where its servos are: the safety layer assumes the scenario's initial pose.
-  std::map<JointRole, double> assumed;
-  for (JointRole r : world.roles()) assumed[r] = world.joint_position(r);
-  SafeActuators actuators(
-      *backend, read_urdf_limits(urdf_of(s.head_file)), world.roles(), controller->required_roles(),
-      [&world] { return world.time(); }, SafetyOptions{}, serial ? std::optional(assumed) : std::nullopt);
-  // Where the emulated board's servos stand, in joint angles, handed to the simulated servos.
+  std::map<JointName, double> assumed;
+  for (const auto& j : joints) {
+    const auto it = s.initial_pose.find(j);
+    assumed[j] = sim ? sim->world.joint_position(j) : (it == s.initial_pose.end() ? 0.0 : it->second);
+  }
+  std::vector<Intrinsics> intrinsics;
+  for (size_t c = 0; c < head.cameras.size(); ++c)
+    intrinsics.push_back(sim ? sim->cameras->intrinsics(c)
+                             : Intrinsics::from_fovy(s.cameras.width, s.cameras.height, head.cameras[c].fovy));
+  // The controller is built against what the backend can do, and its needs are checked before anything moves.
+  auto controller = make_controller(
+      s.controller, {.head = head, .caps = backend->capabilities(), .initial = assumed, .cameras = intrinsics,
+                     .tracker = &s.tracker});
+  SafetyOptions safety;
+  safety.rest = head.rest;
+  SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(),
+                          now, safety, serial ? std::optional(assumed) : std::nullopt);
+
   long packets_seen = 0;
   auto follow_board = [&] {
-    if (!board) return;
+    if (!board || !sim) return;
     const long sent = serial->packets_sent();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (board->packets() < sent) {
@@ -231,252 +264,201 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     packets_seen = sent;
     std::vector<JointCommand> pose;
     for (const auto& c : rig.actuators.joints)
-      if (auto v = board->mini_ssc_position(c.channel)) pose.push_back({c.role, CommandMode::position, c.to_joint(*v)});
-    servos.write(pose);
+      if (auto v = board->mini_ssc_position(c.channel)) pose.push_back({c.joint, CommandMode::position, c.to_joint(*v)});
+    sim->drives->write(pose);
   };
-  // The dominant (left) eye always has a tracker; the right one only in the two-tracker scheme of Sec. 4.2.
-  Perception perception(s, eyes.size());
-  std::optional<FrameArchiveWriter> archive, archive_right;
-  if (s.record_frames) {
-    archive.emplace(dir / "frames");
-    archive_right.emplace(dir / "frames_right");
-  }
 
-  const auto roles = world.roles();
+  Perception perception(s, head.cameras.size(), s.cameras.width, s.cameras.height);
+  std::vector<FrameArchiveWriter> archives;
+  if (s.record_frames)
+    for (const auto& c : head.cameras) archives.emplace_back(dir / "frames" / c.name);
   std::vector<std::string> extra = perception.columns();
-  extra.insert(extra.end(), {"left_gaze_err_deg", "right_gaze_err_deg"});
-  Recorder recorder(dir, roles, eyes, s.cameras.fps, s.record_video, extra);
+  if (sim)
+    for (const auto& prefix : log_prefixes(head)) extra.push_back(prefix + "_gaze_err_deg");
+  Recorder recorder(dir, joints, log_prefixes(head), s.cameras.fps, s.record_video, extra);
 
   // Commands reach the actuators one processing latency after the frame that caused them.
-  struct Pending {
-    double due;
-    std::vector<JointCommand> commands;
+  DelayLine<std::vector<JointCommand>> delay;
+  std::map<JointName, double> commanded;
+  for (const auto& j : joints) commanded[j] = std::nan("");
+  auto deliver = [&](double t) {
+    for (auto& commands : delay.pop_due(t)) {
+      actuators.write(commands);
+      for (const auto& c : commands) commanded[c.joint] = c.value;
+    }
   };
-  std::deque<Pending> pending;
-  std::vector<double> commanded(std::size(kAllRoles), std::numeric_limits<double>::quiet_NaN());
-  for (JointRole r : roles) commanded[static_cast<size_t>(r)] = world.joint_position(r);
 
   const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
-  std::string summary_note;
-  const double dt = world.timestep();
+  std::string note;
   long steps = 0;
-  std::vector<Intrinsics> intrinsics{cameras.intrinsics(0), cameras.intrinsics(1)};
   LogRow row;
   StageClock clock;
   const auto loop_start = std::chrono::steady_clock::now();
-  double next_tick = world.time();
+  double next_tick = now();
+  double last_t = -1.0 / s.cameras.fps;
   long k = 0;
   try {
-    for (; k < frames; ++k) {
+    for (; lockstep ? k < frames : wall() < s.duration; ++k) {
       if (options.interrupt && options.interrupt->load()) {
-        summary_note = "interrupted";
+        note = "interrupted";
         break;
       }
-      const double t_frame = static_cast<double>(k) / s.cameras.fps;
       clock.start();
-      while (world.time() < t_frame - 0.5 * dt) {
-        if (board && world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
-        while (!pending.empty() && pending.front().due <= world.time() + 1e-9) {
-          actuators.write(pending.front().commands);
-          for (const auto& c : pending.front().commands) commanded[static_cast<size_t>(c.role)] = c.value;
-          pending.pop_front();
+      if (sim) {
+        // Lockstep: physics up to this frame, commands delivered and sent on the line's cadence on the way.
+        const double t_frame = static_cast<double>(k) / s.cameras.fps;
+        const double dt = sim->world.timestep();
+        while (sim->world.time() < t_frame - 0.5 * dt) {
+          if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
+          if (delay.has_due(sim->world.time())) deliver(sim->world.time());
+          if (sim->world.time() >= next_tick - 1e-9) {  // one round of commands per update period
+            actuators.tick();
+            next_tick += tick_period;
+          }
+          follow_board();
+          sim->stimuli.update(sim->world, sim->world.time());
+          sim->drives->advance();
+          sim->world.step();
+          ++steps;
         }
-        // One round of commands per update period, as the serial line allows.
-        if (world.time() >= next_tick - 1e-9) {
-          actuators.tick();
-          next_tick += tick_period;
-        }
-        follow_board();
-        stimuli.update(world, world.time());
-        servos.advance();
-        world.step();
-        ++steps;
+        sim->world.forward();  // camera poses and sites at this instant
+        clock.lap("physics");
       }
-      world.forward();  // camera poses and sites at this instant
-      clock.lap("physics");
-      const double t = world.time();
-      std::vector<Frame> images = cameras.grab(t);
+      std::vector<Frame> images = cameras->grab(now());
+      if (images.empty()) {
+        note = "the video ended";
+        break;
+      }
       clock.lap("render");
       perception.see(images, clock);
       const auto& targets = perception.targets();
-      const auto& disparity = perception.disparity();
-      const auto states = servos.read();
+      const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
+      for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
+      const auto states = backend->read();
       if (t >= s.controller_start - 1e-9) {
-        auto commands = controller->update(
-            {.t = t, .targets = targets, .cameras = intrinsics, .joints = states, .disparity = disparity});
-        if (!commands.empty()) pending.push_back({t + s.latency, std::move(commands)});
+        auto commands = controller->update({.t = t,
+                                            .dt = t - last_t,
+                                            .targets = targets,
+                                            .cameras = intrinsics,
+                                            .joints = states,
+                                            .disparity = perception.disparity()});
+        // Due on the loop's own clock (a recorded video's frame times run at the file's pace, not the wall's).
+        if (!commands.empty()) delay.push((sim ? t : now()) + s.latency, std::move(commands));
+      }
+      last_t = t;
+      if (!sim) {
+        deliver(now());
+        actuators.tick();
       }
       clock.lap("control");
 
       row.t = t;
       row.command.clear();
       row.position.clear();
-      for (JointRole r : roles) {
-        row.command.push_back(commanded[static_cast<size_t>(r)]);
-        row.position.push_back(world.joint_position(r));
+      for (const auto& j : joints) {
+        row.command.push_back(commanded[j]);
+        double q = std::nan("");
+        if (sim) {
+          q = sim->world.joint_position(j);
+        } else {
+          for (const auto& st : states)
+            if (st.joint == j) q = st.position;
+        }
+        row.position.push_back(q);
       }
-      row.truth = {in_view_pixel(images[0]), in_view_pixel(images[1])};
+      row.truth.clear();
+      for (const Frame& f : images) row.truth.push_back(in_view_pixel(f));
       perception.log(row);
-      for (const Frame& f : images)
-        row.extra.push_back(f.truth && stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
+      if (sim)
+        for (const Frame& f : images)
+          row.extra.push_back(f.truth && sim->stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
       recorder.write(row);
-      if (archive) {
-        archive->add(images[0]);
-        archive_right->add(images[1]);
-      }
+      for (size_t c = 0; c < archives.size() && c < images.size(); ++c) archives[c].add(images[c]);
       clock.lap("log");
       recorder.video_frame(images, targets);
       clock.lap("video");
-      if (options.on_frame) options.on_frame({row, roles, images, targets, extra});
+      if (options.on_frame) options.on_frame({row, joints, images, targets, extra});
       if (k == frames / 2)
         if (auto* di = dynamic_cast<const DemocraticTracker*>(&perception.dominant()))
-          save_saliency(*di, images[0], dir / "saliency");
+          save_saliency(*di, images[perception.dominant_index()], dir / "saliency");
 
-      if (progress && (k % 30 == 0 || k + 1 == frames)) {
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-        std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ", static_cast<int>(100 * (k + 1) / frames),
-                     t, s.duration, wall > 0 ? t / wall : 0.0);
+      if (options.progress && (k % 30 == 0 || k + 1 == frames)) {
+        std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ",
+                     static_cast<int>(100 * std::min(1.0, t / s.duration)), t, s.duration,
+                     wall() > 0 ? t / wall() : 0.0);
       }
     }
-  } catch (const TransportError& e) {
-    // The line is gone: stop what can be stopped, keep what was recorded, and say so.
-    summary_note = std::string("stopped: ") + e.what();
-    servos.stop();
+  } catch (const std::exception& e) {
+    // Whatever failed, the head goes to rest (where the line still carries it), and what ran is kept.
+    note = std::string("stopped: ") + e.what();
   }
-  if (summary_note == "interrupted") {
-    try {
-      actuators.rest();
-      follow_board();
-    } catch (const TransportError&) {
-      servos.stop();
-    }
+  try {
+    actuators.rest();
+    follow_board();
+  } catch (const std::exception&) {
+    if (sim) sim->drives->stop();
   }
-  if (progress) std::fprintf(stderr, "\n");
+  if (options.progress) std::fprintf(stderr, "\n");
   recorder.finish();
-  if (archive) {
-    archive->finish();
-    archive_right->finish();
-  }
+  for (auto& a : archives) a.finish();
 
   RunSummary summary;
   const auto end = std::chrono::steady_clock::now();
-  summary.sim_seconds = world.time();
+  summary.sim_seconds = sim ? sim->world.time() : 0.0;
   summary.wall_seconds = std::chrono::duration<double>(end - wall_start).count();
   summary.setup_seconds = std::chrono::duration<double>(loop_start - wall_start).count();
   const double loop_seconds = std::chrono::duration<double>(end - loop_start).count();
   summary.loop_real_time_factor = loop_seconds > 0 ? summary.sim_seconds / loop_seconds : 0.0;
   summary.frames = k;
-  summary.note = summary_note;
+  summary.note = note;
   summary.physics_steps = steps;
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
-  summary.renderer = cameras.context_description();
+  summary.renderer = sim ? sim->cameras->context_description() : rig.cameras.type + ": " + rig.cameras.sources[0];
   summary.stage_seconds = clock.totals();
-  return summary;
-}
-
-// The hardware loop: real (or recorded) cameras, a serial board, the wall clock. No simulator, so no ground truth.
-RunSummary run_hardware_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  if (rig.actuators.type == "sim")
-    throw ConfigError(rig.file.string(), 0, "actuators",
-                      "real cameras drive a real (or emulated) board, not the simulator");
-  if (s.tracker.type == "truth")
-    throw ConfigError(s.file.string(), 0, "tracker", "real cameras have no ground truth: use the democratic tracker");
-  // The head's description: its URDF for limits, its MJCF for the eyes' field of view.
-  const auto urdf = read_urdf_limits(urdf_of(s.head_file));
-  const double fovy = World::describe_head(s.head_file).camera_fovy.at("left_eye");
-  VideoCameras cameras(rig.cameras.sources, rig.cameras.type == "v4l2", s.cameras.width, s.cameras.height,
-                       s.cameras.fps, fovy);
-
-  std::vector<JointRole> roles;
-  for (const auto& entry : urdf) roles.push_back(entry.first);
-  SerialConnection connection = connect_rig(rig, urdf_of(s.head_file));
-  SerialServoBackend* backend = connection.backend.get();
-  auto controller = make_controller(s, backend->capabilities());
-  const auto clock = [wall_start] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-  SafeActuators actuators(*backend, urdf, roles, controller->required_roles(), clock, SafetyOptions{}, s.initial_pose);
-
-  Perception perception(s, cameras.names().size());
-  const std::vector<std::string>& extra = perception.columns();
-  StageClock stages;
-  std::vector<JointRole> mapped;
-  for (const auto& c : backend->capabilities()) mapped.push_back(c.role);
-  Recorder recorder(dir, mapped, {"left_eye", "right_eye"}, s.cameras.fps, s.record_video, extra);
-
-  std::string note;
-  long k = 0;
-  LogRow row;
-  try {
-    for (; clock() < s.duration; ++k) {
-      if (options.interrupt && options.interrupt->load()) {
-        note = "interrupted";
-        break;
-      }
-      std::vector<Frame> images = cameras.grab(clock());
-      if (images.empty()) {
-        note = "the video ended";
-        break;
-      }
-      stages.start();
-      perception.see(images, stages);
-      const auto& targets = perception.targets();
-      const auto& disparity = perception.disparity();
-      std::vector<Intrinsics> intrinsics;
-      for (const auto& f : images) intrinsics.push_back(f.K);
-      const double t = images[0].t;
-      if (t >= s.controller_start - 1e-9)
-        actuators.write(controller->update(
-            {.t = t, .targets = targets, .cameras = intrinsics, .joints = backend->read(), .disparity = disparity}));
-      actuators.tick();
-      row.t = t;
-      row.command.clear();
-      row.position.clear();
-      for (const auto& st : backend->read()) {
-        row.command.push_back(actuators.sent(st.role));
-        row.position.push_back(st.position);
-      }
-      row.truth = {std::nullopt, std::nullopt};
-      perception.log(row);
-      recorder.write(row);
-      recorder.video_frame(images, targets);
-      if (options.on_frame) options.on_frame({row, mapped, images, targets, extra});
-    }
-  } catch (const TransportError& e) {
-    note = std::string("stopped: ") + e.what();
-  } catch (const std::exception& e) {
-    // Anything else on real hardware: the head still goes to rest and the run folder still closes.
-    note = std::string("stopped: ") + e.what();
-    try {
-      actuators.rest();
-    } catch (const TransportError&) {
-    }
-  }
-  if (note.rfind("stopped: ", 0) != 0) {
-    try {
-      actuators.rest();
-    } catch (const TransportError& e) {
-      note = std::string("stopped: ") + e.what();
-    }
-  }
-  recorder.finish();
-  RunSummary summary;
-  summary.wall_seconds = clock();
-  summary.sim_seconds = 0.0;
-  summary.frames = k;
-  summary.note = note;
-  summary.renderer = rig.cameras.type + ": " + rig.cameras.sources[0];
-  summary.stage_seconds = stages.totals();
   return summary;
 }
 
 }  // namespace
 
-RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
+void check_rig(const Scenario& s, const Rig& rig) {
+  const std::string file = rig.file.string();
   if (rig.cameras.type == "sim" && rig.actuators.type != "sim" && !rig.actuators.emulated())
-    throw ConfigError(rig.file.string(), 0, "cameras",
+    throw ConfigError(file, rig.cameras.line, "cameras",
                       "a real board moves a real head: its cameras must be real too (v4l2, or video to replay)");
+  if (rig.cameras.type != "sim" && rig.actuators.type == "sim")
+    throw ConfigError(file, rig.actuators.line, "actuators",
+                      "real cameras drive a real (or emulated) board, not the simulator");
+  if (rig.cameras.type == "sim" && rig.actuators.type != "sim" && rig.actuators.type != "minissc")
+    throw ConfigError(file, rig.actuators.line, "actuators.port",
+                      "a scenario run drives the simulated head: only the emulated Mini SSC (port: emulated) can "
+                      "stand in for its servos");
+  if (rig.cameras.type != "sim" && s.tracker.type == "truth")
+    throw ConfigError(s.file.string(), s.tracker.line, "tracker",
+                      "real cameras have no ground truth: use a tracker that looks at the images");
+  if (rig.cameras.sources.size() > s.head.cameras.size())
+    throw ConfigError(file, rig.cameras.line, "cameras",
+                      "head " + s.head.name + " has " + std::to_string(s.head.cameras.size()) + " camera(s)");
+  if (rig.actuators.type == "sim") return;
+  for (const auto& c : rig.actuators.joints)
+    if (!s.head.joint(c.joint))
+      throw ConfigError(file, c.line, "actuators.joints." + c.joint, "head " + s.head.name + " has no such joint");
+  // What the controller will command must have a channel.
+  std::vector<JointName> needed;
+  for (const JointNeed& need : controller_needs(s.controller))
+    if (auto j = s.head.find(need)) needed.push_back(*j);
+  if (s.controller.type == "script")
+    for (const auto& st : s.controller.as<ScriptOptions>().steps) needed.push_back(st.joint);
+  for (const auto& j : needed) {
+    bool mapped = false;
+    for (const auto& c : rig.actuators.joints) mapped = mapped || c.joint == j;
+    if (!mapped)
+      throw ConfigError(file, rig.actuators.joints_line, "actuators.joints",
+                        "the " + s.controller.type + " controller needs joint " + j + ", which the rig does not map");
+  }
+}
+
+RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
+  check_rig(scenario, rig);
   const fs::path out = options.out_dir;
   if (fs::exists(out)) throw std::invalid_argument("run folder already exists: " + out.string());
   const fs::path partial = out.string() + ".partial";
@@ -484,10 +466,12 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   fs::create_directories(partial);
   try {
     write_text(partial / "scenario.yaml", to_yaml(scenario));
-    RunSummary summary = rig.cameras.type == "sim" ? run_in(scenario, rig, partial, options)
-                                                   : run_hardware_in(scenario, rig, partial, options);
+    write_text(partial / "head.json",
+               head_json(scenario.head, scenario.cameras.width, scenario.cameras.height, scenario.cameras.fps));
+    RunSummary summary = run_in(scenario, rig, partial, options);
     nlohmann::ordered_json j;
     j["scenario"] = scenario.name;
+    j["head"] = scenario.head.name;
     j["sim_seconds"] = summary.sim_seconds;
     j["wall_seconds"] = summary.wall_seconds;
     j["frames"] = summary.frames;

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -74,13 +75,24 @@ class YamlReader {
                 std::optional<double> min = std::nullopt, std::optional<double> max = std::nullopt,
                 bool min_exclusive = false) const {
     const YAML::Node n = map[key];
-    const std::string k = join(path, key);
     if (!n) return fallback;
+    return checked(n, join(path, key), min, max, min_exclusive);
+  }
+
+  // A number in range, or a message naming the key.
+  double checked(const YAML::Node& n, const std::string& k, std::optional<double> min = std::nullopt,
+                 std::optional<double> max = std::nullopt, bool min_exclusive = false) const {
     const double v = scalar<double>(n, k, "a number");
     if (min && (v < *min || (min_exclusive && v == *min)))
       fail(n, k, "must be " + std::string(min_exclusive ? "greater than " : "at least ") + fmt(*min) + ", got " + n.Scalar());
     if (max && v > *max) fail(n, k, "must be at most " + fmt(*max) + ", got " + n.Scalar());
     return v;
+  }
+
+  // [x, y]
+  Eigen::Vector2d pair(const YAML::Node& n, const std::string& k) const {
+    if (!n.IsSequence() || n.size() != 2) fail(n, k, "expected [x, y]");
+    return {scalar<double>(n[0], k, "a number"), scalar<double>(n[1], k, "a number")};
   }
 
   std::string text(const YAML::Node& map, const std::string& path, const char* key, const std::string& fallback) const {

@@ -2,41 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include "gazelab/core/units.hpp"
 
 namespace gazelab {
-namespace {
 
-const mjtNum* numeric(const mjModel* m, const std::string& name, int size) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
-  if (id < 0) return nullptr;
-  if (m->numeric_size[id] != size)
-    throw std::invalid_argument("<numeric name=\"" + name + "\"> needs " + std::to_string(size) + " values");
-  return m->numeric_data + m->numeric_adr[id];
+double kv_over_kp_of(const mjModel* m, int actuator) {
+  const mjtNum kp = m->actuator_gainprm[mjNGAIN * actuator];
+  return -m->actuator_biasprm[mjNBIAS * actuator + 2] / kp;
 }
 
-}  // namespace
-
-ServoModel ServoModel::from_model(const mjModel* m, JointRole role) {
-  const std::string name = "servo:" + std::string(role_name(role));
-  const mjtNum* p = numeric(m, name, 4);
-  if (!p) throw std::invalid_argument("the head file has no <numeric name=\"" + name + "\">");
-  const int j = mj_name2id(m, mjOBJ_JOINT, std::string(role_name(role)).c_str());
+ServoModel ServoModel::from_options(const HobbyServoOptions& o, double lower, double upper) {
   ServoModel s;
-  const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
-  s.joint_mid = 0.5 * (lo + hi);
-  s.joint_half = 0.5 * (hi - lo);
-  const double resolution = deg2rad(p[0]);
+  s.neutral_tick = o.neutral_tick;
+  s.joint_mid = 0.5 * (lower + upper);
+  s.joint_half = 0.5 * (upper - lower);
+  const double resolution = deg2rad(o.resolution_deg);
   s.half_ticks = static_cast<int>(std::lround(s.joint_half / resolution));
-  if (s.half_ticks < 1 || s.half_ticks > 127) throw std::invalid_argument(name + ": range needs 1..127 ticks a side");
+  if (s.half_ticks < 1 || s.half_ticks > 127)
+    throw std::invalid_argument("resolution_deg: the range needs 1..127 ticks a side");
   s.tick_angle = s.joint_half / s.half_ticks;  // shaft and joint agree at the ends
-  s.max_speed = deg2rad(p[1]);
-  s.max_accel = deg2rad(p[2]);
-  s.linkage = p[3];
-  if (s.linkage < 0.0 || s.linkage >= 0.5) throw std::invalid_argument(name + ": linkage must be in [0, 0.5)");
+  s.max_speed = deg2rad(o.max_speed_deg_s);
+  s.max_accel = deg2rad(o.max_accel_deg_s2);
+  s.linkage = o.linkage;
   return s;
 }
 
@@ -72,105 +63,181 @@ int ServoModel::tick_of_joint(double q) const {
   return std::abs(joint_of_tick(above) - q) < std::abs(joint_of_tick(below) - q) ? above : below;
 }
 
-SimActuators::SimActuators(World& world) : world_(world) {
-  const mjModel* m = world_.model();
-  if (const mjtNum* p = numeric(m, "servo_update_period", 1)) update_period_ = p[0];
-  const auto roles = world_.roles();
-  for (JointRole role : roles) {
-    Servo s{.role = role,
-            .actuator = world_.actuator_id(role),
-            .kv_over_kp = 0.0,
-            .model = ServoModel::from_model(m, role)};
-    if (s.actuator < 0) throw std::invalid_argument("the head has no actuator named " + std::string(role_name(role)));
-    const mjtNum kp = m->actuator_gainprm[mjNGAIN * s.actuator];
-    s.kv_over_kp = -m->actuator_biasprm[mjNBIAS * s.actuator + 2] / kp;
-    // Power-on: the servo holds where the joint is, and the first serial slots are staggered along the line.
-    s.shaft = s.model.shaft_of_joint(world_.joint_position(role));
-    s.target_shaft = s.shaft;
-    s.target_tick = s.model.tick_of_joint(world_.joint_position(role));
-    s.next_slot = world_.time() + update_period_ * static_cast<double>(servos_.size()) / roles.size();
-    servos_.push_back(s);
+HobbyServo::HobbyServo(const HobbyServoOptions& o, const DriveContext& ctx)
+    : JointDrive(ctx.joint),
+      model_(ServoModel::from_options(o, ctx.lower, ctx.upper)),
+      kv_over_kp_(ctx.kv_over_kp),
+      update_period_(o.update_period) {
+  // Power-on: the servo holds where the joint is, and the first serial slots are staggered along the line.
+  shaft_ = model_.shaft_of_joint(ctx.q0);
+  target_shaft_ = shaft_;
+  target_tick_ = model_.tick_of_joint(ctx.q0);
+  next_slot_ = ctx.t0 + update_period_ * static_cast<double>(ctx.index) / static_cast<double>(ctx.count);
+}
+
+JointCapabilities HobbyServo::capabilities() const {
+  return {.joint = joint_,
+          .min_position = model_.joint_of_tick(model_.min_tick()),
+          .max_position = model_.joint_of_tick(model_.max_tick()),
+          .max_velocity = model_.max_speed * model_.joint_rate_of_shaft(0.0),
+          .resolution = 2.0 * model_.joint_half / (2 * model_.half_ticks),
+          .position_mode = true,
+          .velocity_mode = false,
+          .speed_mode = false};
+}
+
+void HobbyServo::command(const JointCommand& c) {
+  if (c.mode != CommandMode::position)
+    throw std::invalid_argument("joint " + joint_ + ": a hobby servo takes position commands only");
+  pending_tick_ = model_.tick_of_joint(c.value);
+}
+
+void HobbyServo::stop(double q) {
+  pending_tick_ = -1;
+  target_tick_ = model_.tick_of_joint(q);
+  target_shaft_ = (target_tick_ - model_.neutral_tick) * model_.tick_angle;
+}
+
+double HobbyServo::advance(double t, double dt) {
+  while (t + 1e-9 >= next_slot_) {
+    if (pending_tick_ >= 0) {
+      target_tick_ = pending_tick_;
+      target_shaft_ = (target_tick_ - model_.neutral_tick) * model_.tick_angle;
+      pending_tick_ = -1;
+    }
+    next_slot_ += update_period_;
+  }
+  // Time-optimal approach under speed and acceleration limits: brake so as to stop on the target.
+  const double err = target_shaft_ - shaft_;
+  const double a = model_.max_accel;
+  const double v_want = std::copysign(std::min(model_.max_speed, std::sqrt(2.0 * a * std::abs(err))), err);
+  shaft_rate_ += std::clamp(v_want - shaft_rate_, -a * dt, a * dt);
+  const double next = shaft_ + shaft_rate_ * dt;
+  if ((target_shaft_ - next) * err <= 0.0) {
+    shaft_ = target_shaft_;
+    shaft_rate_ = 0.0;
+  } else {
+    shaft_ = next;
+  }
+  const double q_ref = model_.joint_of_shaft(shaft_);
+  const double qd_ref = model_.joint_rate_of_shaft(shaft_) * shaft_rate_;
+  return q_ref + kv_over_kp_ * qd_ref;
+}
+
+DcVelocityDrive::DcVelocityDrive(const DcVelocityOptions& o, const DriveContext& ctx)
+    : JointDrive(ctx.joint),
+      options_(o),
+      lower_(ctx.lower),
+      upper_(ctx.upper),
+      kv_over_kp_(ctx.kv_over_kp),
+      max_v_(deg2rad(o.max_velocity_deg_s)),
+      max_a_(deg2rad(o.max_accel_deg_s2)),
+      ref_(ctx.q0) {}
+
+JointCapabilities DcVelocityDrive::capabilities() const {
+  return {.joint = joint_,
+          .min_position = lower_,
+          .max_position = upper_,
+          .max_velocity = max_v_,
+          .resolution = options_.encoder_counts_per_rev > 0 ? 2.0 * std::numbers::pi / options_.encoder_counts_per_rev
+                                                            : 0.0,
+          .position_mode = true,
+          .velocity_mode = true,
+          .speed_mode = true};
+}
+
+void DcVelocityDrive::command(const JointCommand& c) {
+  mode_ = c.mode;
+  wanted_ = c.value;
+  speed_ = c.mode == CommandMode::position_speed ? std::min(std::abs(c.speed), max_v_) : max_v_;
+}
+
+void DcVelocityDrive::stop(double) {
+  mode_ = CommandMode::velocity;
+  wanted_ = 0.0;
+}
+
+double DcVelocityDrive::advance(double, double dt) {
+  // The velocity the motor is asked for: a rate, or a P loop on position (capped at the move's speed).
+  double v = mode_ == CommandMode::velocity ? wanted_
+                                            : std::clamp(options_.position_gain * (wanted_ - ref_), -speed_, speed_);
+  v = std::clamp(v, -max_v_, max_v_);
+  rate_ += std::clamp(v - rate_, -max_a_ * dt, max_a_ * dt);
+  ref_ += rate_ * dt;
+  // The mechanical stops: the motor stalls against them.
+  if (ref_ <= lower_ || ref_ >= upper_) {
+    ref_ = std::clamp(ref_, lower_, upper_);
+    rate_ = 0.0;
+  }
+  return ref_ + kv_over_kp_ * rate_;
+}
+
+JointState DcVelocityDrive::read(double q, double qd) const {
+  if (options_.encoder_counts_per_rev <= 0) return {joint_, q, qd};
+  const double count = 2.0 * std::numbers::pi / options_.encoder_counts_per_rev;
+  return {joint_, std::round(q / count) * count, qd};
+}
+
+SimActuators::SimActuators(World& world, std::vector<std::unique_ptr<JointDrive>> drives) : world_(world) {
+  for (auto& d : drives) {
+    const int j = world_.joint_id(d->joint());
+    const int a = world_.actuator_id(d->joint());
+    if (j < 0) throw std::invalid_argument("the head's MJCF has no joint " + d->joint());
+    if (a < 0) throw std::invalid_argument("the head's MJCF has no actuator named " + d->joint());
+    if (d->command_period() > 0 && (update_period_ == 0 || d->command_period() < update_period_))
+      update_period_ = d->command_period();
+    slots_.push_back({std::move(d), j, a});
   }
   advance();
 }
 
-SimActuators::Servo& SimActuators::find(JointRole role) {
-  for (auto& s : servos_)
-    if (s.role == role) return s;
-  throw std::invalid_argument("this head has no joint " + std::string(role_name(role)));
+JointDrive& SimActuators::drive(const JointName& joint) const {
+  for (const auto& s : slots_)
+    if (s.drive->joint() == joint) return *s.drive;
+  throw std::invalid_argument("this head has no joint " + joint);
 }
 
-const ServoModel& SimActuators::servo(JointRole role) const {
-  return const_cast<SimActuators*>(this)->find(role).model;
+const ServoModel& SimActuators::servo(const JointName& joint) const {
+  auto* s = dynamic_cast<const HobbyServo*>(&drive(joint));
+  if (!s) throw std::invalid_argument("joint " + joint + " is not a hobby servo");
+  return s->model();
 }
 
-int SimActuators::target_tick(JointRole role) const { return const_cast<SimActuators*>(this)->find(role).target_tick; }
+int SimActuators::target_tick(const JointName& joint) const {
+  auto* s = dynamic_cast<const HobbyServo*>(&drive(joint));
+  if (!s) throw std::invalid_argument("joint " + joint + " is not a hobby servo");
+  return s->target_tick();
+}
 
 std::vector<JointCapabilities> SimActuators::capabilities() const {
   std::vector<JointCapabilities> caps;
-  for (const auto& s : servos_) {
-    caps.push_back({.role = s.role,
-                    .min_position = s.model.joint_of_tick(s.model.min_tick()),
-                    .max_position = s.model.joint_of_tick(s.model.max_tick()),
-                    .max_velocity = s.model.max_speed * s.model.joint_rate_of_shaft(0.0),
-                    .resolution = 2.0 * s.model.joint_half / (2 * s.model.half_ticks),
-                    .position_mode = true,
-                    .velocity_mode = false});
-  }
+  for (const auto& s : slots_) caps.push_back(s.drive->capabilities());
   return caps;
 }
 
 void SimActuators::write(const std::vector<JointCommand>& commands) {
-  for (const auto& c : commands) {
-    if (c.mode != CommandMode::position) throw std::invalid_argument("hobby servos take position commands only");
-    Servo& s = find(c.role);
-    s.pending_tick = s.model.tick_of_joint(c.value);
-  }
+  for (const auto& c : commands) drive(c.joint).command(c);
 }
 
 std::vector<JointState> SimActuators::read() {
   std::vector<JointState> out;
-  for (const auto& s : servos_) out.push_back({s.role, world_.joint_position(s.role), world_.joint_velocity(s.role)});
+  for (const auto& s : slots_) {
+    const double q = world_.data()->qpos[world_.model()->jnt_qposadr[s.joint_id]];
+    const double qd = world_.data()->qvel[world_.model()->jnt_dofadr[s.joint_id]];
+    out.push_back(s.drive->read(q, qd));
+  }
   return out;
 }
 
 void SimActuators::stop() {
-  for (auto& s : servos_) {
-    s.pending_tick = -1;
-    s.target_tick = s.model.tick_of_joint(world_.joint_position(s.role));
-    s.target_shaft = (s.target_tick - s.model.neutral_tick) * s.model.tick_angle;
-  }
+  for (auto& s : slots_) s.drive->stop(world_.joint_position(s.drive->joint()));
 }
 
 void SimActuators::advance() {
   const double t = world_.time();
   const double dt = world_.timestep();
   mjData* d = world_.data();
-  for (auto& s : servos_) {
-    while (t + 1e-9 >= s.next_slot) {
-      if (s.pending_tick >= 0) {
-        s.target_tick = s.pending_tick;
-        s.target_shaft = (s.target_tick - s.model.neutral_tick) * s.model.tick_angle;
-        s.pending_tick = -1;
-      }
-      s.next_slot += update_period_;
-    }
-    // Time-optimal approach under speed and acceleration limits: brake so as to stop on the target.
-    const double err = s.target_shaft - s.shaft;
-    const double a = s.model.max_accel;
-    const double v_want = std::copysign(std::min(s.model.max_speed, std::sqrt(2.0 * a * std::abs(err))), err);
-    s.shaft_rate += std::clamp(v_want - s.shaft_rate, -a * dt, a * dt);
-    const double next = s.shaft + s.shaft_rate * dt;
-    if ((s.target_shaft - next) * err <= 0.0) {
-      s.shaft = s.target_shaft;
-      s.shaft_rate = 0.0;
-    } else {
-      s.shaft = next;
-    }
-    const double q_ref = s.model.joint_of_shaft(s.shaft);
-    const double qd_ref = s.model.joint_rate_of_shaft(s.shaft) * s.shaft_rate;
-    d->ctrl[s.actuator] = q_ref + s.kv_over_kp * qd_ref;
-  }
+  for (auto& s : slots_) d->ctrl[s.actuator] = s.drive->advance(t, dt);
 }
 
 }  // namespace gazelab

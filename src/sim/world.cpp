@@ -36,13 +36,16 @@ mjModel* load_file(const std::filesystem::path& file) {
 
 }  // namespace
 
-HeadDescription World::describe_head(const std::filesystem::path& head_file) {
+MjcfFacts World::describe_head(const std::filesystem::path& head_file) {
   mjModel* m = load_file(head_file);
-  HeadDescription d;
-  for (JointRole role : kAllRoles) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, std::string(role_name(role)).c_str());
-    if (j >= 0) d.ranges[role] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
-  }
+  MjcfFacts d;
+  for (int j = 0; j < m->njnt; ++j)
+    if (const char* name = mj_id2name(m, mjOBJ_JOINT, j); name && m->jnt_limited[j])
+      d.ranges[name] = {m->jnt_range[2 * j], m->jnt_range[2 * j + 1]};
+  for (int a = 0; a < m->nu; ++a)
+    if (const char* name = mj_id2name(m, mjOBJ_ACTUATOR, a)) d.actuators.push_back(name);
+  for (int s = 0; s < m->nsite; ++s)
+    if (const char* name = mj_id2name(m, mjOBJ_SITE, s)) d.sites.push_back(name);
   for (int c = 0; c < m->ncam; ++c) d.camera_fovy[mj_id2name(m, mjOBJ_CAMERA, c)] = m->cam_fovy[c] * mjPI / 180.0;
   d.offscreen_width = m->vis.global.offwidth;
   d.offscreen_height = m->vis.global.offheight;
@@ -77,10 +80,11 @@ World::World(const SceneSpec& spec) {
   model_->opt.timestep = spec.timestep;
   data_ = mj_makeData(model_);
 
-  for (JointRole role : kAllRoles) {
-    const std::string name(role_name(role));
-    joint_of_role_.push_back(mj_name2id(model_, mjOBJ_JOINT, name.c_str()));
-    actuator_of_role_.push_back(mj_name2id(model_, mjOBJ_ACTUATOR, name.c_str()));
+  for (const auto& joint : spec.joints) {
+    const int j = mj_name2id(model_, mjOBJ_JOINT, joint.c_str());
+    if (j < 0) continue;
+    joints_.push_back(joint);
+    ids_[joint] = {j, mj_name2id(model_, mjOBJ_ACTUATOR, joint.c_str())};
   }
   mj_forward(model_, data_);
 }
@@ -93,24 +97,24 @@ World::~World() {
 void World::step() { mj_step(model_, data_); }
 void World::forward() { mj_forward(model_, data_); }
 
-std::vector<JointRole> World::roles() const {
-  std::vector<JointRole> out;
-  for (JointRole role : kAllRoles)
-    if (has_role(role)) out.push_back(role);
-  return out;
+int World::joint_id(const JointName& joint) const {
+  const auto it = ids_.find(joint);
+  return it == ids_.end() ? mj_name2id(model_, mjOBJ_JOINT, joint.c_str()) : it->second.first;
+}
+int World::actuator_id(const JointName& joint) const {
+  const auto it = ids_.find(joint);
+  return it == ids_.end() ? mj_name2id(model_, mjOBJ_ACTUATOR, joint.c_str()) : it->second.second;
 }
 
-int World::joint_id(JointRole role) const { return joint_of_role_[static_cast<size_t>(role)]; }
-int World::actuator_id(JointRole role) const { return actuator_of_role_[static_cast<size_t>(role)]; }
-
-double World::joint_position(JointRole role) const {
-  return data_->qpos[model_->jnt_qposadr[joint_id(role)]];
+double World::joint_position(const JointName& joint) const {
+  return data_->qpos[model_->jnt_qposadr[joint_id(joint)]];
 }
-double World::joint_velocity(JointRole role) const {
-  return data_->qvel[model_->jnt_dofadr[joint_id(role)]];
+double World::joint_velocity(const JointName& joint) const {
+  return data_->qvel[model_->jnt_dofadr[joint_id(joint)]];
 }
-void World::set_joint_position(JointRole role, double q) {
-  const int j = joint_id(role);
+void World::set_joint_position(const JointName& joint, double q) {
+  const int j = joint_id(joint);
+  if (j < 0) throw std::invalid_argument("the model has no joint " + joint);
   data_->qpos[model_->jnt_qposadr[j]] = q;
   data_->qvel[model_->jnt_dofadr[j]] = 0.0;
 }

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <filesystem>
 
+#include "gazelab/scenario/components.hpp"
+#include "gazelab/scenario/head_file.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
@@ -19,6 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+const HeadSpec& uc9() {
+  static const HeadSpec head = load_head("uc9");
+  return head;
+}
+
 StimulusSpec pendulum() {
   StimulusSpec s;
   s.type = StimulusType::pendulum;
@@ -27,7 +34,8 @@ StimulusSpec pendulum() {
 
 std::unique_ptr<World> pendulum_world() {
   return std::make_unique<World>(SceneSpec{.models_dir = data_dir() / "models",
-                                           .head_file = data_dir() / "models/heads/uc9.xml",
+                                           .head_file = uc9().mjcf,
+                                           .joints = uc9().joint_names(),
                                            .stimulus_mjcf = Stimuli::mjcf(pendulum()),
                                            .timestep = 0.001});
 }
@@ -46,7 +54,7 @@ BENCHMARK(BM_RenderReadback)->Args({160, 120})->Args({320, 240})->Args({640, 480
 
 void BM_PhysicsStep(benchmark::State& state) {
   auto world = pendulum_world();
-  SimActuators servos(*world);
+  SimActuators servos(*world, make_drives(uc9(), *world));
   for (auto _ : state) {
     servos.advance();
     world->step();

@@ -1,2 +1,2 @@
-head: bad_head.xml
+head: ./bad_head
 duration: 1

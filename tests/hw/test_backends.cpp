@@ -17,23 +17,23 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const std::vector<JointRole> kEyesAndNeck{JointRole::neck_pan, JointRole::neck_tilt, JointRole::left_eye_pan,
-                                          JointRole::left_eye_tilt};
+const std::vector<JointName> kEyesAndNeck{"neck_pan", "neck_tilt", "left_eye_pan",
+                                          "left_eye_tilt"};
 
-std::vector<JointCapabilities> urdf_caps() { return capabilities_of(read_urdf_limits(data_dir() / "models/heads/uc9.urdf")); }
+std::vector<JointCapabilities> urdf_caps() { return capabilities_of(read_urdf_limits(test::head().urdf)); }
 
 // Table 1 resolutions as ticks per degree around the Mini SSC's centre 127; 10 us per degree on a Maestro.
 std::vector<JointCalibration> mini_ssc_calibration() {
-  return {{JointRole::neck_pan, 0, 127, 1, 1 / 0.71},
-          {JointRole::neck_tilt, 1, 127, -1, 1 / 0.17},
-          {JointRole::left_eye_pan, 2, 127, 1, 1 / 0.37},
-          {JointRole::left_eye_tilt, 9, 127, 1, 1 / 0.28}};  // servo 9: on the second board
+  return {{"neck_pan", 0, 127, 1, 1 / 0.71},
+          {"neck_tilt", 1, 127, -1, 1 / 0.17},
+          {"left_eye_pan", 2, 127, 1, 1 / 0.37},
+          {"left_eye_tilt", 9, 127, 1, 1 / 0.28}};  // servo 9: on the second board
 }
 std::vector<JointCalibration> maestro_calibration() {
-  return {{JointRole::neck_pan, 0, 1500, 1, 10.0},
-          {JointRole::neck_tilt, 1, 1500, -1, 10.0},
-          {JointRole::left_eye_pan, 2, 1500, 1, 10.0, {{-21.4, 1300}, {0, 1500}, {21.4, 1730}}},  // linkage table
-          {JointRole::left_eye_tilt, 3, 1500, 1, 10.0}};
+  return {{"neck_pan", 0, 1500, 1, 10.0},
+          {"neck_tilt", 1, 1500, -1, 10.0},
+          {"left_eye_pan", 2, 1500, 1, 10.0, {{-21.4, 1300}, {0, 1500}, {21.4, 1730}}},  // linkage table
+          {"left_eye_tilt", 3, 1500, 1, 10.0}};
 }
 
 template <typename Pred>
@@ -50,9 +50,9 @@ TEST(MiniSscBackend, BytesOverAPtyReachTheEmulator) {
   auto pty = PtyPair::open();
   EmulatorThread board(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
   MiniSscBackend backend(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
-  backend.write({{JointRole::left_eye_pan, CommandMode::position, deg2rad(3.7)},
-                 {JointRole::neck_tilt, CommandMode::position, deg2rad(-1.7)},
-                 {JointRole::left_eye_tilt, CommandMode::position, deg2rad(2.8)}});
+  backend.write({{"left_eye_pan", CommandMode::position, deg2rad(3.7)},
+                 {"neck_tilt", CommandMode::position, deg2rad(-1.7)},
+                 {"left_eye_tilt", CommandMode::position, deg2rad(2.8)}});
   ASSERT_TRUE(eventually([&] { return board.packets() == 3; }));
   EXPECT_EQ(board.mini_ssc_position(2), 137);  // 127 + 3.7 / 0.37
   EXPECT_EQ(board.mini_ssc_position(1), 137);  // direction -1
@@ -63,17 +63,17 @@ TEST(MaestroBackend, SetTargetGetPositionAndErrorsOverAPty) {
   auto pty = PtyPair::open();
   EmulatorThread board(EmulatorThread::Kind::maestro, std::move(pty.device));
   MaestroBackend backend(std::move(pty.host), maestro_calibration(), urdf_caps());
-  backend.write({{JointRole::neck_pan, CommandMode::position, deg2rad(10.0)}});
+  backend.write({{"neck_pan", CommandMode::position, deg2rad(10.0)}});
   ASSERT_TRUE(eventually([&] { return board.maestro_target(0) == 1600 * 4; }));
   const auto states = backend.read();
   EXPECT_NEAR(rad2deg(states[0].position), 10.0, 0.05);
   EXPECT_EQ(backend.errors(), 0);
   // The linkage table: 10.7 deg is halfway between 0 and 21.4 deg -> 1615 us.
-  backend.write({{JointRole::left_eye_pan, CommandMode::position, deg2rad(10.7)}});
+  backend.write({{"left_eye_pan", CommandMode::position, deg2rad(10.7)}});
   ASSERT_TRUE(eventually([&] { return board.maestro_target(2) == 1615 * 4; }));
   // Slewing at a set speed: Get Position answers the way there.
-  backend.set_speed(JointRole::neck_pan, 20);  // 20 quarter-us / 10 ms = 50 us/s = 5 deg/s
-  backend.write({{JointRole::neck_pan, CommandMode::position, deg2rad(-10.0)}});
+  backend.set_speed("neck_pan", 20);  // 20 quarter-us / 10 ms = 50 us/s = 5 deg/s
+  backend.write({{"neck_pan", CommandMode::position, deg2rad(-10.0)}});
   double mid = 10.0;
   ASSERT_TRUE(eventually([&] { return (mid = rad2deg(backend.read()[0].position)) < 9.5; }, 3000ms));
   EXPECT_GT(mid, -5.0);  // 20 deg at 5 deg/s takes 4 s: it is on its way, not there
@@ -84,26 +84,27 @@ TEST(MaestroBackend, PololuFormWithDeviceNumber) {
   auto pty = PtyPair::open();
   EmulatorThread board(EmulatorThread::Kind::maestro, std::move(pty.device), 12);
   MaestroBackend backend(std::move(pty.host), maestro_calibration(), urdf_caps(), 12);
-  backend.write({{JointRole::neck_tilt, CommandMode::position, deg2rad(5.0)}});
+  backend.write({{"neck_tilt", CommandMode::position, deg2rad(5.0)}});
   ASSERT_TRUE(eventually([&] { return board.maestro_target(1) == 1450 * 4; }));
   EXPECT_EQ(backend.errors(), 0);
 }
 
 // The conformance suite: the same command sequence, the same joint behaviour within each backend's resolution.
 // For the simulator that is where the joint settles; for a board, the angle its decoded pulse stands for.
-const std::vector<std::pair<JointRole, double>> kSequence{
-    {JointRole::left_eye_pan, 12.0}, {JointRole::neck_pan, -30.0}, {JointRole::left_eye_tilt, -9.5},
-    {JointRole::neck_tilt, 7.25},    {JointRole::left_eye_pan, -40.0 /* beyond the range: clamped */}};
+const std::vector<std::pair<JointName, double>> kSequence{
+    {"left_eye_pan", 12.0}, {"neck_pan", -30.0}, {"left_eye_tilt", -9.5},
+    {"neck_tilt", 7.25},    {"left_eye_pan", -40.0 /* beyond the range: clamped */}};
 
-double expected_deg(JointRole role, double deg) {
+double expected_deg(JointName role, double deg) {
   for (const auto& c : urdf_caps())
-    if (c.role == role) return std::clamp(deg, rad2deg(c.min_position), rad2deg(c.max_position));
+    if (c.joint == role) return std::clamp(deg, rad2deg(c.min_position), rad2deg(c.max_position));
   return deg;
 }
 
 TEST(Conformance, SimulatedServos) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
   for (const auto& [role, deg] : kSequence) {
     servos.write({{role, CommandMode::position, deg2rad(deg)}});
     const double until = world->time() + 1.0;
@@ -113,7 +114,7 @@ TEST(Conformance, SimulatedServos) {
     }
     const auto& m = servos.servo(role);
     const double tick = rad2deg(m.tick_angle) * 1.1;  // the linkage makes ticks up to 10% larger at the ends
-    EXPECT_NEAR(rad2deg(world->joint_position(role)), expected_deg(role, deg), tick) << role_name(role);
+    EXPECT_NEAR(rad2deg(world->joint_position(role)), expected_deg(role, deg), tick) << role;
   }
 }
 
@@ -127,9 +128,9 @@ TEST(Conformance, MiniSscOverPty) {
     backend.write({{role, CommandMode::position, deg2rad(deg)}});
     ++sent;
     ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
-    const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.role == role; });
+    const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == role; });
     const double got = rad2deg(c.to_joint(*board.mini_ssc_position(c.channel)));
-    EXPECT_NEAR(got, expected_deg(role, deg), 0.5 / c.per_degree + 1e-9) << role_name(role);
+    EXPECT_NEAR(got, expected_deg(role, deg), 0.5 / c.per_degree + 1e-9) << role;
   }
 }
 
@@ -140,12 +141,12 @@ TEST(Conformance, MaestroOverPty) {
   MaestroBackend backend(std::move(pty.host), cal, urdf_caps());
   for (const auto& [role, deg] : kSequence) {
     backend.write({{role, CommandMode::position, deg2rad(deg)}});
-    const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.role == role; });
+    const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == role; });
     // A quarter-microsecond is the Maestro's resolution; the emulator takes a moment to read the line.
     const double tolerance = 0.125 / c.per_degree + 0.01;
     auto got = [&] { return rad2deg(c.to_joint(board.maestro_position(c.channel) / 4.0)); };
     EXPECT_TRUE(eventually([&] { return std::abs(got() - expected_deg(role, deg)) <= tolerance; }))
-        << role_name(role) << ": " << got() << " deg";
+        << role << ": " << got() << " deg";
   }
 }
 
@@ -180,22 +181,22 @@ struct SafetyRig {
   SafetyRig() {
     board = std::make_unique<EmulatorThread>(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
     backend = std::make_unique<MiniSscBackend>(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
-    std::map<JointRole, double> assumed{{JointRole::neck_pan, deg2rad(5.0)}};
-    safe = std::make_unique<SafeActuators>(*backend, read_urdf_limits(data_dir() / "models/heads/uc9.urdf"),
-                                           test::empty_world()->roles(), kEyesAndNeck, [this] { return now; },
+    std::map<JointName, double> assumed{{"neck_pan", deg2rad(5.0)}};
+    safe = std::make_unique<SafeActuators>(*backend, read_urdf_limits(test::head().urdf),
+                                           test::head().joint_names(), kEyesAndNeck, [this] { return now; },
                                            SafetyOptions{}, assumed);
   }
 };
 
 TEST(SafeActuators, RampsFromTheAssumedPoseAtTheVelocityLimit) {
   SafetyRig rig;
-  rig.safe->write({{JointRole::neck_pan, CommandMode::position, deg2rad(60.0)}});
-  EXPECT_NEAR(rad2deg(rig.safe->sent(JointRole::neck_pan)), 5.0, 1e-9);  // no jump at t = 0
-  const double vmax = read_urdf_limits(data_dir() / "models/heads/uc9.urdf").at(JointRole::neck_pan).velocity;
+  rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(60.0)}});
+  EXPECT_NEAR(rad2deg(rig.safe->sent("neck_pan")), 5.0, 1e-9);  // no jump at t = 0
+  const double vmax = read_urdf_limits(test::head().urdf).at("neck_pan").velocity;
   for (int k = 1; k <= 10; ++k) {
     rig.now = 0.02 * k;
-    rig.safe->write({{JointRole::neck_pan, CommandMode::position, deg2rad(60.0)}});
-    EXPECT_NEAR(rig.safe->sent(JointRole::neck_pan), deg2rad(5.0) + vmax * rig.now, 1e-9);
+    rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(60.0)}});
+    EXPECT_NEAR(rig.safe->sent("neck_pan"), deg2rad(5.0) + vmax * rig.now, 1e-9);
   }
 }
 
@@ -203,18 +204,18 @@ TEST(SafeActuators, ClampsToTheUrdfLimits) {
   SafetyRig rig;
   for (int k = 1; k <= 200; ++k) {
     rig.now = 0.02 * k;
-    rig.safe->write({{JointRole::left_eye_pan, CommandMode::position, deg2rad(80.0)},
-                     {JointRole::neck_tilt, CommandMode::position, -3.0}});
+    rig.safe->write({{"left_eye_pan", CommandMode::position, deg2rad(80.0)},
+                     {"neck_tilt", CommandMode::position, -3.0}});
   }
-  EXPECT_NEAR(rad2deg(rig.safe->sent(JointRole::left_eye_pan)), 21.4, 1e-4);  // the URDF keeps 6 decimals of rad
-  EXPECT_NEAR(rad2deg(rig.safe->sent(JointRole::neck_tilt)), -20.1, 1e-4);
+  EXPECT_NEAR(rad2deg(rig.safe->sent("left_eye_pan")), 21.4, 1e-4);  // the URDF keeps 6 decimals of rad
+  EXPECT_NEAR(rad2deg(rig.safe->sent("neck_tilt")), -20.1, 1e-4);
 }
 
 TEST(SafeActuators, WatchdogStopsMotionWithin100msOfTheLastCommand) {
   SafetyRig rig;
   for (int k = 1; k <= 10; ++k) {
     rig.now = 0.02 * k;
-    rig.safe->write({{JointRole::neck_pan, CommandMode::position, deg2rad(80.0)}});
+    rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(80.0)}});
   }
   const double last_command = rig.now;
   double stopped_at = -1, held = 0;
@@ -223,27 +224,27 @@ TEST(SafeActuators, WatchdogStopsMotionWithin100msOfTheLastCommand) {
     rig.safe->tick();
     if (rig.safe->stopped() && stopped_at < 0) {
       stopped_at = rig.now;
-      held = rig.safe->sent(JointRole::neck_pan);
+      held = rig.safe->sent("neck_pan");
     }
   }
   ASSERT_GT(stopped_at, 0);
   EXPECT_LE(stopped_at - last_command, 0.1 + 1e-9);
-  EXPECT_EQ(rig.safe->sent(JointRole::neck_pan), held);  // no motion after the stop
+  EXPECT_EQ(rig.safe->sent("neck_pan"), held);  // no motion after the stop
   EXPECT_LT(rad2deg(held), 80.0);
 }
 
 TEST(SafeActuators, RefusesRigsThatDoNotFitTheHeadOrTheController) {
   auto pty = PtyPair::open();
   MiniSscBackend backend(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
-  const auto limits = read_urdf_limits(data_dir() / "models/heads/uc9.urdf");
+  const auto limits = read_urdf_limits(test::head().urdf);
   auto clock = [] { return 0.0; };
   // The controller needs the right eye, which this rig does not map.
-  EXPECT_THROW(SafeActuators(backend, limits, test::empty_world()->roles(),
-                             {JointRole::right_eye_pan}, clock, {}, std::map<JointRole, double>{}),
+  EXPECT_THROW(SafeActuators(backend, limits, test::head().joint_names(),
+                             {"right_eye_pan"}, clock, {}, std::map<JointName, double>{}),
                std::invalid_argument);
   // A head without eyes cannot take a rig that maps them.
-  EXPECT_THROW(SafeActuators(backend, limits, {JointRole::neck_pan, JointRole::neck_tilt}, {}, clock, {},
-                             std::map<JointRole, double>{}),
+  EXPECT_THROW(SafeActuators(backend, limits, {"neck_pan", "neck_tilt"}, {}, clock, {},
+                             std::map<JointName, double>{}),
                std::invalid_argument);
 }
 

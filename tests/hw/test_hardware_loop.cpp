@@ -95,21 +95,21 @@ TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
   // The same head, now on the hardware loop: frames from the recording, commands to the emulated Mini SSC.
   Rig rig = load_rig(data_dir() / "rigs/uc9_emulated.yaml");
   rig.cameras.type = "video";
-  rig.cameras.sources = {(dir / "sim/frames/%06d.png").string(), (dir / "sim/frames_right/%06d.png").string()};
+  rig.cameras.sources = {(dir / "sim/frames/left_eye/%06d.png").string(), (dir / "sim/frames/right_eye/%06d.png").string()};
   const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=60"});
   std::vector<std::optional<Eigen::Vector2d>> estimates;
   std::vector<double> eye_commands;
   RunOptions options{.out_dir = dir / "hw"};
   options.on_frame = [&](const FrameRecord& r) {
     estimates.push_back(r.row.estimate[0]);
-    const auto at = std::find(r.roles.begin(), r.roles.end(), JointRole::left_eye_pan) - r.roles.begin();
+    const auto at = std::find(r.roles.begin(), r.roles.end(), "left_eye_pan") - r.roles.begin();
     eye_commands.push_back(r.row.command[static_cast<size_t>(at)]);
   };
   const RunSummary summary = run_scenario(s, rig, options);
   EXPECT_EQ(summary.note, "the video ended");
   ASSERT_EQ(estimates.size(), 120u);
   // Scored against the truth the simulator recorded with the frames.
-  const auto truth = nlohmann::json::parse(test::read_file(dir / "sim/frames/index.json"))["frames"];
+  const auto truth = nlohmann::json::parse(test::read_file(dir / "sim/frames/left_eye/index.json"))["frames"];
   size_t close = 0;
   for (size_t k = 0; k < estimates.size(); ++k) {
     if (!estimates[k]) continue;

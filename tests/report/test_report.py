@@ -1,5 +1,6 @@
 """report.html from real uc9_step and uc9_pendulum runs: every picture it references exists and is a valid PNG,
-and its metrics table shows the numbers of metrics.json. Needs GAZELAB_BINARY (set by ctest)."""
+and its metrics table shows the numbers of metrics.json. Needs GAZELAB_BINARY (set by ctest).
+HeadDescription needs no binary: synthetic run folders show that head.json decides which columns are read."""
 
 import html.parser
 import json
@@ -7,6 +8,7 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -14,10 +16,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 BINARY = os.environ.get("GAZELAB_BINARY", os.path.join(ROOT, "build", "gazelab"))
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+REPORT = os.path.join(ROOT, "scripts", "report", "report.py")
+sys.path.insert(0, os.path.join(ROOT, "scripts", "report"))
+from head import Head  # noqa: E402
 
 
 class ReportPage(html.parser.HTMLParser):
@@ -125,6 +131,128 @@ class Report(unittest.TestCase):
         p = subprocess.run([BINARY, "report", self.tmp], capture_output=True, text=True)
         self.assertEqual(p.returncode, 2)
         self.assertIn("not a run folder", p.stderr)
+
+
+
+PAN_TILT = {  # a 2-DoF pan-tilt camera on a post: no neck
+    "name": "pan_tilt",
+    "joints": [{"name": "pan", "part": "camera", "camera": "cam", "axis": "pan", "commands": ["position"],
+                "lower_deg": -170.0, "upper_deg": 170.0, "actuator": "stepper"},
+               {"name": "tilt", "part": "camera", "camera": "cam", "axis": "tilt", "commands": ["position"],
+                "lower_deg": -30.0, "upper_deg": 90.0, "actuator": "stepper"}],
+    "cameras": [{"name": "cam", "dominant": True, "log_prefix": "cam", "width": 320, "height": 240, "fps": 30.0,
+                 "fovy_deg": 50.0, "projection": "pinhole"}],
+}
+
+
+def write_run(folder, columns, head=None):
+    """A run folder as gazelab writes one: a partitioned controller following a pendulum (period 2 s), no cameras
+    section in scenario.yaml (so the image size can only come from head.json)."""
+    os.makedirs(folder)
+    with open(os.path.join(folder, "scenario.yaml"), "w") as f:
+        f.write("name: synthetic\nstimulus: {type: pendulum, length: 0.9940}\nduration: 8\ncontroller_start: 0.5\n"
+                "controller: {type: partitioned}\n")
+    with open(os.path.join(folder, "log.csv"), "w") as f:
+        f.write(",".join(columns) + "\n")
+        for row in zip(*columns.values()):
+            f.write(",".join("nan" if math.isnan(v) else f"{v:.6f}" for v in row) + "\n")
+    if head:
+        with open(os.path.join(folder, "head.json"), "w") as f:
+            json.dump(head, f)
+
+
+def pan_tilt_log():
+    """The pan follows a target swinging 12.5 deg with gain 0.8, the tilt makes one 6 deg saccade at t = 4 s; the
+    estimate is 3 px right and 4 px below the truth (5 px off), lost every tenth frame."""
+    t = np.arange(0, 8, 1 / 30)
+    w = math.sqrt(9.81 / 0.9940)
+    target, pan = 12.5 * np.sin(w * t), 10.0 * np.sin(w * t - 0.3)
+    fy = 0.5 * 240 / math.tan(math.radians(50.0) / 2)
+    truth_x = 159.5 - fy * np.tan(np.radians(target - pan))  # retinal angle = target - gaze, left positive
+    truth_y = np.full_like(t, 119.5)
+    est_x, est_y = truth_x + 3, truth_y + 4
+    est_x[::10] = est_y[::10] = math.nan
+    tilt = np.where(t >= 4.0, 6.0, 0.0)
+    return {"t": t, "pan_cmd": pan, "pan_pos": pan, "tilt_cmd": tilt, "tilt_pos": tilt, "cam_truth_x": truth_x,
+            "cam_truth_y": truth_y, "cam_est_x": est_x, "cam_est_y": est_y, "cam_gaze_err_deg": target - pan}
+
+
+def report(folder):
+    subprocess.run([sys.executable, REPORT, folder], check=True, capture_output=True)
+    page = ReportPage()
+    with open(os.path.join(folder, "report.html")) as f:
+        page.feed(f.read())
+    with open(os.path.join(folder, "metrics.json")) as f:
+        return json.load(f), sorted(os.path.basename(p) for p in page.images)
+
+
+class HeadDescription(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="gazelab-head-")
+        self.addCleanup(shutil.rmtree, self.tmp, ignore_errors=True)
+
+    def test_pan_tilt_head_is_reported_from_its_own_columns_without_neck_metrics(self):
+        folder = os.path.join(self.tmp, "pan_tilt")
+        write_run(folder, pan_tilt_log(), PAN_TILT)
+        m, pictures = report(folder)
+        frames = len(pan_tilt_log()["t"])
+        self.assertEqual(m["tracking"]["frames"], frames)
+        self.assertEqual(m["tracking"]["lost"], len(range(0, frames, 10)))
+        self.assertAlmostEqual(m["tracking"]["mean"], 5.0, places=4)
+        self.assertEqual((m["tracking"]["precision_2px"], m["tracking"]["precision_10px"]),
+                         (0.0, 1 - len(range(0, frames, 10)) / frames))
+        # Centred on 320x240 and angled with the head's fovy: the pan alone is the gaze, the target swings 12.5 deg.
+        self.assertEqual(sorted(m["step_response"]), ["eye_deviation_deg", "from_t", "visual_error_px"])
+        self.assertAlmostEqual(m["oscillation"]["stimulus_amplitude"], 12.5, delta=0.01)
+        self.assertAlmostEqual(m["oscillation"]["gain"], 0.8, delta=0.001)
+        self.assertEqual(m["oscillation"]["signal"], "gaze (pan) against target direction, deg")
+        self.assertEqual([(s["joint"], round(s["amplitude"])) for s in m["saccades"]], [("tilt", 6)])
+        self.assertNotIn("neck", json.dumps(m))
+        self.assertEqual(pictures, ["deviations.png", "main_sequence.png", "truth_estimate.png"])
+
+    def test_without_head_json_the_head_is_uc9_and_cam_columns_are_not_read(self):
+        folder = os.path.join(self.tmp, "no_head_json")
+        write_run(folder, pan_tilt_log())
+        m, pictures = report(folder)
+        for section in ("step_response", "oscillation", "tracking"):
+            self.assertNotIn(section, m)
+        self.assertEqual(m["saccades"], [])
+        self.assertEqual(pictures, [])
+
+    def test_uc9_head_json_reports_as_the_uc9_fallback(self):
+        log = pan_tilt_log()
+        zero = np.zeros_like(log["t"])
+        uc9 = {"t": log["t"], "neck_pan_cmd": 0.3 * log["pan_pos"], "neck_pan_pos": 0.3 * log["pan_pos"],
+               "left_eye_pan_cmd": 0.7 * log["pan_pos"], "left_eye_pan_pos": 0.7 * log["pan_pos"],
+               "left_eye_tilt_cmd": log["tilt_pos"], "left_eye_tilt_pos": log["tilt_pos"], "jaw_cmd": zero,
+               "jaw_pos": zero}
+        uc9.update({"left_" + k[4:]: v for k, v in log.items() if k.startswith("cam_")})
+        eye = {"name": "left_eye", "dominant": True, "log_prefix": "left", "width": 160, "height": 120, "fps": 30.0,
+               "fovy_deg": 71.1335, "projection": "pinhole"}
+        described = {"name": "uc9", "cameras": [eye, dict(eye, name="right_eye", log_prefix="right", dominant=False)],
+                     "joints": [{"name": n, "part": p, "camera": c, "axis": a} for n, p, c, a in (
+                         ("neck_pan", "neck", None, "pan"), ("left_eye_pan", "camera", "left_eye", "pan"),
+                         ("left_eye_tilt", "camera", "left_eye", "tilt"), ("jaw", "other", None, "other"))]}
+        write_run(os.path.join(self.tmp, "fallback"), uc9)
+        write_run(os.path.join(self.tmp, "described"), uc9, described)
+        fallback, pictures = report(os.path.join(self.tmp, "fallback"))
+        m, same_pictures = report(os.path.join(self.tmp, "described"))
+        fallback["run"] = "described"
+        self.assertEqual(json.dumps(m), json.dumps(fallback))
+        self.assertEqual(pictures, same_pictures)
+        self.assertEqual(sorted(m["step_response"]), ["eye_deviation_deg", "from_t", "neck_deviation_deg",
+                                                      "visual_error_px"])
+        self.assertEqual(m["oscillation"]["signal"], "gaze (neck + left eye pan) against target direction, deg")
+
+    def test_pan_chain_runs_from_the_world_to_the_dominant_camera(self):
+        joints = [{"name": n, "part": p, "camera": c, "axis": a} for n, p, c, a in (
+            ("right_pan", "camera", "right", "pan"), ("left_pan", "camera", "left", "pan"),
+            ("eyes_pan", "eyes", None, "pan"), ("eyes_tilt", "eyes", None, "tilt"), ("neck_pan", "neck", None, "pan"))]
+        head = Head({"name": "h", "joints": joints, "cameras": [{"name": "left"}, {"name": "right"}]})
+        self.assertEqual(head.dominant["name"], "left")  # none marked dominant: the first
+        self.assertEqual(head.pan_chain(), ["neck_pan", "eyes_pan", "left_pan"])
+        self.assertEqual(head.gaze_joints(), ["left_pan", "eyes_pan", "eyes_tilt", "neck_pan"])
+        self.assertIsNone(head.camera_joint("tilt"))
 
 
 if __name__ == "__main__":

@@ -34,7 +34,7 @@ inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<st
   options.on_frame = [&](const FrameRecord& r) {
     tr.columns["t"].push_back(r.row.t);
     for (size_t i = 0; i < r.roles.size(); ++i) {
-      const std::string role(role_name(r.roles[i]));
+      const std::string role(r.roles[i]);
       tr.columns[role + "_cmd"].push_back(rad2deg(r.row.command[i]));
       tr.columns[role + "_pos"].push_back(rad2deg(r.row.position[i]));
     }

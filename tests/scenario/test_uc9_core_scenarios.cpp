@@ -8,6 +8,7 @@
 #include "gazelab/core/units.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
+#include "gazelab/control/script_controller.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {
@@ -18,7 +19,7 @@ struct Trace {
   std::vector<std::vector<double>> position;  // per frame, per role
   std::vector<std::vector<double>> command;
   std::vector<std::optional<Eigen::Vector2d>> left_truth;
-  std::vector<JointRole> roles;
+  std::vector<JointName> roles;
 };
 
 Trace run(const std::string& scenario, const std::vector<std::string>& sets = {}) {
@@ -38,7 +39,7 @@ Trace run(const std::string& scenario, const std::vector<std::string>& sets = {}
   return trace;
 }
 
-size_t index_of(const Trace& tr, JointRole role) {
+size_t index_of(const Trace& tr, JointName role) {
   return static_cast<size_t>(std::find(tr.roles.begin(), tr.roles.end(), role) - tr.roles.begin());
 }
 
@@ -73,8 +74,9 @@ TEST(Uc9ServoSteps, EveryStepSettlesOnItsTickBeforeTheNext) {
   const Scenario s = load_scenario(data_dir() / "scenarios/uc9_servo_steps.yaml");
   const Trace tr = run("uc9_servo_steps.yaml");
   auto world = test::empty_world();
-  SimActuators servos(*world);
-  const auto& steps = s.controller.steps;
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
+  const auto& steps = s.controller.as<ScriptOptions>().steps;
   ASSERT_GE(steps.size(), 16u);
   for (size_t i = 0; i < steps.size(); ++i) {
     const auto& st = steps[i];
@@ -91,7 +93,7 @@ TEST(Uc9ServoSteps, EveryStepSettlesOnItsTickBeforeTheNext) {
     const int tick = m.tick_of_joint(st.angle);
     const double tick_size = std::abs(m.joint_of_tick(std::min(tick + 1, m.max_tick())) -
                                       m.joint_of_tick(std::min(tick + 1, m.max_tick()) - 1));
-    SCOPED_TRACE(std::string(role_name(st.joint)) + " step to " + std::to_string(rad2deg(st.angle)) + " at " +
+    SCOPED_TRACE(st.joint + " step to " + std::to_string(rad2deg(st.angle)) + " at " +
                  std::to_string(st.t));
     EXPECT_NEAR(tr.position[k][index_of(tr, st.joint)], st.angle, tick_size);
     EXPECT_NEAR(tr.command[k][index_of(tr, st.joint)], st.angle, 1e-12);

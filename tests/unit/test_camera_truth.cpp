@@ -41,12 +41,12 @@ void check_resolution(int width, int height) {
   };
   int checked = 0;
   for (const Pose& p : poses) {
-    world->set_joint_position(JointRole::neck_pan, deg2rad(p.neck_pan));
-    world->set_joint_position(JointRole::neck_tilt, deg2rad(p.neck_tilt));
-    world->set_joint_position(JointRole::left_eye_pan, deg2rad(p.left_pan));
-    world->set_joint_position(JointRole::left_eye_tilt, deg2rad(p.left_tilt));
-    world->set_joint_position(JointRole::right_eye_pan, deg2rad(p.right_pan));
-    world->set_joint_position(JointRole::right_eye_tilt, deg2rad(p.right_tilt));
+    world->set_joint_position("neck_pan", deg2rad(p.neck_pan));
+    world->set_joint_position("neck_tilt", deg2rad(p.neck_tilt));
+    world->set_joint_position("left_eye_pan", deg2rad(p.left_pan));
+    world->set_joint_position("left_eye_tilt", deg2rad(p.left_tilt));
+    world->set_joint_position("right_eye_pan", deg2rad(p.right_pan));
+    world->set_joint_position("right_eye_tilt", deg2rad(p.right_tilt));
     world->forward();
     const auto frames = cameras.grab(0.0);
     ASSERT_EQ(frames.size(), 2u);

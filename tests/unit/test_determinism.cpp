@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "gazelab/scenario/runner.hpp"
+#include "gazelab/control/script_controller.hpp"
+#include "gazelab/vision/truth_tracker.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {
@@ -43,9 +45,9 @@ TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
   // The resolved scenario reloads to the same scenario.
   const Scenario again = load_scenario(out / "scenario.yaml");
   EXPECT_EQ(again.seed, 7u);
-  EXPECT_DOUBLE_EQ(again.tracker.truth.noise_px, 1.5);
-  ASSERT_EQ(again.controller.steps.size(), 1u);
-  EXPECT_NEAR(again.controller.steps[0].angle, 8.0 * M_PI / 180.0, 1e-9);
+  EXPECT_DOUBLE_EQ(again.tracker.as<TruthTrackerOptions>().noise_px, 1.5);
+  ASSERT_EQ(again.controller.as<ScriptOptions>().steps.size(), 1u);
+  EXPECT_NEAR(again.controller.as<ScriptOptions>().steps[0].angle, 8.0 * M_PI / 180.0, 1e-9);
   // A second run into the same folder is refused and leaves the first one alone.
   const auto before = test::read_file(out / "log.csv");
   const auto q = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --out " + out.string());

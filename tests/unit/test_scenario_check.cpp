@@ -40,7 +40,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"bad_negative_duration.yaml", 3, "duration", "must be greater than 0"},
                       Case{"bad_resolution.yaml", 4, "cameras.width", "larger than the off-screen buffer 640x480"},
                       Case{"bad_malformed.yaml", 4, "", "malformed YAML"},
-                      Case{"bad_step_joint.yaml", 7, "controller.steps[1].joint", "unknown joint role 'tail_wag'"}),
+                      Case{"bad_step_joint.yaml", 7, "controller.steps[1].joint", "has no joint 'tail_wag'"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));
@@ -50,7 +50,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(BadModel, NamesTheModelFileLineAndElement) {
   const auto p = test::run_gazelab("check " + kData + "/bad_model.yaml");
   EXPECT_EQ(p.exit_code, 2) << p.output;
-  const std::string where = kData + "/bad_head.xml:5: colour: ";
+  const std::string where = kData + "/bad_head/bad_head.xml:5: colour: ";
   EXPECT_NE(p.output.find(where), std::string::npos) << p.output;
 }
 
@@ -74,7 +74,7 @@ TEST(Overrides, SetIsCheckedLikeTheFile) {
   const Scenario s = load_scenario(path, {"cameras.width=320", "cameras.height=240", "stimulus.length=0.5"});
   EXPECT_EQ(s.cameras.width, 320);
   EXPECT_EQ(s.cameras.height, 240);
-  EXPECT_DOUBLE_EQ(s.stimulus.pendulum.length, 0.5);
+  EXPECT_DOUBLE_EQ(s.stimulus.as<PendulumSpec>().length, 0.5);
 }
 
 TEST(ShippedScenarios, AllPassCheck) {

@@ -19,11 +19,12 @@ struct StepResponse {
   double arrival = -1.0;        // s, first time within one tick of the final position (after the onset)
 };
 
-StepResponse step(JointRole role, double from, double to, double duration = 1.0) {
+StepResponse step(JointName role, double from, double to, double duration = 1.0) {
   auto world = test::empty_world();
   world->set_joint_position(role, from);
   world->forward();
-  SimActuators servos(*world);
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
   const ServoModel& model = servos.servo(role);
   servos.write({{role, CommandMode::position, to}});
   const double tick_q = model.joint_of_tick(model.tick_of_joint(to));
@@ -49,15 +50,16 @@ StepResponse step(JointRole role, double from, double to, double duration = 1.0)
 
 TEST(ServoModel, TicksFollowTableOneResolutionsAndTheLinkageIsNonLinear) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
   const struct {
-    JointRole role;
+    JointName joint;
     double resolution_deg;
-  } table1[] = {{JointRole::left_eye_pan, 0.37}, {JointRole::left_eye_tilt, 0.28}, {JointRole::right_eye_pan, 0.33},
-                {JointRole::right_eye_tilt, 0.27}, {JointRole::neck_pan, 0.71},   {JointRole::neck_tilt, 0.17}};
+  } table1[] = {{"left_eye_pan", 0.37}, {"left_eye_tilt", 0.28}, {"right_eye_pan", 0.33},
+                {"right_eye_tilt", 0.27}, {"neck_pan", 0.71},   {"neck_tilt", 0.17}};
   for (const auto& row : table1) {
-    const ServoModel& m = servos.servo(row.role);
-    SCOPED_TRACE(std::string(role_name(row.role)));
+    const ServoModel& m = servos.servo(row.joint);
+    SCOPED_TRACE(row.joint);
     const double range = m.joint_of_tick(m.max_tick()) - m.joint_of_tick(m.min_tick());
     const double average = range / (m.max_tick() - m.min_tick());
     EXPECT_NEAR(rad2deg(average), row.resolution_deg, 0.01);
@@ -78,14 +80,15 @@ TEST(ServoModel, TicksFollowTableOneResolutionsAndTheLinkageIsNonLinear) {
 }
 
 TEST(SimActuators, StepsReachTheirTargetWithinOneTick) {
-  for (JointRole role : {JointRole::left_eye_pan, JointRole::left_eye_tilt, JointRole::right_eye_pan,
-                         JointRole::neck_pan, JointRole::neck_tilt, JointRole::jaw}) {
+  for (JointName role : {"left_eye_pan", "left_eye_tilt", "right_eye_pan",
+                         "neck_pan", "neck_tilt", "jaw"}) {
     for (double deg : {5.0, 12.3, -17.0}) {
       double target = deg2rad(deg);
-      if (role == JointRole::jaw) target = deg2rad(std::abs(deg));
-      SCOPED_TRACE(std::string(role_name(role)) + " to " + std::to_string(rad2deg(target)) + " deg");
+      if (role == "jaw") target = deg2rad(std::abs(deg));
+      SCOPED_TRACE(role + " to " + std::to_string(rad2deg(target)) + " deg");
       auto world = test::empty_world();
-      SimActuators servos(*world);
+      auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
       const ServoModel& m = servos.servo(role);
       const int tick = m.tick_of_joint(target);
       const double tick_size = std::abs(m.joint_of_tick(tick + 1) - m.joint_of_tick(tick));
@@ -99,9 +102,10 @@ TEST(SimActuators, StepsReachTheirTargetWithinOneTick) {
 
 TEST(SimActuators, SlewLimitBoundsTheSpeedAndTheTimeOfLargeSteps) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
-  for (JointRole role : {JointRole::left_eye_pan, JointRole::neck_pan}) {
-    SCOPED_TRACE(std::string(role_name(role)));
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
+  for (JointName role : {"left_eye_pan", "neck_pan"}) {
+    SCOPED_TRACE(role);
     const ServoModel& m = servos.servo(role);
     const double amplitude = deg2rad(30.0);
     const StepResponse r = step(role, -0.5 * amplitude, 0.5 * amplitude, 1.5);
@@ -116,25 +120,26 @@ TEST(SimActuators, SlewLimitBoundsTheSpeedAndTheTimeOfLargeSteps) {
 
 TEST(SimActuators, EyeSaccadesAreFastAndTheNeckIsSlower) {
   // Fig. 2: a 20 deg horizontal eye movement takes about 60-80 ms, near human saccade durations.
-  const StepResponse eye = step(JointRole::left_eye_pan, deg2rad(-10), deg2rad(10));
+  const StepResponse eye = step("left_eye_pan", deg2rad(-10), deg2rad(10));
   const double eye_ms = 1000.0 * (eye.arrival - eye.onset);
   EXPECT_GE(eye_ms, 55.0);
   EXPECT_LE(eye_ms, 85.0);
-  const StepResponse neck = step(JointRole::neck_pan, deg2rad(-10), deg2rad(10));
+  const StepResponse neck = step("neck_pan", deg2rad(-10), deg2rad(10));
   const double neck_ms = 1000.0 * (neck.arrival - neck.onset);
   EXPECT_GT(neck_ms, 2.0 * eye_ms);
 }
 
 TEST(SimActuators, EachServoIsUpdatedOncePerSerialCycle) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
   EXPECT_DOUBLE_EQ(servos.update_period(), 0.0225);
   // Run to the middle of a cycle, then command the last servo on the line: it must wait for its own slot.
   while (world->time() < 0.1) {
     servos.advance();
     world->step();
   }
-  const JointRole last = JointRole::smile;
+  const JointName last = "smile";
   const int before = servos.target_tick(last);
   servos.write({{last, CommandMode::position, deg2rad(10.0)}});
   const int wanted = servos.servo(last).tick_of_joint(deg2rad(10.0));
@@ -155,7 +160,8 @@ TEST(SimActuators, EachServoIsUpdatedOncePerSerialCycle) {
 
 TEST(SimActuators, CapabilitiesCarryLimitsAndModes) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
   const auto caps = servos.capabilities();
   ASSERT_EQ(caps.size(), 9u);
   for (const auto& c : caps) {
@@ -165,26 +171,27 @@ TEST(SimActuators, CapabilitiesCarryLimitsAndModes) {
     EXPECT_GT(c.max_velocity, 0.0);
     EXPECT_GT(c.resolution, 0.0);
   }
-  EXPECT_THROW(servos.write({{JointRole::neck_pan, CommandMode::velocity, 1.0}}), std::invalid_argument);
+  EXPECT_THROW(servos.write({{"neck_pan", CommandMode::velocity, 1.0}}), std::invalid_argument);
 }
 
 TEST(SimActuators, StopHoldsThePresentPosition) {
   auto world = test::empty_world();
-  SimActuators servos(*world);
-  servos.write({{JointRole::neck_pan, CommandMode::position, deg2rad(60.0)}});
+  auto drives = test::drives(*world);
+  SimActuators& servos = *drives;
+  servos.write({{"neck_pan", CommandMode::position, deg2rad(60.0)}});
   while (world->time() < 0.15) {
     servos.advance();
     world->step();
   }
   servos.stop();
-  const double at_stop = world->joint_position(JointRole::neck_pan);
+  const double at_stop = world->joint_position("neck_pan");
   while (world->time() < 1.0) {
     servos.advance();
     world->step();
   }
   EXPECT_GT(at_stop, deg2rad(5.0));
-  EXPECT_NEAR(world->joint_position(JointRole::neck_pan), at_stop, deg2rad(6.0));
-  EXPECT_LT(world->joint_position(JointRole::neck_pan), deg2rad(40.0));
+  EXPECT_NEAR(world->joint_position("neck_pan"), at_stop, deg2rad(6.0));
+  EXPECT_LT(world->joint_position("neck_pan"), deg2rad(40.0));
 }
 
 }  // namespace

@@ -12,19 +12,20 @@ namespace gazelab {
 namespace {
 
 TEST(UrdfMjcf, EveryJointHasTheSameLimitsAndSpeed) {
-  const auto limits = read_urdf_limits(data_dir() / "models/heads/uc9.urdf");
+  const auto limits = read_urdf_limits(test::head().urdf);
   auto world = test::empty_world();
-  const auto roles = world->roles();
+  auto drives = test::drives(*world);
+  const auto roles = world->joints();
   ASSERT_EQ(roles.size(), 9u);
   ASSERT_EQ(limits.size(), roles.size());
-  for (JointRole role : roles) {
-    SCOPED_TRACE(std::string(role_name(role)));
+  for (const JointName& role : roles) {
+    SCOPED_TRACE(role);
     ASSERT_TRUE(limits.count(role));
     const int j = world->joint_id(role);
     EXPECT_NEAR(limits.at(role).lower, world->model()->jnt_range[2 * j], 1e-5);
     EXPECT_NEAR(limits.at(role).upper, world->model()->jnt_range[2 * j + 1], 1e-5);
     EXPECT_TRUE(world->model()->jnt_limited[j]);
-    const ServoModel servo = ServoModel::from_model(world->model(), role);
+    const ServoModel& servo = drives->servo(role);
     EXPECT_NEAR(limits.at(role).velocity, servo.max_speed, 1e-5);
     EXPECT_GT(limits.at(role).effort, 0.0);
   }
@@ -33,12 +34,12 @@ TEST(UrdfMjcf, EveryJointHasTheSameLimitsAndSpeed) {
 TEST(UrdfMjcf, TableOneRangesCentredOnStraightAhead) {
   auto world = test::empty_world();
   const struct {
-    JointRole role;
+    JointName joint;
     double range_deg;
-  } table1[] = {{JointRole::left_eye_pan, 42.8},  {JointRole::left_eye_tilt, 35.3}, {JointRole::right_eye_pan, 37.9},
-                {JointRole::right_eye_tilt, 33.4}, {JointRole::neck_pan, 180.0},     {JointRole::neck_tilt, 40.2}};
+  } table1[] = {{"left_eye_pan", 42.8},  {"left_eye_tilt", 35.3}, {"right_eye_pan", 37.9},
+                {"right_eye_tilt", 33.4}, {"neck_pan", 180.0},     {"neck_tilt", 40.2}};
   for (const auto& row : table1) {
-    const int j = world->joint_id(row.role);
+    const int j = world->joint_id(row.joint);
     const double lo = world->model()->jnt_range[2 * j], hi = world->model()->jnt_range[2 * j + 1];
     EXPECT_NEAR(rad2deg(hi - lo), row.range_deg, 1e-6);
     EXPECT_NEAR(lo + hi, 0.0, 1e-9);

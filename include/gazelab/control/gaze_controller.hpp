@@ -1,6 +1,7 @@
 #pragma once
-// The interface every gaze controller implements: targets and joint states in, joint commands out.
+// The interface every gaze controller implements: a Percept (targets, joint states, ...) in, joint commands out.
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,30 +11,35 @@
 
 namespace gazelab {
 
-struct ControlInput {
-  double t = 0.0;
-  std::vector<Target> targets;      // per camera, in the order of the camera source
+// What the loop hands a controller each frame of the fastest camera.
+struct Percept {
+  double t = 0.0;   // s
+  double dt = 0.0;  // s since the previous percept (one frame period on the first)
+  std::vector<Target> targets;      // per camera, in the head's camera order (invalid: none this frame)
   std::vector<Intrinsics> cameras;  // the same order
   std::vector<JointState> joints;
-  // Binocular disparity: where the left image's centre appears in the right image, minus the right image's
-  // centre, in right-image pixels; none when no estimate this frame.
+  // Binocular disparity: where the dominant image's centre appears in the second image, minus the second
+  // image's centre, in its pixels; none when no estimate this frame.
   std::optional<Eigen::Vector2d> disparity;
+  std::optional<Eigen::Vector3d> point3d;  // a triangulated target, world metres
+  std::optional<Eigen::Vector3d> gyro;     // rad/s, head frame
 };
 
 class GazeController {
  public:
   virtual ~GazeController() = default;
   virtual std::string name() const = 0;
-  virtual std::vector<JointRole> required_roles() const = 0;
-  virtual std::vector<JointCommand> update(const ControlInput& input) = 0;
+  // The joints its commands name; the safety layer refuses a rig that does not map them.
+  virtual std::vector<JointName> required_joints() const = 0;
+  virtual std::vector<JointCommand> update(const Percept& input) = 0;
 };
 
 // Commands nothing: the head holds its initial pose.
 class NoController : public GazeController {
  public:
   std::string name() const override { return "none"; }
-  std::vector<JointRole> required_roles() const override { return {}; }
-  std::vector<JointCommand> update(const ControlInput&) override { return {}; }
+  std::vector<JointName> required_joints() const override { return {}; }
+  std::vector<JointCommand> update(const Percept&) override { return {}; }
 };
 
 }  // namespace gazelab

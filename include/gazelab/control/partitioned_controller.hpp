@@ -39,19 +39,21 @@ struct PartitionedOptions {
 
 class PartitionedController : public GazeController {
  public:
+  // The joints per axis (0 pan, 1 tilt): the dominant eye's, the neck's and the second eye's.
+  using Joints = std::array<std::array<JointName, 3>, 2>;
   // caps give each joint's tick size and limits; initial is the pose the loop starts from.
   PartitionedController(PartitionedOptions options, const std::vector<JointCapabilities>& caps,
-                        const std::map<JointRole, double>& initial);
+                        const std::map<JointName, double>& initial, Joints joints);
   std::string name() const override { return "partitioned"; }
-  std::vector<JointRole> required_roles() const override;
-  std::vector<JointCommand> update(const ControlInput& input) override;
+  std::vector<JointName> required_joints() const override;
+  std::vector<JointCommand> update(const Percept& input) override;
 
   // The eye's estimated deviation from centre (eq. 7), ticks, per axis (0 horizontal, 1 vertical).
   double eye_estimate(int axis) const { return axes_[axis].eye_ticks; }
 
  private:
   struct Axis {
-    JointRole eye, neck, right_eye;
+    JointName eye, neck, right_eye;
     PdGains eye_gains, neck_gains;
     double eye_tick = 0, neck_tick = 0, right_tick = 0;  // rad per tick
     double eye_lo = 0, eye_hi = 0, neck_lo = 0, neck_hi = 0, right_lo = 0, right_hi = 0;

@@ -1,61 +1,48 @@
 #pragma once
-// Joint roles (what controllers speak of) and the plain joint data that flows between controller and actuators.
+// The plain joint data that flows between controller and actuators; joints are named as the head's files name them.
 
-#include <optional>
-#include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace gazelab {
 
-// A head's joints are named by role in its MJCF and URDF; a rig maps roles to channels.
-enum class JointRole {
-  neck_pan,
-  neck_tilt,
-  left_eye_pan,
-  left_eye_tilt,
-  right_eye_pan,
-  right_eye_tilt,
-  jaw,
-  eyebrow,
-  smile,
-};
-
-inline constexpr JointRole kAllRoles[] = {
-    JointRole::neck_pan,      JointRole::neck_tilt,      JointRole::left_eye_pan,
-    JointRole::left_eye_tilt, JointRole::right_eye_pan,  JointRole::right_eye_tilt,
-    JointRole::jaw,           JointRole::eyebrow,        JointRole::smile,
-};
-
-std::string_view role_name(JointRole role);
-std::optional<JointRole> parse_role(std::string_view name);
+// A joint is its name in the head's MJCF, URDF and description; a rig maps names to channels.
+using JointName = std::string;
 
 // Measured state of one joint. Angles in radians, rates in rad/s.
 struct JointState {
-  JointRole role{};
+  JointName joint;
   double position = 0.0;
   double velocity = 0.0;
 };
 
-enum class CommandMode { position, velocity };
+// position: go to value (rad) as fast as allowed; velocity: turn at value (rad/s); position_speed: go to value at
+// no more than speed (rad/s).
+enum class CommandMode { position, velocity, position_speed };
 
-// One command for one joint: a target angle (position mode) or a rate (velocity mode).
+const char* mode_name(CommandMode mode);
+
+// One command for one joint.
 struct JointCommand {
-  JointRole role{};
+  JointName joint;
   CommandMode mode = CommandMode::position;
   double value = 0.0;
+  double speed = 0.0;  // rad/s, position_speed only
 };
 
 // What a backend can do with one joint; SafeActuators and controllers read it instead of guessing.
 struct JointCapabilities {
-  JointRole role{};
+  JointName joint;
   double min_position = 0.0;  // rad
   double max_position = 0.0;  // rad
   double max_velocity = 0.0;  // rad/s
   double resolution = 0.0;    // rad per command step (servo tick); 0 = continuous
   bool position_mode = true;
   bool velocity_mode = false;
+  bool speed_mode = false;  // position with speed
+  bool accepts(CommandMode mode) const {
+    return mode == CommandMode::position ? position_mode : mode == CommandMode::velocity ? velocity_mode : speed_mode;
+  }
 };
 
 }  // namespace gazelab

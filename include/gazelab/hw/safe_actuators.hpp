@@ -1,7 +1,8 @@
 #pragma once
-// The safety layer always between controller and backend: clamps to the URDF's limits, limits joint speed to its
-// velocity limits, ramps from the measured (or assumed) pose instead of jumping, holds and then stops when commands
-// go stale, and sends a rest pose on the way out.
+// The safety layer always between controller and backend, for every command mode: clamps positions to the URDF's
+// limits and rates to its velocity limits, ramps positions from the measured (or assumed) pose instead of jumping,
+// stops velocity-driven joints at their limits, holds (position) or zeroes (velocity) joints and then stops the
+// backend when commands go stale, and sends a rest pose on the way out.
 
 #include <functional>
 #include <map>
@@ -14,36 +15,44 @@
 namespace gazelab {
 
 struct SafetyOptions {
-  double stale_after = 0.08;            // s without a command before the layer holds and stops the backend
-  std::map<JointRole, double> rest;     // rad; joints not named rest at 0 (or the nearest limit)
+  double stale_after = 0.08;           // s without a command before the layer holds and stops the backend
+  std::map<JointName, double> rest;    // rad; joints not named rest at 0 (or the nearest limit)
 };
 
 class SafeActuators : public Actuators {
  public:
-  // Refuses (std::invalid_argument) a backend that maps a role the head lacks, or misses one the controller needs,
+  // Refuses (std::invalid_argument) a backend that maps a joint the head lacks, or misses one the controller needs,
   // or a joint the URDF has no limits for. clock: seconds (the test clock in tests, a steady clock in use).
   // initial: the assumed pose where the backend cannot measure one (one-way boards); else backend.read().
-  SafeActuators(Actuators& backend, std::map<JointRole, JointLimits> limits, const std::vector<JointRole>& head_roles,
-                const std::vector<JointRole>& required, std::function<double()> clock, SafetyOptions options = {},
-                std::optional<std::map<JointRole, double>> initial = std::nullopt);
+  SafeActuators(Actuators& backend, std::map<JointName, JointLimits> limits, const std::vector<JointName>& head_joints,
+                const std::vector<JointName>& required, std::function<double()> clock, SafetyOptions options = {},
+                std::optional<std::map<JointName, double>> initial = std::nullopt);
 
   std::vector<JointCapabilities> capabilities() const override;
-  void write(const std::vector<JointCommand>& commands) override;  // new targets, clamped; then tick()
+  // New targets or rates, clamped; then tick(). Throws std::invalid_argument for a mode the joint's backend lacks.
+  void write(const std::vector<JointCommand>& commands) override;
   std::vector<JointState> read() override { return backend_.read(); }
   void stop() override;
-  // Moves every joint towards its target at no more than its velocity limit and sends the result; holds and
-  // stops once commands are stale. Call it every loop iteration.
+  // Moves position-driven joints towards their targets at no more than their speed limit, keeps velocity-driven
+  // ones inside their range, and sends the result; holds and stops once commands are stale. Call it every loop
+  // iteration.
   void tick();
-  void rest();  // the rest pose, clamped, sent at once
+  void rest();  // the rest pose, clamped, sent at once (velocity-only joints: zero velocity)
   bool stopped() const { return stopped_; }
-  double sent(JointRole role) const;  // rad, the last value passed to the backend
+  double sent(const JointName& joint) const;  // rad, the last position passed (or, for velocity, the estimate)
+  double sent_velocity(const JointName& joint) const;  // rad/s, the last rate passed (0 for position joints)
 
  private:
   struct Joint {
-    JointRole role;
+    JointName name;
     JointLimits limits;
-    double target = 0, current = 0;
+    JointCapabilities caps;
+    CommandMode mode = CommandMode::position;
+    double target = 0, current = 0;  // rad
+    double speed = 0;                // rad/s, the ramp's speed
+    double rate = 0;                 // rad/s, velocity mode
   };
+  Joint& joint(const JointName& name);
   Actuators& backend_;
   std::vector<Joint> joints_;
   std::function<double()> clock_;

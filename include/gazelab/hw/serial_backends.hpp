@@ -19,12 +19,13 @@ namespace gazelab {
 // How one joint maps onto its channel: device value = neutral + direction * per_degree * angle_deg, or through a
 // table of (angle_deg, value) pairs (the linkage's non-linearity), linear between entries.
 struct JointCalibration {
-  JointRole role{};
+  JointName joint;
   int channel = 0;
   double neutral = 127.0;   // Mini SSC ticks, or Maestro microseconds
   double direction = 1.0;   // +1 or -1
   double per_degree = 1.0;  // ticks or microseconds per degree
   std::vector<std::pair<double, double>> table = {};
+  int line = 0;  // where the rig file maps it, for messages
 
   double to_device(double angle_rad) const;
   double to_joint(double value) const;  // rad
@@ -50,7 +51,7 @@ class SerialServoBackend : public Actuators {
   };
   // The device value for a joint angle: clamped to the joint's limits first, then to the device's range.
   int device_value(const Joint& j, double angle) const;
-  Joint& joint(JointRole role);
+  Joint& joint(const JointName& name);
 
   std::unique_ptr<ByteTransport> transport_;
   std::vector<Joint> joints_;
@@ -74,7 +75,7 @@ class MaestroBackend : public SerialServoBackend {
                  std::vector<JointCapabilities> limits, std::optional<int> device = std::nullopt);
   void write(const std::vector<JointCommand>& commands) override;
   std::vector<JointState> read() override;
-  void set_speed(JointRole role, int speed);  // (0.25 us) / (10 ms), 0 = unlimited
+  void set_speed(const JointName& joint, int speed);  // (0.25 us) / (10 ms), 0 = unlimited
   std::uint16_t errors();                     // Get Errors (reading clears them)
 
  private:

@@ -16,10 +16,10 @@ struct JointLimits {
   double effort = 0.0;    // N m
 };
 
-// Limits of every joint named by a role; throws ConfigError for an unreadable file or a joint without limits.
-std::map<JointRole, JointLimits> read_urdf_limits(const std::filesystem::path& urdf);
+// Limits of every moving joint, by name; throws ConfigError for an unreadable file or a joint without limits.
+std::map<JointName, JointLimits> read_urdf_limits(const std::filesystem::path& urdf);
 
 // The same limits as backend capabilities (range and speed; the backend adds resolution and modes).
-std::vector<JointCapabilities> capabilities_of(const std::map<JointRole, JointLimits>& limits);
+std::vector<JointCapabilities> capabilities_of(const std::map<JointName, JointLimits>& limits);
 
 }  // namespace gazelab

@@ -17,9 +17,10 @@ namespace gazelab {
 
 class VideoCameras : public Cameras {
  public:
-  // sources: left first. devices: V4L2 (timestamps from the steady clock) or files (from the file's own clock).
+  // sources: one per camera, named by names (the head's cameras, in order). devices: V4L2 (timestamps from the steady clock) or files (from the file's own clock).
   // Frames are resized to width x height; K comes from the vertical field of view fovy (rad).
-  VideoCameras(const std::vector<std::string>& sources, bool devices, int width, int height, double fps, double fovy);
+  VideoCameras(const std::vector<std::string>& sources, std::vector<std::string> names, bool devices, int width,
+               int height, double fps, double fovy);
   ~VideoCameras() override;
   std::vector<std::string> names() const override;
   // One frame from each source; empty when a file has ended. Throws std::runtime_error when a device fails.
@@ -28,6 +29,7 @@ class VideoCameras : public Cameras {
  private:
   std::vector<std::unique_ptr<cv::VideoCapture>> captures_;
   std::vector<std::string> sources_;
+  std::vector<std::string> names_;
   bool devices_;
   int width_, height_;
   double fps_;

@@ -33,9 +33,9 @@ struct LogRow {
 
 class Recorder {
  public:
-  // cameras: camera names; a trailing "_eye" is dropped for the column prefix (left_eye -> left_truth_x).
-  // extra: names of further columns (tracker diagnostics, gaze errors, ...), written after the fixed ones.
-  Recorder(const std::filesystem::path& dir, std::vector<JointRole> roles, std::vector<std::string> cameras,
+  // joints: the logged joints, in column order; cameras: each camera's column prefix (the head's log_prefix:
+  // left -> left_truth_x). extra: names of further columns (tracker diagnostics, gaze errors, ...), written after the fixed ones.
+  Recorder(const std::filesystem::path& dir, std::vector<JointName> roles, std::vector<std::string> cameras,
            double fps, bool video, std::vector<std::string> extra = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
@@ -46,11 +46,9 @@ class Recorder {
   void video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates);
   void finish();  // flushes and closes; throws std::runtime_error when a write failed
 
-  static std::string column_prefix(const std::string& camera);
-
  private:
   std::filesystem::path dir_;
-  std::vector<JointRole> roles_;
+  std::vector<JointName> roles_;
   size_t cameras_;
   size_t extra_;
   double fps_;

@@ -17,16 +17,20 @@ struct ActuatorRig {
   std::optional<int> device;  // Maestro: the Pololu-protocol device number (none: compact protocol)
   double update_period = 0.0225;  // s between command rounds on the line (9 servos at 9600 baud)
   std::vector<JointCalibration> joints;
+  int line = 0;         // where the file names the backend
+  int joints_line = 0;  // where it maps the joints
   bool emulated() const { return port == "emulated"; }
 };
 
 struct CameraRig {
   std::string type = "sim";          // sim | v4l2 | video
-  std::vector<std::string> sources;  // v4l2 devices or video files / image sequences (left first)
+  std::vector<std::string> sources;  // v4l2 devices or video files / image sequences, in the head's camera order
+  int line = 0;
 };
 
 struct Rig {
   std::filesystem::path file;
+  std::string head;  // the head this rig wires (for gazelab hw); empty: not said
   ActuatorRig actuators;
   CameraRig cameras;
 };

@@ -1,10 +1,11 @@
 #pragma once
-// The loop: stimuli, physics, cameras, tracker, controller and actuators in lockstep, recorded into a run folder.
+// The loop: one for simulation, emulated and real hardware. A clock (lockstep or wall), the head's cameras, the
+// trackers, the controller and the actuators behind their delay line and safety layer, recorded into a run folder.
 
 #include <atomic>
 #include <filesystem>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,9 +18,9 @@ namespace gazelab {
 
 // What the loop saw and did at one camera frame, for observers (tests, live metrics).
 struct FrameRecord {
-  const LogRow& row;                  // as written to log.csv (radians and pixels)
-  const std::vector<JointRole>& roles;  // the order of row.command and row.position
-  const std::vector<Frame>& frames;   // the eyes' images with ground truth
+  const LogRow& row;                          // as written to log.csv (radians and pixels)
+  const std::vector<JointName>& roles;        // the order of row.command and row.position
+  const std::vector<Frame>& frames;           // the cameras' images with ground truth
   const std::vector<Target>& targets;
   const std::vector<std::string>& extra_names;  // the names of row.extra
 };
@@ -44,12 +45,16 @@ struct RunSummary {
   long physics_steps = 0;
   std::string renderer;
   std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
-  std::string note;  // "interrupted", or "stopped: <why>" when the line to the board failed
+  std::string note;  // "interrupted", or "stopped: <why>" when the loop failed (the head was sent to rest)
 };
 
-// Runs a scenario to its end. A failed serial line stops the head and still leaves a complete run folder (then
-// throws); an interrupt ends the run early with a rest pose. On any other error the partial folder is removed and
-// the error rethrown.
+// Checks that the rig can drive what the scenario asks: every joint it maps is the head's, every joint the
+// controller needs is mapped, the backend suits the cameras. Throws ConfigError naming the rig file and key.
+void check_rig(const Scenario& scenario, const Rig& rig);
+
+// Runs a scenario to its end. Any error in the loop sends the head to rest, still leaves a complete run folder
+// (summary.json's note says why) and then throws; an interrupt ends the run early with a rest pose. Errors before
+// the loop starts remove the partial folder.
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options);
 
 }  // namespace gazelab

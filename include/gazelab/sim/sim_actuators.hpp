@@ -1,7 +1,9 @@
 #pragma once
-// The head's hobby servos in simulation: tick-quantised position commands through a slightly non-linear linkage,
-// slew- and acceleration-limited shaft motion, and one update per servo per serial-line cycle.
+// The head's simulated drives, one per joint, each a registered actuator model chosen in the head's description:
+// hobby servos (tick-quantised positions through a linkage, slew limits, a shared serial line) and DC motor
+// velocity drives (velocity and acceleration limits, encoder readout).
 
+#include <memory>
 #include <vector>
 
 #include "gazelab/core/actuators.hpp"
@@ -9,7 +11,48 @@
 
 namespace gazelab {
 
-// One servo and its linkage, as the head file describes it (<numeric name="servo:ROLE">).
+// What a drive knows of its joint when it is built.
+struct DriveContext {
+  JointName joint;
+  double lower = 0.0;       // rad, the MJCF range
+  double upper = 0.0;
+  double q0 = 0.0;          // rad, where the joint stands at power-on
+  double kv_over_kp = 0.0;  // of the MJCF position actuator: ctrl = r + (kv/kp) * rdot follows r without lag
+  double t0 = 0.0;          // s
+  size_t index = 0;         // the joint's place among the head's drives (shared-line slots)
+  size_t count = 1;
+};
+
+// One joint's simulated drive: commands in, the MuJoCo position actuator's control out, every physics step.
+class JointDrive {
+ public:
+  virtual ~JointDrive() = default;
+  virtual JointCapabilities capabilities() const = 0;
+  virtual void command(const JointCommand& c) = 0;  // throws std::invalid_argument for a mode it lacks
+  // The actuator's control for the step from t to t + dt.
+  virtual double advance(double t, double dt) = 0;
+  // What the drive's sensor reads for the joint's true position and velocity.
+  virtual JointState read(double q, double qd) const { return {joint_, q, qd}; }
+  virtual void stop(double q) = 0;  // hold where the joint is
+  // s between command rounds the drive can take (0: any rate).
+  virtual double command_period() const { return 0.0; }
+  const JointName& joint() const { return joint_; }
+
+ protected:
+  explicit JointDrive(JointName joint) : joint_(std::move(joint)) {}
+  JointName joint_;
+};
+
+// hobby_servo: one servo and its linkage.
+struct HobbyServoOptions {
+  double resolution_deg = 0.5;  // average joint angle per tick
+  double max_speed_deg_s = 300;  // shaft
+  double max_accel_deg_s2 = 5000;
+  double linkage = 0.0;          // cubic share of the four-bar map
+  int neutral_tick = 127;
+  double update_period = 0.0225;  // s between updates on the shared serial line
+};
+
 struct ServoModel {
   int neutral_tick = 127;
   int half_ticks = 0;       // ticks either side of neutral that span the joint range
@@ -20,50 +63,101 @@ struct ServoModel {
   double max_speed = 0.0;   // shaft, rad/s
   double max_accel = 0.0;   // shaft, rad/s^2
 
-  static ServoModel from_model(const mjModel* m, JointRole role);  // throws std::invalid_argument
+  static ServoModel from_options(const HobbyServoOptions& o, double lower, double upper);  // std::invalid_argument
   int min_tick() const { return neutral_tick - half_ticks; }
   int max_tick() const { return neutral_tick + half_ticks; }
-  double joint_of_shaft(double s) const;        // the linkage map
-  double joint_rate_of_shaft(double s) const;   // its derivative
-  double shaft_of_joint(double q) const;        // inverse, by bisection (the map is monotonic)
+  double joint_of_shaft(double s) const;       // the linkage map
+  double joint_rate_of_shaft(double s) const;  // its derivative
+  double shaft_of_joint(double q) const;       // inverse, by bisection (the map is monotonic)
   double joint_of_tick(int tick) const { return joint_of_shaft((tick - neutral_tick) * tick_angle); }
-  int tick_of_joint(double q) const;            // nearest tick, clamped to the range
+  int tick_of_joint(double q) const;  // nearest tick, clamped to the range
+};
+
+class HobbyServo : public JointDrive {
+ public:
+  HobbyServo(const HobbyServoOptions& options, const DriveContext& ctx);
+  JointCapabilities capabilities() const override;
+  void command(const JointCommand& c) override;
+  double advance(double t, double dt) override;
+  void stop(double q) override;
+  double command_period() const override { return update_period_; }
+  const ServoModel& model() const { return model_; }
+  int target_tick() const { return target_tick_; }
+
+ private:
+  ServoModel model_;
+  double kv_over_kp_;
+  double update_period_;
+  int pending_tick_ = -1;  // waiting for this servo's slot on the serial line
+  int target_tick_ = 0;
+  double target_shaft_ = 0.0;
+  double shaft_ = 0.0;  // reference shaft angle of the servo's internal loop
+  double shaft_rate_ = 0.0;
+  double next_slot_ = 0.0;  // s
+};
+
+// dc_velocity: a DC motor behind a velocity loop (harmonic drive, encoder), as the Babybot's joints.
+struct DcVelocityOptions {
+  double max_velocity_deg_s = 200;
+  double max_accel_deg_s2 = 2000;
+  double encoder_counts_per_rev = 0;  // 0: exact readout
+  double control_period = 0.001;      // s, the drive's own loop
+  double position_gain = 10.0;        // 1/s: position commands through a P loop on the velocity drive
+};
+
+class DcVelocityDrive : public JointDrive {
+ public:
+  DcVelocityDrive(const DcVelocityOptions& options, const DriveContext& ctx);
+  JointCapabilities capabilities() const override;
+  void command(const JointCommand& c) override;
+  double advance(double t, double dt) override;
+  JointState read(double q, double qd) const override;
+  void stop(double q) override;
+  double command_period() const override { return options_.control_period; }
+  double reference_velocity() const { return rate_; }
+
+ private:
+  DcVelocityOptions options_;
+  double lower_, upper_, kv_over_kp_;
+  double max_v_, max_a_;
+  CommandMode mode_ = CommandMode::velocity;
+  double wanted_ = 0.0;  // rad/s (velocity) or rad (position)
+  double speed_ = 0.0;   // rad/s (position_speed)
+  double ref_ = 0.0;     // rad, the reference the actuator follows
+  double rate_ = 0.0;    // rad/s
 };
 
 class SimActuators : public Actuators {
  public:
-  explicit SimActuators(World& world);
+  // One drive per joint, for joints the world has (each with an MJCF actuator of the joint's name).
+  SimActuators(World& world, std::vector<std::unique_ptr<JointDrive>> drives);
 
   std::vector<JointCapabilities> capabilities() const override;
   void write(const std::vector<JointCommand>& commands) override;
   std::vector<JointState> read() override;
   void stop() override;
 
-  // Advances the servo electronics to the world's time; call before every physics step.
+  // Advances the drives to the world's time; call before every physics step.
   void advance();
 
-  const ServoModel& servo(JointRole role) const;
-  int target_tick(JointRole role) const;  // the tick the servo is driving to
-  double update_period() const { return update_period_; }
+  JointDrive& drive(const JointName& joint) const;
+  // Servo helpers for the hobby servo (throws std::invalid_argument for another model).
+  const ServoModel& servo(const JointName& joint) const;
+  int target_tick(const JointName& joint) const;
+  double update_period() const { return update_period_; }  // the shortest command period of any drive
 
  private:
-  struct Servo {
-    JointRole role;
+  struct Slot {
+    std::unique_ptr<JointDrive> drive;
+    int joint_id;
     int actuator;
-    double kv_over_kp;
-    ServoModel model;
-    int pending_tick = -1;   // waiting for this servo's slot on the serial line
-    int target_tick = 0;
-    double target_shaft = 0.0;
-    double shaft = 0.0;      // reference shaft angle of the servo's internal loop
-    double shaft_rate = 0.0;
-    double next_slot = 0.0;  // s
   };
-  Servo& find(JointRole role);
-
   World& world_;
-  std::vector<Servo> servos_;
-  double update_period_ = 0.0225;
+  std::vector<Slot> slots_;
+  double update_period_ = 0.0;
 };
+
+// The control an MJCF position actuator needs to follow a reference r moving at rdot.
+double kv_over_kp_of(const mjModel* m, int actuator);
 
 }  // namespace gazelab

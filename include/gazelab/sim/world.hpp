@@ -15,7 +15,8 @@ namespace gazelab {
 
 struct SceneSpec {
   std::filesystem::path models_dir;  // holds scenes/ and textures/
-  std::filesystem::path head_file;   // an MJCF file whose joints are named by role
+  std::filesystem::path head_file;   // the head's MJCF
+  std::vector<JointName> joints;     // the head's joints (each with a position actuator of the same name)
   std::string stimulus_mjcf;         // <asset> and <worldbody> children added to the scene
   double timestep = 0.001;           // seconds
 };
@@ -25,13 +26,14 @@ struct CameraPose {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: camera x (right), y (down), z (forward)
 };
 
-// What a head file declares, read once: for checking scenarios and for the hardware loop without a simulation.
-struct HeadDescription {
-  std::map<JointRole, std::pair<double, double>> ranges;  // joint range per role the head has, rad
-  std::map<std::string, double> camera_fovy;             // rad, by camera name
-  int offscreen_width = 0;                               // <visual><global offwidth offheight>
+// What a head's MJCF declares, read once: for checking its description and for the hardware loop.
+struct MjcfFacts {
+  std::map<JointName, std::pair<double, double>> ranges;  // every limited joint's range, rad
+  std::vector<std::string> actuators;
+  std::vector<std::string> sites;
+  std::map<std::string, double> camera_fovy;  // rad, by camera name
+  int offscreen_width = 0;                    // <visual><global offwidth offheight>
   int offscreen_height = 0;
-  bool has_role(JointRole role) const { return ranges.count(role) > 0; }
 };
 
 class World {
@@ -42,7 +44,7 @@ class World {
   World& operator=(const World&) = delete;
 
   // Loads a head file alone; throws ConfigError with MuJoCo's line and element for a bad one.
-  static HeadDescription describe_head(const std::filesystem::path& head_file);
+  static MjcfFacts describe_head(const std::filesystem::path& head_file);
 
   const mjModel* model() const { return model_; }
   mjModel* model() { return model_; }
@@ -54,13 +56,13 @@ class World {
   void step();
   void forward();
 
-  std::vector<JointRole> roles() const;  // roles the head has, in kAllRoles order
-  bool has_role(JointRole role) const { return joint_id(role) >= 0; }
-  int joint_id(JointRole role) const;    // -1 where the head lacks the role
-  int actuator_id(JointRole role) const;
-  double joint_position(JointRole role) const;
-  double joint_velocity(JointRole role) const;
-  void set_joint_position(JointRole role, double q);  // teleport (with zero velocity); call forward() after
+  const std::vector<JointName>& joints() const { return joints_; }  // the head's, in its description's order
+  bool has_joint(const JointName& joint) const { return joint_id(joint) >= 0; }
+  int joint_id(const JointName& joint) const;  // -1 where the model lacks it
+  int actuator_id(const JointName& joint) const;
+  double joint_position(const JointName& joint) const;
+  double joint_velocity(const JointName& joint) const;
+  void set_joint_position(const JointName& joint, double q);  // teleport (with zero velocity); call forward() after
 
   int camera_id(const std::string& name) const;      // -1 if absent
   CameraPose camera_pose(int camera) const;          // in OpenCV camera axes
@@ -71,8 +73,8 @@ class World {
  private:
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
-  std::vector<int> joint_of_role_;
-  std::vector<int> actuator_of_role_;
+  std::vector<JointName> joints_;
+  std::map<JointName, std::pair<int, int>> ids_;  // joint -> (joint id, actuator id)
 };
 
 }  // namespace gazelab

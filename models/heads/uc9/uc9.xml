@@ -2,7 +2,7 @@
      Frame: x forward, y left, z up. Positive pan looks left, positive tilt looks up (tilt axes point along -y).
      Ranges are Table 1 of the paper, centred on straight ahead; face-joint ranges are plausible guesses.
      Each joint has one servo actuator named like its joint (its role). The servo's internal position loop is the
-     affine "general" actuator: force = kp*ctrl - kp*q - kv*qdot, so SimActuators can feed ctrl = r + (kv/kp)*rdot
+     affine "general" actuator: force = kp*ctrl - kp*q - kv*qdot, so the hobby_servo model (head.yaml) feeds ctrl = r + (kv/kp)*rdot
      and follow a slewed reference without lag. Eye cameras: 4 mm lens, 100 deg diagonal field of view, which for a
      4:3 image is fovy = 2*atan(tan(50 deg)*3/5) = 71.13 deg. Interocular distance 65 mm. -->
 <mujoco model="uc9">
@@ -90,23 +90,6 @@
     </body>
   </worldbody>
 
-  <!-- Servo data SimActuators reads: per joint "resolution_deg max_speed_deg_s max_accel_deg_s2 linkage", where
-       resolution is Table 1's average angle per Mini SSC tick, and linkage is the cubic share c of the four-bar map
-       q = k*(s*(1-c) + c*s^3/S^2) from servo shaft angle s to joint angle q. Speeds make a 20 deg eye saccade take
-       about 65 ms (Fig. 2) and the neck, which moves the whole head, several times slower. All servos share one
-       9600-baud line: one update per servo every servo_update_period seconds. -->
-  <custom>
-    <numeric name="servo_update_period" data="0.0225"/>
-    <numeric name="servo:neck_pan" data="0.71 200 3000 0.06"/>
-    <numeric name="servo:neck_tilt" data="0.17 150 2500 0.05"/>
-    <numeric name="servo:left_eye_pan" data="0.37 450 20000 0.08"/>
-    <numeric name="servo:left_eye_tilt" data="0.28 450 20000 0.06"/>
-    <numeric name="servo:right_eye_pan" data="0.33 450 20000 0.08"/>
-    <numeric name="servo:right_eye_tilt" data="0.27 450 20000 0.06"/>
-    <numeric name="servo:jaw" data="0.5 300 5000 0.05"/>
-    <numeric name="servo:eyebrow" data="0.5 300 5000 0.05"/>
-    <numeric name="servo:smile" data="0.5 300 5000 0.05"/>
-  </custom>
 
   <actuator>
     <general name="neck_pan" joint="neck_pan" class="neck_servo"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- uc9: the 9-DoF anthropomorphic head, hardware description. Same joints, limits and frames as
-     models/heads/uc9.xml (a test keeps them in agreement). Velocity limits are the servos' no-load speeds. -->
+     models/heads/uc9/uc9.xml (a test keeps them in agreement). Velocity limits are the servos' no-load speeds. -->
 <robot name="uc9">
   <link name="world"/>
   <joint name="mount" type="fixed"><parent link="world"/><child link="uc9_base"/><origin xyz="0 0 1.0"/></joint>

@@ -1,0 +1,31 @@
+#pragma once
+// A delay line: values go in with the time they are due and come out, in order, once that time has come. The loop
+// uses it for processing latency; a plant's dead time is the same part.
+
+#include <deque>
+#include <utility>
+#include <vector>
+
+namespace gazelab {
+
+template <class T>
+class DelayLine {
+ public:
+  void push(double due, T value) { queue_.emplace_back(due, std::move(value)); }
+  // Every value due by `now`, oldest first.
+  std::vector<T> pop_due(double now) {
+    std::vector<T> out;
+    while (!queue_.empty() && queue_.front().first <= now + 1e-9) {
+      out.push_back(std::move(queue_.front().second));
+      queue_.pop_front();
+    }
+    return out;
+  }
+  bool has_due(double now) const { return !queue_.empty() && queue_.front().first <= now + 1e-9; }
+  bool empty() const { return queue_.empty(); }
+
+ private:
+  std::deque<std::pair<double, T>> queue_;
+};
+
+}  // namespace gazelab

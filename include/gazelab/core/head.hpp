@@ -1,0 +1,86 @@
+#pragma once
+// A head described as data (models/heads/<name>/head.yaml): what each joint moves, its cameras, sensors, rest pose.
+
+#include <any>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gazelab/core/joint.hpp"
+
+namespace gazelab {
+
+// What a joint moves: the neck (every camera), one camera, both eyes together, or something else (a face part).
+enum class Part { neck, camera, eyes, other };
+// How it moves what it moves. Positive pan turns the view left, positive tilt turns it up.
+enum class Axis { pan, tilt, zoom, roll, other };
+
+const char* part_name(Part part);
+const char* axis_name(Axis axis);
+
+struct JointSpec {
+  JointName name;
+  Part part = Part::other;
+  std::string camera;  // Part::camera: the camera it moves
+  Axis axis = Axis::other;
+  std::vector<CommandMode> commands{CommandMode::position};
+  double lower = 0.0;  // rad, from the MJCF
+  double upper = 0.0;
+  std::string actuator;       // the simulated actuator model's registered name
+  std::any actuator_options;  // that model's options
+  int description_line = 0;   // where head.yaml describes it
+  bool takes(CommandMode mode) const;
+};
+
+struct CameraSpec {
+  std::string name;  // the MJCF camera
+  bool dominant = false;
+  int width = 640;  // native resolution
+  int height = 480;
+  double fps = 30.0;
+  std::string projection = "pinhole";
+  double fovy = 0.0;       // rad, from the MJCF
+  std::string log_prefix;  // log columns <prefix>_truth_x, ...; the camera's name unless set
+};
+
+struct SensorSpec {
+  std::string name;
+  std::string kind;  // gyro, ...
+  std::string site;  // the MJCF site it sits on
+};
+
+// Which joint a component asks for: the joint of `part` on `axis`; for Part::camera, of the dominant camera, of
+// another one, or of a named one.
+struct JointNeed {
+  Part part = Part::neck;
+  Axis axis = Axis::pan;
+  enum class Which { dominant, other, named } which = Which::dominant;
+  std::string camera;  // Which::named
+  std::string describe() const;
+};
+
+struct HeadSpec {
+  std::string name;
+  std::filesystem::path folder;
+  std::filesystem::path description;  // head.yaml
+  std::filesystem::path mjcf;
+  std::filesystem::path urdf;
+  std::vector<JointSpec> joints;
+  std::vector<CameraSpec> cameras;
+  std::vector<SensorSpec> sensors;
+  std::map<JointName, double> rest;  // rad; joints not named rest at 0
+  int offscreen_width = 0;           // <visual><global offwidth offheight>
+  int offscreen_height = 0;
+
+  const JointSpec* joint(const JointName& name) const;
+  std::vector<JointName> joint_names() const;
+  const CameraSpec& dominant() const;  // the camera marked dominant, else the first
+  size_t dominant_index() const;
+  const CameraSpec* camera(const std::string& name) const;
+  // The joint that answers a need, or none.
+  std::optional<JointName> find(const JointNeed& need) const;
+};
+
+}  // namespace gazelab

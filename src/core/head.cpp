@@ -1,0 +1,100 @@
+#include "gazelab/core/head.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gazelab {
+
+const char* part_name(Part part) {
+  switch (part) {
+    case Part::neck:
+      return "neck";
+    case Part::camera:
+      return "camera";
+    case Part::eyes:
+      return "eyes";
+    case Part::other:
+      return "other";
+  }
+  return "other";
+}
+
+const char* axis_name(Axis axis) {
+  switch (axis) {
+    case Axis::pan:
+      return "pan";
+    case Axis::tilt:
+      return "tilt";
+    case Axis::zoom:
+      return "zoom";
+    case Axis::roll:
+      return "roll";
+    case Axis::other:
+      return "other";
+  }
+  return "other";
+}
+
+bool JointSpec::takes(CommandMode mode) const {
+  return std::find(commands.begin(), commands.end(), mode) != commands.end();
+}
+
+std::string JointNeed::describe() const {
+  const std::string a = axis_name(axis);
+  switch (part) {
+    case Part::neck:
+      return "the neck " + a + " joint";
+    case Part::eyes:
+      return "the common eye " + a + " joint";
+    case Part::other:
+      return "an " + a + " joint";
+    case Part::camera:
+      break;
+  }
+  if (which == Which::dominant) return "the " + a + " joint of the dominant camera";
+  if (which == Which::other) return "the " + a + " joint of a second camera";
+  return "the " + a + " joint of camera " + camera;
+}
+
+const JointSpec* HeadSpec::joint(const JointName& n) const {
+  for (const auto& j : joints)
+    if (j.name == n) return &j;
+  return nullptr;
+}
+
+std::vector<JointName> HeadSpec::joint_names() const {
+  std::vector<JointName> out;
+  for (const auto& j : joints) out.push_back(j.name);
+  return out;
+}
+
+size_t HeadSpec::dominant_index() const {
+  if (cameras.empty()) throw std::logic_error("head " + name + " has no camera");
+  for (size_t i = 0; i < cameras.size(); ++i)
+    if (cameras[i].dominant) return i;
+  return 0;
+}
+
+const CameraSpec& HeadSpec::dominant() const { return cameras[dominant_index()]; }
+
+const CameraSpec* HeadSpec::camera(const std::string& n) const {
+  for (const auto& c : cameras)
+    if (c.name == n) return &c;
+  return nullptr;
+}
+
+std::optional<JointName> HeadSpec::find(const JointNeed& need) const {
+  if (need.part == Part::camera && cameras.empty()) return std::nullopt;
+  for (const auto& j : joints) {
+    if (j.part != need.part || j.axis != need.axis) continue;
+    if (need.part != Part::camera) return j.name;
+    const bool is_dominant = j.camera == dominant().name;
+    if ((need.which == JointNeed::Which::dominant && is_dominant) ||
+        (need.which == JointNeed::Which::other && !is_dominant) ||
+        (need.which == JointNeed::Which::named && j.camera == need.camera))
+      return j.name;
+  }
+  return std::nullopt;
+}
+
+}  // namespace gazelab

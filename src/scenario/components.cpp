@@ -1,0 +1,475 @@
+#include "gazelab/scenario/components.hpp"
+
+#include <cmath>
+
+#include "gazelab/control/centring_controller.hpp"
+#include "gazelab/control/partitioned_controller.hpp"
+#include "gazelab/control/script_controller.hpp"
+#include "gazelab/core/units.hpp"
+#include "gazelab/vision/democratic_tracker.hpp"
+#include "gazelab/vision/opencv_tracker.hpp"
+#include "gazelab/vision/truth_tracker.hpp"
+#include "registry.hpp"
+
+namespace gazelab {
+namespace detail {
+namespace {
+
+// The democratic tracker's options as a scenario names them: presets by target, cameras, cues switched off.
+struct DemocraticChoice {
+  DemocraticOptions d;
+  std::string target = "ball";  // ball | face: blur sizes and the colour prior
+  bool both_eyes = false;       // a tracker per camera (the second shares the dominant one's models)
+  std::vector<std::string> disabled_cues;
+};
+
+struct NoOptions {};
+
+const YAML::Node& mapping(const ReadContext& c, const YAML::Node& n, const std::string& k) {
+  if (!n.IsMap()) c.r.fail(n, k, "expected a mapping");
+  return n;
+}
+
+JointName joint_of(const ReadContext& c, const YAML::Node& n, const std::string& key) {
+  const auto name = c.r.scalar<std::string>(n, key, "a joint name");
+  if (!c.head.joint(name)) c.r.fail(n, key, "head " + c.head.name + " has no joint '" + name + "'");
+  return name;
+}
+
+TrackerRegistry build_trackers() {
+  TrackerRegistry r("tracker");
+  r.add<TruthTrackerOptions>(
+      "truth", "the simulator's ground truth, optionally noisy and delayed", {},
+      Schema<TruthTrackerOptions>()
+          .number("noise_px", [](auto& o) -> double& { return o.noise_px; }, 0.0)
+          .number("delay", [](auto& o) -> double& { return o.delay; }, 0.0, 5.0),
+      [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
+        return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
+      });
+  const std::vector<std::pair<std::string, std::string>> cue_words{
+      {"motion", "motion"}, {"color", "color"}, {"shape", "shape"}, {"prediction", "prediction"}};
+  r.add<DemocraticChoice>(
+      "democratic", "Democratic Integration: motion, colour, shape and prediction cues", {},
+      Schema<DemocraticChoice>()
+          .custom(
+              "target",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
+                o.target = c.r.scalar<std::string>(n, k, "ball or face");
+                if (o.target != "ball" && o.target != "face")
+                  c.r.fail(n, k, "unknown target '" + o.target + "' (ball, face)");
+                // The paper's settings for each experiment: blur 5x5/3x3 for the ball, 7x7/5x5 for faces; the
+                // colour cue starts at the ball's felt colour or at skin colour.
+                if (o.target == "face") {
+                  o.d.motion_blur = 7;
+                  o.d.color_blur = 5;
+                  o.d.color.rgb = {222, 170, 142};
+                }
+              },
+              [](YAML::Emitter& out, const DemocraticChoice& o) { out << o.target; })
+          .custom(
+              "color",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
+                if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [r, g, b] in 0..255");
+                for (int i = 0; i < 3; ++i) o.d.color.rgb[i] = c.r.checked(n[i], k, 0.0, 255.0);
+              },
+              [](YAML::Emitter& out, const DemocraticChoice& o) {
+                out << YAML::Flow << YAML::BeginSeq << o.d.color.rgb[0] << o.d.color.rgb[1] << o.d.color.rgb[2]
+                    << YAML::EndSeq;
+              })
+          .choice("eyes", [](auto& o) -> bool& { return o.both_eyes; },
+                  std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
+          .custom(
+              "disable",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
+                if (!n.IsSequence()) c.r.fail(n, k, "expected a list of cues");
+                for (const auto& cue : n) {
+                  const auto name = c.r.scalar<std::string>(cue, k, "a cue name");
+                  int index = -1;
+                  for (int i = 0; i < 4; ++i)
+                    if (name == DemocraticTracker::kCueNames[i]) index = i;
+                  if (index < 0) c.r.fail(cue, k, "unknown cue '" + name + "' (motion, color, shape, prediction)");
+                  o.d.disabled[index] = true;
+                  o.disabled_cues.push_back(name);
+                }
+              },
+              [](YAML::Emitter& out, const DemocraticChoice& o) { out << YAML::Flow << o.disabled_cues; })
+          .number("alpha_reliability", [](auto& o) -> double& { return o.d.alpha_reliability; }, 0.0, 1.0)
+          .number("alpha_cue", [](auto& o) -> double& { return o.d.alpha_cue; }, 0.0, 1.0)
+          .number("threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 1.0)
+          .number("width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0),
+      [](const DemocraticChoice& o, const TrackerContext& ctx) {
+        DemocraticOptions d = o.d;
+        // The tracking image keeps the camera's aspect ratio at the chosen width.
+        if (ctx.width > 0 && ctx.height > 0)
+          d.height = std::max(1, static_cast<int>(std::lround(1.0 * d.width * ctx.height / ctx.width)));
+        return std::make_unique<DemocraticTracker>(d);
+      });
+  for (const char* kind : {"csrt", "kcf", "mil"})
+    r.add<NoOptions>(
+        kind, std::string("OpenCV's ") + kind + " tracker, started on the first ground-truth box", {},
+        Schema<NoOptions>(), [kind](const NoOptions&, const TrackerContext&) -> std::unique_ptr<Tracker> {
+          return std::make_unique<OpenCvTracker>(kind);
+        });
+  return r;
+}
+
+Schema<ScriptStep> step_schema() {
+  return Schema<ScriptStep>()
+      .custom(
+          "joint",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptStep& s) {
+            s.joint = joint_of(c, n, k);
+          },
+          [](YAML::Emitter& out, const ScriptStep& s) { out << s.joint; })
+      .number("t", [](auto& s) -> double& { return s.t; }, 0.0)
+      .custom(
+          "deg",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptStep& s) {
+            s.angle = deg2rad(c.r.checked(n, k));
+          },
+          [](YAML::Emitter& out, const ScriptStep& s) { out << rad2deg(s.angle); });
+}
+
+Schema<ScriptSine> sine_schema() {
+  return Schema<ScriptSine>()
+      .custom(
+          "joint",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
+            s.joint = joint_of(c, n, k);
+          },
+          [](YAML::Emitter& out, const ScriptSine& s) { out << s.joint; })
+      .custom(
+          "amplitude_deg",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
+            s.amplitude = deg2rad(c.r.checked(n, k));
+          },
+          [](YAML::Emitter& out, const ScriptSine& s) { out << rad2deg(s.amplitude); })
+      .number("freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
+      .number("start", [](auto& s) -> double& { return s.start; }, 0.0)
+      .number("stop", [](auto& s) -> double& { return s.stop; }, 0.0);
+}
+
+// A list of mappings, each read by its schema; `required` keys must be present in each.
+template <class T>
+typename Schema<ScriptOptions>::Reader list_reader(std::vector<T> ScriptOptions::*member, Schema<T> schema,
+                                                   std::vector<std::string> required) {
+  return [=](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptOptions& o) {
+    if (!n.IsSequence()) c.r.fail(n, k, "expected a list");
+    for (size_t i = 0; i < n.size(); ++i) {
+      const std::string ik = k + "[" + std::to_string(i) + "]";
+      mapping(c, n[i], ik);
+      for (const auto& key : required)
+        if (!n[i][key]) c.r.fail(n[i], ik, "needs " + key);
+      T item;
+      schema.read(c, n[i], ik, item);
+      (o.*member).push_back(item);
+    }
+  };
+}
+
+template <class T>
+typename Schema<ScriptOptions>::Writer list_writer(std::vector<T> ScriptOptions::*member, Schema<T> schema) {
+  return [=](YAML::Emitter& out, const ScriptOptions& o) {
+    out << YAML::BeginSeq;
+    for (const auto& item : o.*member) {
+      out << YAML::Flow;
+      schema.write(out, item);
+    }
+    out << YAML::EndSeq;
+  };
+}
+
+ControllerRegistry build_controllers() {
+  ControllerRegistry r("controller");
+  r.add<NoOptions>("none", "commands nothing: the head holds its initial pose", {}, Schema<NoOptions>(),
+                   [](const NoOptions&, const ControllerContext&) -> std::unique_ptr<GazeController> {
+                     return std::make_unique<NoController>();
+                   });
+  r.add<ScriptOptions>(
+      "script", "open-loop joint steps and sines, for actuator characterisation", {},
+      Schema<ScriptOptions>()
+          .custom("steps", list_reader(&ScriptOptions::steps, step_schema(), {"joint", "deg"}),
+                  list_writer(&ScriptOptions::steps, step_schema()))
+          .custom("sines", list_reader(&ScriptOptions::sines, sine_schema(), {"joint", "amplitude_deg", "freq_hz"}),
+                  list_writer(&ScriptOptions::sines, sine_schema())),
+      [](const ScriptOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
+        return std::make_unique<ScriptController>(o.steps, o.sines, ctx.initial);
+      });
+
+  auto gains = [](const char* key, PdGains PartitionedOptions::*m) {
+    return std::pair<std::string, PdGains PartitionedOptions::*>{key, m};
+  };
+  const std::vector<std::pair<std::string, PdGains PartitionedOptions::*>> gain_keys{
+      gains("eye_horizontal", &PartitionedOptions::eye_horizontal),
+      gains("neck_horizontal", &PartitionedOptions::neck_horizontal),
+      gains("eye_vertical", &PartitionedOptions::eye_vertical),
+      gains("neck_vertical", &PartitionedOptions::neck_vertical), gains("vergence", &PartitionedOptions::vergence)};
+  Schema<PartitionedOptions> gain_schema;
+  for (const auto& [key, m] : gain_keys)
+    gain_schema.custom(
+        key,
+        [m](const ReadContext& c, const YAML::Node& n, const std::string& k, PartitionedOptions& o) {
+          const Eigen::Vector2d v = c.r.pair(n, k);
+          o.*m = {v.x(), v.y()};
+        },
+        [m](YAML::Emitter& out, const PartitionedOptions& o) {
+          out << YAML::Flow << YAML::BeginSeq << (o.*m).kp << (o.*m).kd << YAML::EndSeq;
+        });
+  using B = PartitionedOptions::Binocular;
+  r.add<PartitionedOptions>(
+      "partitioned", "Kim, Lau & Triesch eq. 6-8: eye PD, neck PD after it, predictor, vergence", {},
+      Schema<PartitionedOptions>()
+          .flag("predictor", [](auto& o) -> bool& { return o.predictor; })
+          .flag("neck", [](auto& o) -> bool& { return o.neck; })
+          .flag("neck_compensation", [](auto& o) -> bool& { return o.neck_compensation; })
+          .choice("binocular", [](auto& o) -> B& { return o.binocular; },
+                  std::vector<std::pair<std::string, B>>{
+                      {"vergence", B::vergence}, {"both_eyes", B::both_eyes}, {"none", B::none}})
+          .number("dead_zone_px", [](auto& o) -> double& { return o.dead_zone_px; }, 0.0)
+          .number("dead_zone_ticks", [](auto& o) -> double& { return o.dead_zone_ticks; }, 0.0)
+          .nested("gains", [](auto& o) -> PartitionedOptions& { return o; }, gain_schema),
+      [](const PartitionedOptions& options, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
+        PartitionedOptions o = options;
+        const size_t dom = ctx.head.dominant_index();
+        o.full_width = ctx.head.cameras[dom].width;  // the camera's native resolution (dead zone, vergence)
+        const int rendered = dom < ctx.cameras.size() ? ctx.cameras[dom].width : o.full_width;
+        o.tracking_width = rendered;
+        if (ctx.tracker && ctx.tracker->type == "democratic")
+          o.tracking_width = ctx.tracker->as<DemocraticChoice>().d.width;
+        PartitionedController::Joints joints;
+        const Axis axes[2] = {Axis::pan, Axis::tilt};
+        for (int i = 0; i < 2; ++i) {
+          joints[i][0] = *ctx.head.find({Part::camera, axes[i], JointNeed::Which::dominant});
+          joints[i][1] = *ctx.head.find({Part::neck, axes[i]});
+          joints[i][2] = *ctx.head.find({Part::camera, axes[i], JointNeed::Which::other});
+        }
+        return std::make_unique<PartitionedController>(o, ctx.caps, ctx.initial, joints);
+      });
+  r.needs<PartitionedOptions>("partitioned", [](const PartitionedOptions&) {
+    std::vector<JointNeed> n;
+    for (Axis a : {Axis::pan, Axis::tilt}) {
+      n.push_back({Part::camera, a, JointNeed::Which::dominant});
+      n.push_back({Part::neck, a});
+      n.push_back({Part::camera, a, JointNeed::Which::other});
+    }
+    return n;
+  });
+
+  using M = CentringOptions::Mode;
+  r.add<CentringOptions>(
+      "centring", "centres the target in the dominant camera with its pan and tilt joints (rad, s)", {},
+      Schema<CentringOptions>()
+          .number("gain", [](auto& o) -> double& { return o.gain; }, 0.0, 1000.0, true)
+          .number("dead_zone_deg", [](auto& o) -> double& { return o.dead_zone_deg; }, 0.0, 90.0)
+          .choice("mode", [](auto& o) -> M& { return o.mode; },
+                  std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}}),
+      [](const CentringOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
+        const JointName pan = *ctx.head.find({Part::camera, Axis::pan, JointNeed::Which::dominant});
+        const JointName tilt = *ctx.head.find({Part::camera, Axis::tilt, JointNeed::Which::dominant});
+        auto at = [&](const JointName& j) {
+          const auto it = ctx.initial.find(j);
+          return it == ctx.initial.end() ? 0.0 : it->second;
+        };
+        return std::make_unique<CentringController>(o, ctx.head.dominant_index(), pan, tilt, at(pan), at(tilt));
+      });
+  r.needs<CentringOptions>("centring", [](const CentringOptions& o) {
+    (void)o;
+    return std::vector<JointNeed>{{Part::camera, Axis::pan, JointNeed::Which::dominant},
+                                  {Part::camera, Axis::tilt, JointNeed::Which::dominant}};
+  });
+  return r;
+}
+
+Schema<FaceSpec> face_path_schema(PathType type) {
+  Schema<FaceSpec> s;
+  if (type == PathType::line)
+    s.pair("from", [](auto& f) -> Eigen::Vector2d& { return f.from; })
+        .pair("to", [](auto& f) -> Eigen::Vector2d& { return f.to; });
+  else
+    s.pair("centre", [](auto& f) -> Eigen::Vector2d& { return f.centre; })
+        .number("radius", [](auto& f) -> double& { return f.radius; }, 0.0, 2.0);
+  if (type == PathType::random_walk)
+    s.number("speed", [](auto& f) -> double& { return f.speed; }, 0.0, 5.0);
+  else
+    s.number("period", [](auto& f) -> double& { return f.period; }, 0.0, std::nullopt, true);
+  return s;
+}
+
+StimulusRegistry build_stimuli() {
+  StimulusRegistry r("stimulus");
+  r.add<PendulumSpec>("pendulum", "a tennis ball on a string, swinging across the dominant camera's view", {},
+                      Schema<PendulumSpec>()
+                          .number("length", [](auto& o) -> double& { return o.length; }, 0.05, 5.0)
+                          .number("distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+                          .number("amplitude_px", [](auto& o) -> double& { return o.amplitude_px; })
+                          .pair("centre_px", [](auto& o) -> Eigen::Vector2d& { return o.centre_px; }),
+                      [](const PendulumSpec& o, const DistractorSpec& d) {
+                        return StimulusSpec{.type = StimulusType::pendulum, .pendulum = o, .distractor = d};
+                      });
+  r.add<StepSpec>("step", "a ball placed at a pixel offset, sliding into place", {},
+                  Schema<StepSpec>()
+                      .number("distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+                      .pair("offset_px", [](auto& o) -> Eigen::Vector2d& { return o.offset_px; })
+                      .pair("approach_px", [](auto& o) -> Eigen::Vector2d& { return o.approach_px; })
+                      .number("approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0),
+                  [](const StepSpec& o, const DistractorSpec& d) {
+                    return StimulusSpec{.type = StimulusType::step, .step = o, .distractor = d};
+                  });
+  const std::vector<std::pair<std::string, PathType>> paths{
+      {"line", PathType::line}, {"circle", PathType::circle}, {"random_walk", PathType::random_walk}};
+  r.add<FaceSpec>(
+      "face", "a textured face on a head-sized body following a path", {},
+      Schema<FaceSpec>()
+          .number("distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
+          .custom(
+              "path",
+              [paths](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
+                mapping(c, n, k);
+                std::string kind = "line";
+                if (n["type"]) kind = c.r.scalar<std::string>(n["type"], k + ".type", "a path type");
+                bool known = false;
+                for (const auto& [name, type] : paths)
+                  if (name == kind) {
+                    f.path = type;
+                    known = true;
+                  }
+                if (!known) c.r.fail(n["type"], k + ".type", "unknown path '" + kind + "' (line, circle, random_walk)");
+                face_path_schema(f.path).read(c, n, k, f, {"type"});
+              },
+              [paths](YAML::Emitter& out, const FaceSpec& f) {
+                out << YAML::BeginMap << YAML::Key << "type" << YAML::Value;
+                for (const auto& [name, type] : paths)
+                  if (type == f.path) out << name;
+                face_path_schema(f.path).write_keys(out, f);
+                out << YAML::EndMap;
+              }),
+      [](const FaceSpec& o, const DistractorSpec& d) {
+        return StimulusSpec{.type = StimulusType::face, .face = o, .distractor = d};
+      });
+  r.add<NoOptions>("none", "nothing to look at", {}, Schema<NoOptions>(),
+                   [](const NoOptions&, const DistractorSpec& d) {
+                     return StimulusSpec{.type = StimulusType::none, .distractor = d};
+                   });
+  return r;
+}
+
+ActuatorModelRegistry build_actuator_models() {
+  ActuatorModelRegistry r("actuator model");
+  r.add<HobbyServoOptions>(
+      "hobby_servo", "a hobby servo: tick-quantised positions, linkage, slew limits, a shared serial line", {},
+      Schema<HobbyServoOptions>()
+          .number("resolution_deg", [](auto& o) -> double& { return o.resolution_deg; }, 0.0, 90.0, true)
+          .number("max_speed_deg_s", [](auto& o) -> double& { return o.max_speed_deg_s; }, 0.0, 1e5, true)
+          .number("max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .number("linkage", [](auto& o) -> double& { return o.linkage; }, 0.0, 0.499)
+          .number("neutral_tick", [](auto& o) -> int& { return o.neutral_tick; }, 0.0, 254.0)
+          .number("update_period", [](auto& o) -> double& { return o.update_period; }, 0.0, 1.0, true),
+      [](const HobbyServoOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
+        return std::make_unique<HobbyServo>(o, ctx);
+      });
+  r.add<DcVelocityOptions>(
+      "dc_velocity", "a DC motor behind a velocity loop: velocity and acceleration limits, encoder readout", {},
+      Schema<DcVelocityOptions>()
+          .number("max_velocity_deg_s", [](auto& o) -> double& { return o.max_velocity_deg_s; }, 0.0, 1e5, true)
+          .number("max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .number("encoder_counts_per_rev", [](auto& o) -> double& { return o.encoder_counts_per_rev; }, 0.0)
+          .number("control_period", [](auto& o) -> double& { return o.control_period; }, 0.0, 1.0, true)
+          .number("position_gain", [](auto& o) -> double& { return o.position_gain; }, 0.0, 1e4, true),
+      [](const DcVelocityOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
+        return std::make_unique<DcVelocityDrive>(o, ctx);
+      });
+  return r;
+}
+
+}  // namespace
+
+const TrackerRegistry& trackers() {
+  static const TrackerRegistry r = build_trackers();
+  return r;
+}
+const ControllerRegistry& controllers() {
+  static const ControllerRegistry r = build_controllers();
+  return r;
+}
+const StimulusRegistry& stimuli() {
+  static const StimulusRegistry r = build_stimuli();
+  return r;
+}
+const ActuatorModelRegistry& actuator_models() {
+  static const ActuatorModelRegistry r = build_actuator_models();
+  return r;
+}
+
+}  // namespace detail
+
+std::vector<std::string> component_names(ComponentKind kind) {
+  switch (kind) {
+    case ComponentKind::tracker:
+      return detail::trackers().names();
+    case ComponentKind::controller:
+      return detail::controllers().names();
+    case ComponentKind::stimulus:
+      return detail::stimuli().names();
+    case ComponentKind::actuator_model:
+      return detail::actuator_models().names();
+  }
+  return {};
+}
+
+ComponentChoice default_component(ComponentKind kind, const std::string& name) {
+  switch (kind) {
+    case ComponentKind::tracker:
+      return detail::trackers().defaults(name);
+    case ComponentKind::controller:
+      return detail::controllers().defaults(name);
+    case ComponentKind::stimulus:
+      return detail::stimuli().defaults(name);
+    case ComponentKind::actuator_model:
+      return detail::actuator_models().defaults(name);
+  }
+  throw std::invalid_argument("unknown component kind");
+}
+
+std::unique_ptr<Tracker> make_tracker(const ComponentChoice& choice, const TrackerContext& ctx) {
+  return detail::trackers().make(choice, ctx);
+}
+
+bool tracks_every_camera(const ComponentChoice& choice) {
+  return choice.type == "democratic" && choice.as<detail::DemocraticChoice>().both_eyes;
+}
+
+std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, const ControllerContext& ctx) {
+  return detail::controllers().make(choice, ctx);
+}
+
+std::vector<JointNeed> controller_needs(const ComponentChoice& choice) { return detail::controllers().needs_of(choice); }
+
+bool controller_wants_disparity(const ComponentChoice& choice) {
+  return choice.type == "partitioned" &&
+         choice.as<PartitionedOptions>().binocular == PartitionedOptions::Binocular::vergence;
+}
+
+StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec& distractor) {
+  return detail::stimuli().make(stimulus, distractor);
+}
+
+std::vector<std::unique_ptr<JointDrive>> make_drives(const HeadSpec& head, const World& world) {
+  std::vector<std::unique_ptr<JointDrive>> drives;
+  for (size_t i = 0; i < head.joints.size(); ++i) {
+    const JointSpec& j = head.joints[i];
+    const int a = world.actuator_id(j.name);
+    if (a < 0) throw std::invalid_argument("the head's MJCF has no actuator named " + j.name);
+    const DriveContext ctx{.joint = j.name,
+                           .lower = j.lower,
+                           .upper = j.upper,
+                           .q0 = world.joint_position(j.name),
+                           .kv_over_kp = kv_over_kp_of(world.model(), a),
+                           .t0 = world.time(),
+                           .index = i,
+                           .count = head.joints.size()};
+    drives.push_back(detail::actuator_models().make({j.actuator, j.actuator_options, 0}, ctx));
+  }
+  return drives;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,157 @@
+#pragma once
+// One description of a component's options: the keys it reads (with file:line:key errors and range checks) and
+// the same keys written back into a run's scenario.yaml. Registries pair it with a name and a factory.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <any>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gazelab/core/head.hpp"
+#include "yaml_reader.hpp"
+
+namespace gazelab::detail {
+
+// What a reader may consult besides the YAML: the head the scenario runs on (for joint names and parts).
+struct ReadContext {
+  const YamlReader& r;
+  const HeadSpec& head;
+};
+
+template <class T>
+class Schema {
+ public:
+  using Reader = std::function<void(const ReadContext&, const YAML::Node& value, const std::string& key, T&)>;
+  using Writer = std::function<void(YAML::Emitter&, const T&)>;
+
+  // Any key: its own reader of the value node and its own writer of the value.
+  Schema& custom(std::string key, Reader read, Writer write) {
+    fields_.push_back({std::move(key), std::move(read), std::move(write)});
+    return *this;
+  }
+
+  template <class Get>
+  Schema& number(std::string key, Get get, std::optional<double> min = std::nullopt,
+                 std::optional<double> max = std::nullopt, bool min_exclusive = false) {
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          get(o) = static_cast<std::remove_reference_t<decltype(get(o))>>(c.r.checked(n, k, min, max, min_exclusive));
+        },
+        [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+  }
+
+  template <class Get>
+  Schema& flag(std::string key, Get get) {
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          get(o) = c.r.template scalar<bool>(n, k, "true or false");
+        },
+        [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+  }
+
+  template <class Get>
+  Schema& text(std::string key, Get get) {
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          get(o) = c.r.template scalar<std::string>(n, k, "a string");
+        },
+        [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+  }
+
+  // One of a fixed set of words, each standing for a value.
+  template <class Get, class V>
+  Schema& choice(std::string key, Get get, std::vector<std::pair<std::string, V>> words) {
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          const auto w = c.r.template scalar<std::string>(n, k, "a word");
+          std::string list;
+          for (const auto& [name, v] : words) {
+            if (name == w) {
+              get(o) = v;
+              return;
+            }
+            list += (list.empty() ? "" : ", ") + name;
+          }
+          c.r.fail(n, k, "expected " + list + ", got '" + w + "'");
+        },
+        [=](YAML::Emitter& out, const T& o) {
+          for (const auto& [name, v] : words)
+            if (get(const_cast<T&>(o)) == v) out << name;
+        });
+  }
+
+  // [x, y] into an Eigen::Vector2d.
+  template <class Get>
+  Schema& pair(std::string key, Get get) {
+    return custom(
+        key, [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) { get(o) = c.r.pair(n, k); },
+        [=](YAML::Emitter& out, const T& o) {
+          const Eigen::Vector2d v = get(const_cast<T&>(o));
+          out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
+        });
+  }
+
+  // A nested mapping described by its own schema.
+  template <class Get, class U>
+  Schema& nested(std::string key, Get get, Schema<U> inner) {
+    auto shared = std::make_shared<Schema<U>>(std::move(inner));
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) { shared->read(c, n, k, get(o)); },
+        [=](YAML::Emitter& out, const T& o) { shared->write(out, get(const_cast<T&>(o))); });
+  }
+
+  // Reads the keys of map (refusing any other, except those in also_allowed) into out; keys absent keep out's value.
+  void read(const ReadContext& c, const YAML::Node& map, const std::string& path, T& out,
+            const std::vector<std::string>& also_allowed = {}) const {
+    if (!map.IsMap()) c.r.fail(map, path, "expected a mapping");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const auto key = it->first.as<std::string>();
+      bool known = std::find(also_allowed.begin(), also_allowed.end(), key) != also_allowed.end();
+      for (const auto& f : fields_) known = known || f.key == key;
+      if (!known) c.r.fail(it->first, YamlReader::join(path, key), "unknown key (known here: " + key_list() + ")");
+    }
+    for (const auto& f : fields_)
+      if (const YAML::Node n = map[f.key]) f.read(c, n, YamlReader::join(path, f.key), out);
+  }
+
+  // The keys and values, into an open map.
+  void write_keys(YAML::Emitter& out, const T& o) const {
+    for (const auto& f : fields_) {
+      out << YAML::Key << f.key << YAML::Value;
+      f.write(out, o);
+    }
+  }
+  void write(YAML::Emitter& out, const T& o) const {
+    out << YAML::BeginMap;
+    write_keys(out, o);
+    out << YAML::EndMap;
+  }
+
+  std::string key_list() const {
+    std::string list;
+    for (const auto& f : fields_) list += (list.empty() ? "" : ", ") + f.key;
+    return list;
+  }
+
+ private:
+  struct Field {
+    std::string key;
+    Reader read;
+    Writer write;
+  };
+  std::vector<Field> fields_;
+};
+
+}  // namespace gazelab::detail
