@@ -270,7 +270,14 @@ ControllerRegistry build_controllers() {
           const auto it = ctx.initial.find(j);
           return it == ctx.initial.end() ? 0.0 : it->second;
         };
-        return std::make_unique<CentringController>(o, ctx.head.dominant_index(), pan, tilt, at(pan), at(tilt));
+        auto range = [&](const JointName& j) {
+          for (const auto& c : ctx.caps)
+            if (c.joint == j) return CentringController::Range{c.min_position, c.max_position};
+          const JointSpec* spec = ctx.head.joint(j);
+          return CentringController::Range{spec->lower, spec->upper};
+        };
+        return std::make_unique<CentringController>(o, ctx.head.dominant_index(), pan, tilt, at(pan), at(tilt),
+                                                    range(pan), range(tilt));
       });
   r.needs<CentringOptions>("centring", [](const CentringOptions& o) {
     (void)o;

@@ -1,3 +1,4 @@
 gazelab_test(test_uc9_core_scenarios scenario)
 gazelab_test(test_uc9_tracking scenario)
 gazelab_test(test_replay scenario)
+gazelab_test(test_pantilt scenario)

@@ -38,13 +38,13 @@ inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<st
       tr.columns[role + "_cmd"].push_back(rad2deg(r.row.command[i]));
       tr.columns[role + "_pos"].push_back(rad2deg(r.row.position[i]));
     }
-    const char* eyes[] = {"left", "right"};
-    for (size_t e = 0; e < 2; ++e) {
+    for (size_t e = 0; e < tr.scenario.head.cameras.size(); ++e) {
       const double nan = std::nan("");
-      tr.columns[std::string(eyes[e]) + "_truth_x"].push_back(r.row.truth[e] ? r.row.truth[e]->x() : nan);
-      tr.columns[std::string(eyes[e]) + "_truth_y"].push_back(r.row.truth[e] ? r.row.truth[e]->y() : nan);
-      tr.columns[std::string(eyes[e]) + "_est_x"].push_back(r.row.estimate[e] ? r.row.estimate[e]->x() : nan);
-      tr.columns[std::string(eyes[e]) + "_est_y"].push_back(r.row.estimate[e] ? r.row.estimate[e]->y() : nan);
+      const std::string prefix = tr.scenario.head.cameras[e].log_prefix;
+      tr.columns[prefix + "_truth_x"].push_back(r.row.truth[e] ? r.row.truth[e]->x() : nan);
+      tr.columns[prefix + "_truth_y"].push_back(r.row.truth[e] ? r.row.truth[e]->y() : nan);
+      tr.columns[prefix + "_est_x"].push_back(r.row.estimate[e] ? r.row.estimate[e]->x() : nan);
+      tr.columns[prefix + "_est_y"].push_back(r.row.estimate[e] ? r.row.estimate[e]->y() : nan);
     }
     for (size_t i = 0; i < r.extra_names.size(); ++i) tr.columns[r.extra_names[i]].push_back(r.row.extra[i]);
   };

@@ -4,6 +4,7 @@
 // radians and seconds, so it runs on any head with a pan and a tilt joint under a camera.
 
 #include <optional>
+#include <utility>
 
 #include "gazelab/control/gaze_controller.hpp"
 
@@ -17,9 +18,10 @@ struct CentringOptions {
 
 class CentringController : public GazeController {
  public:
-  // camera: index into the percept's cameras; pan, tilt: the joints; initial: the pose the loop starts from.
-  CentringController(CentringOptions options, size_t camera, JointName pan, JointName tilt, double pan0,
-                     double tilt0);
+  using Range = std::pair<double, double>;  // rad
+  // camera: index into the percept's cameras; pan, tilt: the joints, their initial angles and ranges.
+  CentringController(CentringOptions options, size_t camera, JointName pan, JointName tilt, double pan0, double tilt0,
+                     Range pan_range, Range tilt_range);
   std::string name() const override { return "centring"; }
   std::vector<JointName> required_joints() const override { return {pan_, tilt_}; }
   std::vector<JointCommand> update(const Percept& input) override;
@@ -29,6 +31,7 @@ class CentringController : public GazeController {
   size_t camera_;
   JointName pan_, tilt_;
   double pan_ref_, tilt_ref_;  // rad, the integrated position commands
+  Range pan_range_, tilt_range_;
 };
 
 }  // namespace gazelab
