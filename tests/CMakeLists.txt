@@ -22,3 +22,7 @@ add_test(NAME report.pages COMMAND /usr/bin/python3 -m unittest -v test_report
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
 set_tests_properties(report.metrics report.pages PROPERTIES LABELS report)
 set_tests_properties(report.pages PROPERTIES ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")
+
+# Every C++ file holds .clang-format (clang-format-14, dry run, any difference fails).
+add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format.clang_format PROPERTIES LABELS format)

@@ -2,8 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -109,8 +109,8 @@ int main(int argc, char** argv) {
   add_inputs(check);
   std::string run_dir;
   std::vector<std::string> replay_trackers;
-  CLI::App* replay_cmd =
-      app.add_subcommand("replay", "run trackers over a run's recorded left-eye frames and score them on its ground truth");
+  CLI::App* replay_cmd = app.add_subcommand(
+      "replay", "run trackers over a run's recorded left-eye frames and score them on its ground truth");
   replay_cmd->add_option("run_dir", run_dir, "run folder recorded with record.frames: true")->required();
   replay_cmd->add_option("--tracker", replay_trackers, "democratic, truth, csrt, kcf or mil (repeatable)")->required();
   std::vector<std::string> report_runs;
@@ -155,10 +155,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (report_cmd->parsed()) {
-      if (report_runs.size() > 1 && report_out.empty()) throw ConfigError("--out", 0, "", "needed to compare several runs");
+      if (report_runs.size() > 1 && report_out.empty())
+        throw ConfigError("--out", 0, "", "needed to compare several runs");
       for (const auto& r : report_runs)
-        if (!fs::is_regular_file(fs::path(r) / "log.csv"))
-          throw ConfigError(r, 0, "", "not a run folder (no log.csv)");
+        if (!fs::is_regular_file(fs::path(r) / "log.csv")) throw ConfigError(r, 0, "", "not a run folder (no log.csv)");
       std::vector<fs::path> paths(report_runs.begin(), report_runs.end());
       build_report(data_dir() / "scripts/report/report.py", paths,
                    report_out.empty() ? std::nullopt : std::optional<fs::path>(report_out));
@@ -169,15 +169,14 @@ int main(int argc, char** argv) {
     auto [scenario, rig] = load(in);
     if (check->parsed()) {
       std::cout << in.scenario << ": ok (" << scenario.name << ", head " << scenario.head.name << ", "
-                << scenario.duration << " s, "
-                << scenario.cameras.width << "x" << scenario.cameras.height << " at " << scenario.cameras.fps
-                << " Hz, rig " << rig.file.string() << ")\n";
+                << scenario.duration << " s, " << scenario.cameras.width << "x" << scenario.cameras.height << " at "
+                << scenario.cameras.fps << " Hz, rig " << rig.file.string() << ")\n";
       return 0;
     }
     if (out.empty()) out = default_run_dir(scenario.name);
     if (fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
-    const RunSummary summary =
-        run_scenario(scenario, rig, {.out_dir = out, .progress = true, .report = !no_report, .interrupt = &interrupted});
+    const RunSummary summary = run_scenario(
+        scenario, rig, {.out_dir = out, .progress = true, .report = !no_report, .interrupt = &interrupted});
     std::fprintf(stderr, "%ld frames, %.2f s simulated in %.2f s (%.1fx real time)\n", summary.frames,
                  summary.sim_seconds, summary.wall_seconds, summary.real_time_factor);
     std::cout << "run folder: " << out << "\n";

@@ -29,7 +29,8 @@ std::vector<JointCommand> CentringController::update(const Percept& in) {
     if (std::hypot(e_pan, e_tilt) < dead) e_pan = e_tilt = 0.0;
   }
   if (options_.mode == CentringOptions::Mode::velocity)
-    return {{pan_, CommandMode::velocity, options_.gain * e_pan}, {tilt_, CommandMode::velocity, options_.gain * e_tilt}};
+    return {{pan_, CommandMode::velocity, options_.gain * e_pan},
+            {tilt_, CommandMode::velocity, options_.gain * e_tilt}};
   // The reference integrates the error (so it walks through the actuator's quantisation instead of stalling one
   // tick short) and stays inside the joints' range (so a joint at its limit does not wind it up).
   const double step = std::min(1.0, options_.gain * in.dt);

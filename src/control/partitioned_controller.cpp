@@ -77,7 +77,8 @@ double PartitionedController::eye_step(Axis& a, std::optional<double> raw, std::
 }
 
 std::vector<JointCommand> PartitionedController::update(const Percept& in) {
-  if (in.targets.empty() || in.cameras.empty()) throw std::invalid_argument("the partitioned controller needs a target");
+  if (in.targets.empty() || in.cameras.empty())
+    throw std::invalid_argument("the partitioned controller needs a target");
   const Intrinsics& K = in.cameras[0];
   const double to_tracking = static_cast<double>(options_.tracking_width) / K.width;
   const bool both = options_.binocular == PartitionedOptions::Binocular::both_eyes;
@@ -109,7 +110,7 @@ std::vector<JointCommand> PartitionedController::update(const Percept& in) {
     }
     if (options_.neck && left_error) {
       const double x = std::abs(deviation) < options_.dead_zone_ticks ? 0.0 : deviation;  // F2
-      const double m_neck = a.neck_gains.kp * x + a.neck_gains.kd * m_drive;             // eq. 8
+      const double m_neck = a.neck_gains.kp * x + a.neck_gains.kd * m_drive;              // eq. 8
       const double before = a.neck_ticks;
       a.neck_ticks = std::clamp(a.neck_ticks + m_neck, a.neck_lo, a.neck_hi);
       if (options_.neck_compensation) {

@@ -89,14 +89,16 @@ std::vector<std::uint8_t> PtyTransport::read(size_t n, std::chrono::milliseconds
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (out.size() < n) {
     if (fd_ < 0) throw TransportError(name_ + ": closed");
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() < 0) break;
     pollfd p{fd_, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(left.count()));
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) throw TransportError(name_ + ": poll failed: " + std::strerror(errno));
     if (r == 0) break;
-    if (p.revents & (POLLHUP | POLLERR) && !(p.revents & POLLIN)) throw TransportError(name_ + ": the other end closed");
+    if (p.revents & (POLLHUP | POLLERR) && !(p.revents & POLLIN))
+      throw TransportError(name_ + ": the other end closed");
     std::uint8_t buf[256];
     const ssize_t got = ::read(fd_, buf, std::min(sizeof buf, n - out.size()));
     if (got < 0 && errno == EINTR) continue;

@@ -8,7 +8,9 @@
 namespace gazelab {
 namespace {
 
-bool contains(const std::vector<JointName>& v, const JointName& r) { return std::find(v.begin(), v.end(), r) != v.end(); }
+bool contains(const std::vector<JointName>& v, const JointName& r) {
+  return std::find(v.begin(), v.end(), r) != v.end();
+}
 
 }  // namespace
 
@@ -157,7 +159,9 @@ void SafeActuators::rest() {
   backend_.write(out);
 }
 
-double SafeActuators::sent(const JointName& name) const { return const_cast<SafeActuators*>(this)->joint(name).current; }
+double SafeActuators::sent(const JointName& name) const {
+  return const_cast<SafeActuators*>(this)->joint(name).current;
+}
 
 double SafeActuators::sent_velocity(const JointName& name) const {
   return const_cast<SafeActuators*>(this)->joint(name).rate;

@@ -41,14 +41,12 @@ SerialServoBackend::SerialServoBackend(std::unique_ptr<ByteTransport> transport,
     : transport_(std::move(transport)), device_min_(device_min), device_max_(device_max) {
   for (const auto& cal : joints) {
     auto it = std::find_if(limits.begin(), limits.end(), [&](const auto& c) { return c.joint == cal.joint; });
-    if (it == limits.end())
-      throw std::invalid_argument("no limits for joint " + cal.joint + " in the head's URDF");
+    if (it == limits.end()) throw std::invalid_argument("no limits for joint " + cal.joint + " in the head's URDF");
     if (cal.table.size() == 1) throw std::invalid_argument("a calibration table needs at least two entries");
     for (size_t i = 1; i < cal.table.size(); ++i)
       if (!(cal.table[i].first > cal.table[i - 1].first) ||
           (cal.table[i].second - cal.table[i - 1].second) * (cal.table.back().second - cal.table.front().second) <= 0)
-        throw std::invalid_argument("the calibration table of " + cal.joint +
-                                    " must be monotonic");
+        throw std::invalid_argument("the calibration table of " + cal.joint + " must be monotonic");
     Joint j{cal, *it};
     j.caps.resolution = deg2rad(1.0 / std::abs(cal.per_degree));
     j.caps.position_mode = true;

@@ -61,7 +61,8 @@ std::uint8_t channel_byte(int channel) {
 // 14-bit value as two 7-bit data bytes, low first.
 std::vector<std::uint8_t> with_value(int channel, int value) {
   if (value < 0 || value > 0x3FFF) throw std::invalid_argument("Maestro value must be 0..16383");
-  return {channel_byte(channel), static_cast<std::uint8_t>(value & 0x7F), static_cast<std::uint8_t>((value >> 7) & 0x7F)};
+  return {channel_byte(channel), static_cast<std::uint8_t>(value & 0x7F),
+          static_cast<std::uint8_t>((value >> 7) & 0x7F)};
 }
 
 }  // namespace
@@ -104,7 +105,8 @@ int data_bytes(std::uint8_t cmd) {
 
 }  // namespace
 
-MaestroEmulator::MaestroEmulator(int channels, int device) : channels_(static_cast<size_t>(channels)), device_(device) {}
+MaestroEmulator::MaestroEmulator(int channels, int device)
+    : channels_(static_cast<size_t>(channels)), device_(device) {}
 
 std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
   if (pololu_ && pololu_stage_ == 1) {

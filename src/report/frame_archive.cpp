@@ -42,7 +42,9 @@ void FrameArchiveWriter::finish() {
     e["t"] = f.t;
     e["K"] = {f.K.width, f.K.height, f.K.fx, f.K.fy, f.K.cx, f.K.cy};
     if (f.truth) {
-      e["truth"] = {{"x", f.truth->pixel.x()}, {"y", f.truth->pixel.y()}, {"radius_px", f.truth->radius_px},
+      e["truth"] = {{"x", f.truth->pixel.x()},
+                    {"y", f.truth->pixel.y()},
+                    {"radius_px", f.truth->radius_px},
                     {"in_view", f.truth->in_view}};
     }
     frames.push_back(e);
@@ -70,8 +72,8 @@ std::vector<Frame> read_frame_archive(const std::filesystem::path& dir) {
       f.camera = j.value("camera", "");
       f.t = e.at("t").get<double>();
       const auto& k = e.at("K");
-      f.K = {k.at(0).get<int>(), k.at(1).get<int>(), k.at(2).get<double>(), k.at(3).get<double>(),
-             k.at(4).get<double>(), k.at(5).get<double>()};
+      f.K = {k.at(0).get<int>(),    k.at(1).get<int>(),    k.at(2).get<double>(),
+             k.at(3).get<double>(), k.at(4).get<double>(), k.at(5).get<double>()};
       if (e.contains("truth")) {
         GroundTruth t;
         t.pixel = {e["truth"].at("x").get<double>(), e["truth"].at("y").get<double>()};

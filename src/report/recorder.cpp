@@ -118,8 +118,8 @@ void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<T
   cv::Mat side;
   cv::hconcat(tiles, side);
   if (!writer_) {
-    writer_ = std::make_unique<cv::VideoWriter>((dir_ / "video.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                                                fps_, side.size(), true);
+    writer_ = std::make_unique<cv::VideoWriter>((dir_ / "video.avi").string(),
+                                                cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, side.size(), true);
     if (!writer_->isOpened()) throw std::runtime_error("cannot write " + (dir_ / "video.avi").string());
     // JPEG quality 80 instead of OpenCV's 95: a third less encoding time, and the markers stay crisp.
     writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 80);

@@ -14,7 +14,8 @@ namespace gazelab {
 
 void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,
                   const std::optional<std::filesystem::path>& out) {
-  if (!std::filesystem::is_regular_file(script)) throw std::runtime_error("report script not found: " + script.string());
+  if (!std::filesystem::is_regular_file(script))
+    throw std::runtime_error("report script not found: " + script.string());
   const char* env = std::getenv("GAZELAB_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
   std::vector<std::string> args{python, script.string()};
@@ -41,7 +42,8 @@ void build_report(const std::filesystem::path& script, const std::vector<std::fi
   close(pipe_fd[1]);
   std::string output;
   std::array<char, 4096> buf{};
-  for (ssize_t n; (n = read(pipe_fd[0], buf.data(), buf.size())) > 0;) output.append(buf.data(), static_cast<size_t>(n));
+  for (ssize_t n; (n = read(pipe_fd[0], buf.data(), buf.size())) > 0;)
+    output.append(buf.data(), static_cast<size_t>(n));
   close(pipe_fd[0]);
   if (rc != 0) throw std::runtime_error("cannot run " + python + " for the report");
   int status = 0;

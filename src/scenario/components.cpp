@@ -38,14 +38,15 @@ JointName joint_of(const ReadContext& c, const YAML::Node& n, const std::string&
 
 TrackerRegistry build_trackers() {
   TrackerRegistry r("tracker");
-  r.add<TruthTrackerOptions>(
-      "truth", "the simulator's ground truth, optionally noisy and delayed", {},
-      Schema<TruthTrackerOptions>()
-          .number("noise_px", [](auto& o) -> double& { return o.noise_px; }, 0.0)
-          .number("delay", [](auto& o) -> double& { return o.delay; }, 0.0, 5.0),
-      [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
-        return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
-      });
+  r.add<TruthTrackerOptions>("truth", "the simulator's ground truth, optionally noisy and delayed", {},
+                             Schema<TruthTrackerOptions>()
+                                 .number(
+                                     "noise_px", [](auto& o) -> double& { return o.noise_px; }, 0.0)
+                                 .number(
+                                     "delay", [](auto& o) -> double& { return o.delay; }, 0.0, 5.0),
+                             [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
+                               return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
+                             });
   const std::vector<std::pair<std::string, std::string>> cue_words{
       {"motion", "motion"}, {"color", "color"}, {"shape", "shape"}, {"prediction", "prediction"}};
   r.add<DemocraticChoice>(
@@ -76,8 +77,9 @@ TrackerRegistry build_trackers() {
                 out << YAML::Flow << YAML::BeginSeq << o.d.color.rgb[0] << o.d.color.rgb[1] << o.d.color.rgb[2]
                     << YAML::EndSeq;
               })
-          .choice("eyes", [](auto& o) -> bool& { return o.both_eyes; },
-                  std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
+          .choice(
+              "eyes", [](auto& o) -> bool& { return o.both_eyes; },
+              std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
           .custom(
               "disable",
               [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
@@ -93,10 +95,14 @@ TrackerRegistry build_trackers() {
                 }
               },
               [](YAML::Emitter& out, const DemocraticChoice& o) { out << YAML::Flow << o.disabled_cues; })
-          .number("alpha_reliability", [](auto& o) -> double& { return o.d.alpha_reliability; }, 0.0, 1.0)
-          .number("alpha_cue", [](auto& o) -> double& { return o.d.alpha_cue; }, 0.0, 1.0)
-          .number("threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 1.0)
-          .number("width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0),
+          .number(
+              "alpha_reliability", [](auto& o) -> double& { return o.d.alpha_reliability; }, 0.0, 1.0)
+          .number(
+              "alpha_cue", [](auto& o) -> double& { return o.d.alpha_cue; }, 0.0, 1.0)
+          .number(
+              "threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 1.0)
+          .number(
+              "width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0),
       [](const DemocraticChoice& o, const TrackerContext& ctx) {
         DemocraticOptions d = o.d;
         // The tracking image keeps the camera's aspect ratio at the chosen width.
@@ -105,11 +111,10 @@ TrackerRegistry build_trackers() {
         return std::make_unique<DemocraticTracker>(d);
       });
   for (const char* kind : {"csrt", "kcf", "mil"})
-    r.add<NoOptions>(
-        kind, std::string("OpenCV's ") + kind + " tracker, started on the first ground-truth box", {},
-        Schema<NoOptions>(), [kind](const NoOptions&, const TrackerContext&) -> std::unique_ptr<Tracker> {
-          return std::make_unique<OpenCvTracker>(kind);
-        });
+    r.add<NoOptions>(kind, std::string("OpenCV's ") + kind + " tracker, started on the first ground-truth box", {},
+                     Schema<NoOptions>(), [kind](const NoOptions&, const TrackerContext&) -> std::unique_ptr<Tracker> {
+                       return std::make_unique<OpenCvTracker>(kind);
+                     });
   return r;
 }
 
@@ -121,7 +126,8 @@ Schema<ScriptStep> step_schema() {
             s.joint = joint_of(c, n, k);
           },
           [](YAML::Emitter& out, const ScriptStep& s) { out << s.joint; })
-      .number("t", [](auto& s) -> double& { return s.t; }, 0.0)
+      .number(
+          "t", [](auto& s) -> double& { return s.t; }, 0.0)
       .custom(
           "deg",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptStep& s) {
@@ -144,9 +150,12 @@ Schema<ScriptSine> sine_schema() {
             s.amplitude = deg2rad(c.r.checked(n, k));
           },
           [](YAML::Emitter& out, const ScriptSine& s) { out << rad2deg(s.amplitude); })
-      .number("freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
-      .number("start", [](auto& s) -> double& { return s.start; }, 0.0)
-      .number("stop", [](auto& s) -> double& { return s.stop; }, 0.0);
+      .number(
+          "freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
+      .number(
+          "start", [](auto& s) -> double& { return s.start; }, 0.0)
+      .number(
+          "stop", [](auto& s) -> double& { return s.stop; }, 0.0);
 }
 
 // A list of mappings, each read by its schema; `required` keys must be present in each.
@@ -222,12 +231,16 @@ ControllerRegistry build_controllers() {
           .flag("predictor", [](auto& o) -> bool& { return o.predictor; })
           .flag("neck", [](auto& o) -> bool& { return o.neck; })
           .flag("neck_compensation", [](auto& o) -> bool& { return o.neck_compensation; })
-          .choice("binocular", [](auto& o) -> B& { return o.binocular; },
-                  std::vector<std::pair<std::string, B>>{
-                      {"vergence", B::vergence}, {"both_eyes", B::both_eyes}, {"none", B::none}})
-          .number("dead_zone_px", [](auto& o) -> double& { return o.dead_zone_px; }, 0.0)
-          .number("dead_zone_ticks", [](auto& o) -> double& { return o.dead_zone_ticks; }, 0.0)
-          .nested("gains", [](auto& o) -> PartitionedOptions& { return o; }, gain_schema),
+          .choice(
+              "binocular", [](auto& o) -> B& { return o.binocular; },
+              std::vector<std::pair<std::string, B>>{
+                  {"vergence", B::vergence}, {"both_eyes", B::both_eyes}, {"none", B::none}})
+          .number(
+              "dead_zone_px", [](auto& o) -> double& { return o.dead_zone_px; }, 0.0)
+          .number(
+              "dead_zone_ticks", [](auto& o) -> double& { return o.dead_zone_ticks; }, 0.0)
+          .nested(
+              "gains", [](auto& o) -> PartitionedOptions& { return o; }, gain_schema),
       [](const PartitionedOptions& options, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
         PartitionedOptions o = options;
         const size_t dom = ctx.head.dominant_index();
@@ -239,18 +252,18 @@ ControllerRegistry build_controllers() {
         PartitionedController::Joints joints;
         const Axis axes[2] = {Axis::pan, Axis::tilt};
         for (int i = 0; i < 2; ++i) {
-          joints[i][0] = *ctx.head.find({Part::camera, axes[i], JointNeed::Which::dominant});
-          joints[i][1] = *ctx.head.find({Part::neck, axes[i]});
-          joints[i][2] = *ctx.head.find({Part::camera, axes[i], JointNeed::Which::other});
+          joints[i][0] = *ctx.head.find(JointNeed::of_camera(axes[i], JointNeed::Which::dominant));
+          joints[i][1] = *ctx.head.find(JointNeed::of(Part::neck, axes[i]));
+          joints[i][2] = *ctx.head.find(JointNeed::of_camera(axes[i], JointNeed::Which::other));
         }
         return std::make_unique<PartitionedController>(o, ctx.caps, ctx.initial, joints);
       });
   r.needs<PartitionedOptions>("partitioned", [](const PartitionedOptions&) {
     std::vector<JointNeed> n;
     for (Axis a : {Axis::pan, Axis::tilt}) {
-      n.push_back({Part::camera, a, JointNeed::Which::dominant});
-      n.push_back({Part::neck, a});
-      n.push_back({Part::camera, a, JointNeed::Which::other});
+      n.push_back(JointNeed::of_camera(a, JointNeed::Which::dominant));
+      n.push_back(JointNeed::of(Part::neck, a));
+      n.push_back(JointNeed::of_camera(a, JointNeed::Which::other));
     }
     return n;
   });
@@ -259,13 +272,16 @@ ControllerRegistry build_controllers() {
   r.add<CentringOptions>(
       "centring", "centres the target in the dominant camera with its pan and tilt joints (rad, s)", {},
       Schema<CentringOptions>()
-          .number("gain", [](auto& o) -> double& { return o.gain; }, 0.0, 1000.0, true)
-          .number("dead_zone_deg", [](auto& o) -> double& { return o.dead_zone_deg; }, 0.0, 90.0)
-          .choice("mode", [](auto& o) -> M& { return o.mode; },
-                  std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}}),
+          .number(
+              "gain", [](auto& o) -> double& { return o.gain; }, 0.0, 1000.0, true)
+          .number(
+              "dead_zone_deg", [](auto& o) -> double& { return o.dead_zone_deg; }, 0.0, 90.0)
+          .choice(
+              "mode", [](auto& o) -> M& { return o.mode; },
+              std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}}),
       [](const CentringOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
-        const JointName pan = *ctx.head.find({Part::camera, Axis::pan, JointNeed::Which::dominant});
-        const JointName tilt = *ctx.head.find({Part::camera, Axis::tilt, JointNeed::Which::dominant});
+        const JointName pan = *ctx.head.find(JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant));
+        const JointName tilt = *ctx.head.find(JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant));
         auto at = [&](const JointName& j) {
           const auto it = ctx.initial.find(j);
           return it == ctx.initial.end() ? 0.0 : it->second;
@@ -281,8 +297,8 @@ ControllerRegistry build_controllers() {
       });
   r.needs<CentringOptions>("centring", [](const CentringOptions& o) {
     (void)o;
-    return std::vector<JointNeed>{{Part::camera, Axis::pan, JointNeed::Which::dominant},
-                                  {Part::camera, Axis::tilt, JointNeed::Which::dominant}};
+    return std::vector<JointNeed>{JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant),
+                                  JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant)};
   });
   return r;
 }
@@ -290,15 +306,19 @@ ControllerRegistry build_controllers() {
 Schema<FaceSpec> face_path_schema(PathType type) {
   Schema<FaceSpec> s;
   if (type == PathType::line)
-    s.pair("from", [](auto& f) -> Eigen::Vector2d& { return f.from; })
-        .pair("to", [](auto& f) -> Eigen::Vector2d& { return f.to; });
+    s.pair("from", [](auto& f) -> Eigen::Vector2d& { return f.from; }).pair("to", [](auto& f) -> Eigen::Vector2d& {
+      return f.to;
+    });
   else
     s.pair("centre", [](auto& f) -> Eigen::Vector2d& { return f.centre; })
-        .number("radius", [](auto& f) -> double& { return f.radius; }, 0.0, 2.0);
+        .number(
+            "radius", [](auto& f) -> double& { return f.radius; }, 0.0, 2.0);
   if (type == PathType::random_walk)
-    s.number("speed", [](auto& f) -> double& { return f.speed; }, 0.0, 5.0);
+    s.number(
+        "speed", [](auto& f) -> double& { return f.speed; }, 0.0, 5.0);
   else
-    s.number("period", [](auto& f) -> double& { return f.period; }, 0.0, std::nullopt, true);
+    s.number(
+        "period", [](auto& f) -> double& { return f.period; }, 0.0, std::nullopt, true);
   return s;
 }
 
@@ -306,56 +326,77 @@ StimulusRegistry build_stimuli() {
   StimulusRegistry r("stimulus");
   r.add<PendulumSpec>("pendulum", "a tennis ball on a string, swinging across the dominant camera's view", {},
                       Schema<PendulumSpec>()
-                          .number("length", [](auto& o) -> double& { return o.length; }, 0.05, 5.0)
-                          .number("distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+                          .number(
+                              "length", [](auto& o) -> double& { return o.length; }, 0.05, 5.0)
+                          .number(
+                              "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
                           .number("amplitude_px", [](auto& o) -> double& { return o.amplitude_px; })
                           .pair("centre_px", [](auto& o) -> Eigen::Vector2d& { return o.centre_px; }),
                       [](const PendulumSpec& o, const DistractorSpec& d) {
-                        return StimulusSpec{.type = StimulusType::pendulum, .pendulum = o, .distractor = d};
+                        StimulusSpec s;
+                        s.type = StimulusType::pendulum;
+                        s.pendulum = o;
+                        s.distractor = d;
+                        return s;
                       });
   r.add<StepSpec>("step", "a ball placed at a pixel offset, sliding into place", {},
                   Schema<StepSpec>()
-                      .number("distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+                      .number(
+                          "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
                       .pair("offset_px", [](auto& o) -> Eigen::Vector2d& { return o.offset_px; })
                       .pair("approach_px", [](auto& o) -> Eigen::Vector2d& { return o.approach_px; })
-                      .number("approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0),
+                      .number(
+                          "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0),
                   [](const StepSpec& o, const DistractorSpec& d) {
-                    return StimulusSpec{.type = StimulusType::step, .step = o, .distractor = d};
+                    StimulusSpec s;
+                    s.type = StimulusType::step;
+                    s.step = o;
+                    s.distractor = d;
+                    return s;
                   });
   const std::vector<std::pair<std::string, PathType>> paths{
       {"line", PathType::line}, {"circle", PathType::circle}, {"random_walk", PathType::random_walk}};
-  r.add<FaceSpec>(
-      "face", "a textured face on a head-sized body following a path", {},
-      Schema<FaceSpec>()
-          .number("distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
-          .custom(
-              "path",
-              [paths](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
-                mapping(c, n, k);
-                std::string kind = "line";
-                if (n["type"]) kind = c.r.scalar<std::string>(n["type"], k + ".type", "a path type");
-                bool known = false;
-                for (const auto& [name, type] : paths)
-                  if (name == kind) {
-                    f.path = type;
-                    known = true;
-                  }
-                if (!known) c.r.fail(n["type"], k + ".type", "unknown path '" + kind + "' (line, circle, random_walk)");
-                face_path_schema(f.path).read(c, n, k, f, {"type"});
-              },
-              [paths](YAML::Emitter& out, const FaceSpec& f) {
-                out << YAML::BeginMap << YAML::Key << "type" << YAML::Value;
-                for (const auto& [name, type] : paths)
-                  if (type == f.path) out << name;
-                face_path_schema(f.path).write_keys(out, f);
-                out << YAML::EndMap;
-              }),
-      [](const FaceSpec& o, const DistractorSpec& d) {
-        return StimulusSpec{.type = StimulusType::face, .face = o, .distractor = d};
-      });
+  r.add<FaceSpec>("face", "a textured face on a head-sized body following a path", {},
+                  Schema<FaceSpec>()
+                      .number(
+                          "distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
+                      .custom(
+                          "path",
+                          [paths](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
+                            mapping(c, n, k);
+                            std::string kind = "line";
+                            if (n["type"]) kind = c.r.scalar<std::string>(n["type"], k + ".type", "a path type");
+                            bool known = false;
+                            for (const auto& [name, type] : paths)
+                              if (name == kind) {
+                                f.path = type;
+                                known = true;
+                              }
+                            if (!known)
+                              c.r.fail(n["type"], k + ".type",
+                                       "unknown path '" + kind + "' (line, circle, random_walk)");
+                            face_path_schema(f.path).read(c, n, k, f, {"type"});
+                          },
+                          [paths](YAML::Emitter& out, const FaceSpec& f) {
+                            out << YAML::BeginMap << YAML::Key << "type" << YAML::Value;
+                            for (const auto& [name, type] : paths)
+                              if (type == f.path) out << name;
+                            face_path_schema(f.path).write_keys(out, f);
+                            out << YAML::EndMap;
+                          }),
+                  [](const FaceSpec& o, const DistractorSpec& d) {
+                    StimulusSpec s;
+                    s.type = StimulusType::face;
+                    s.face = o;
+                    s.distractor = d;
+                    return s;
+                  });
   r.add<NoOptions>("none", "nothing to look at", {}, Schema<NoOptions>(),
                    [](const NoOptions&, const DistractorSpec& d) {
-                     return StimulusSpec{.type = StimulusType::none, .distractor = d};
+                     StimulusSpec s;
+                     s.type = StimulusType::none;
+                     s.distractor = d;
+                     return s;
                    });
   return r;
 }
@@ -365,23 +406,34 @@ ActuatorModelRegistry build_actuator_models() {
   r.add<HobbyServoOptions>(
       "hobby_servo", "a hobby servo: tick-quantised positions, linkage, slew limits, a shared serial line", {},
       Schema<HobbyServoOptions>()
-          .number("resolution_deg", [](auto& o) -> double& { return o.resolution_deg; }, 0.0, 90.0, true)
-          .number("max_speed_deg_s", [](auto& o) -> double& { return o.max_speed_deg_s; }, 0.0, 1e5, true)
-          .number("max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
-          .number("linkage", [](auto& o) -> double& { return o.linkage; }, 0.0, 0.499)
-          .number("neutral_tick", [](auto& o) -> int& { return o.neutral_tick; }, 0.0, 254.0)
-          .number("update_period", [](auto& o) -> double& { return o.update_period; }, 0.0, 1.0, true),
+          .number(
+              "resolution_deg", [](auto& o) -> double& { return o.resolution_deg; }, 0.0, 90.0, true)
+          .number(
+              "max_speed_deg_s", [](auto& o) -> double& { return o.max_speed_deg_s; }, 0.0, 1e5, true)
+          .number(
+              "max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .number(
+              "linkage", [](auto& o) -> double& { return o.linkage; }, 0.0, 0.499)
+          .number(
+              "neutral_tick", [](auto& o) -> int& { return o.neutral_tick; }, 0.0, 254.0)
+          .number(
+              "update_period", [](auto& o) -> double& { return o.update_period; }, 0.0, 1.0, true),
       [](const HobbyServoOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<HobbyServo>(o, ctx);
       });
   r.add<DcVelocityOptions>(
       "dc_velocity", "a DC motor behind a velocity loop: velocity and acceleration limits, encoder readout", {},
       Schema<DcVelocityOptions>()
-          .number("max_velocity_deg_s", [](auto& o) -> double& { return o.max_velocity_deg_s; }, 0.0, 1e5, true)
-          .number("max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
-          .number("encoder_counts_per_rev", [](auto& o) -> double& { return o.encoder_counts_per_rev; }, 0.0)
-          .number("control_period", [](auto& o) -> double& { return o.control_period; }, 0.0, 1.0, true)
-          .number("position_gain", [](auto& o) -> double& { return o.position_gain; }, 0.0, 1e4, true),
+          .number(
+              "max_velocity_deg_s", [](auto& o) -> double& { return o.max_velocity_deg_s; }, 0.0, 1e5, true)
+          .number(
+              "max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .number(
+              "encoder_counts_per_rev", [](auto& o) -> double& { return o.encoder_counts_per_rev; }, 0.0)
+          .number(
+              "control_period", [](auto& o) -> double& { return o.control_period; }, 0.0, 1.0, true)
+          .number(
+              "position_gain", [](auto& o) -> double& { return o.position_gain; }, 0.0, 1e4, true),
       [](const DcVelocityOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<DcVelocityDrive>(o, ctx);
       });
@@ -449,7 +501,9 @@ std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, c
   return detail::controllers().make(choice, ctx);
 }
 
-std::vector<JointNeed> controller_needs(const ComponentChoice& choice) { return detail::controllers().needs_of(choice); }
+std::vector<JointNeed> controller_needs(const ComponentChoice& choice) {
+  return detail::controllers().needs_of(choice);
+}
 
 bool controller_wants_disparity(const ComponentChoice& choice) {
   return choice.type == "partitioned" &&

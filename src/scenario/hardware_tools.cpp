@@ -41,14 +41,14 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
     const std::uint16_t errors = maestro->errors();
     out << "errors: 0x" << std::hex << errors << std::dec << (errors ? " (see the Maestro's error bits)" : " (none)")
         << "\n";
-    for (const auto& s : maestro->read())
-      out << "  " << s.joint << ": " << rad2deg(s.position) << " deg\n";
+    for (const auto& s : maestro->read()) out << "  " << s.joint << ": " << rad2deg(s.position) << " deg\n";
   } else {
     out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
   }
 }
 
-void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out) {
+void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg,
+               std::ostream& out) {
   SerialConnection c = connect_rig(rig, urdf);
   const auto limits = read_urdf_limits(urdf);
   const auto start = std::chrono::steady_clock::now();

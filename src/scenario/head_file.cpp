@@ -82,7 +82,8 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       c.name = it->first.as<std::string>();
       const std::string p = "cameras." + c.name;
       const auto fovy = mjcf.camera_fovy.find(c.name);
-      if (fovy == mjcf.camera_fovy.end()) r.fail(it->first, p, "the MJCF " + h.mjcf.string() + " has no camera " + c.name);
+      if (fovy == mjcf.camera_fovy.end())
+        r.fail(it->first, p, "the MJCF " + h.mjcf.string() + " has no camera " + c.name);
       c.fovy = fovy->second;
       const YAML::Node n = it->second;
       r.allow(n, p, {"dominant", "width", "height", "fps", "projection", "log_prefix"});
@@ -94,7 +95,8 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       if (c.projection != "pinhole") r.fail(n["projection"], p + ".projection", "expected pinhole");
       c.log_prefix = r.text(n, p, "log_prefix", c.name);
       for (const auto& other : h.cameras)
-        if (other.dominant && c.dominant) r.fail(n["dominant"], p + ".dominant", "camera " + other.name + " already is");
+        if (other.dominant && c.dominant)
+          r.fail(n["dominant"], p + ".dominant", "camera " + other.name + " already is");
       h.cameras.push_back(c);
     }
   }
@@ -147,7 +149,8 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
                                   mode_name));
     }
     const YAML::Node a = n["actuator"];
-    if (!a) r.fail(n, p + ".actuator", "missing: {model: NAME, ...} (models: " + detail::actuator_models().list() + ")");
+    if (!a)
+      r.fail(n, p + ".actuator", "missing: {model: NAME, ...} (models: " + detail::actuator_models().list() + ")");
     if (!a.IsMap() || !a["model"]) r.fail(a, p + ".actuator.model", "missing");
     const std::string ap = p + ".actuator";
     const auto model = r.scalar<std::string>(a["model"], ap + ".model", "an actuator model");
@@ -182,7 +185,8 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       if (s.kind != "gyro") r.fail(it->second["kind"] ? it->second["kind"] : it->second, p + ".kind", "expected gyro");
       s.site = r.text(it->second, p, "site", "");
       if (std::find(mjcf.sites.begin(), mjcf.sites.end(), s.site) == mjcf.sites.end())
-        r.fail(it->second["site"] ? it->second["site"] : it->second, p + ".site", "the MJCF has no site '" + s.site + "'");
+        r.fail(it->second["site"] ? it->second["site"] : it->second, p + ".site",
+               "the MJCF has no site '" + s.site + "'");
       h.sensors.push_back(s);
     }
   }
@@ -192,7 +196,8 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       const std::string name = it->first.as<std::string>();
       const JointSpec* j = h.joint(name);
       if (!j) r.fail(it->first, "rest." + name, "the description has no joint " + name);
-      const double q = deg2rad(r.checked(it->second, "rest." + name, rad2deg(j->lower) - 1e-9, rad2deg(j->upper) + 1e-9));
+      const double q =
+          deg2rad(r.checked(it->second, "rest." + name, rad2deg(j->lower) - 1e-9, rad2deg(j->upper) + 1e-9));
       h.rest[name] = q;
     }
   }

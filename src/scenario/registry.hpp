@@ -59,9 +59,7 @@ class Registry {
       if (e.name == name) return &e;
     return nullptr;
   }
-  Entry& at(const std::string& name) {
-    return const_cast<Entry&>(static_cast<const Registry&>(*this).at(name));
-  }
+  Entry& at(const std::string& name) { return const_cast<Entry&>(static_cast<const Registry&>(*this).at(name)); }
   const Entry& at(const std::string& name) const {
     if (const Entry* e = find(name)) return *e;
     throw std::invalid_argument("unknown " + kind_ + " '" + name + "' (known: " + list() + ")");

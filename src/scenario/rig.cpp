@@ -9,7 +9,8 @@ using detail::YamlReader;
 
 void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
   const std::string p = "actuators.joints";
-  if (!n || !n.IsMap() || n.size() == 0) r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {joint: {channel, ...}}");
+  if (!n || !n.IsMap() || n.size() == 0)
+    r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {joint: {channel, ...}}");
   const bool ticks = a.type == "minissc";
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string name = it->first.as<std::string>();
@@ -26,7 +27,8 @@ void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
     if (c.direction != 1.0 && c.direction != -1.0) r.fail(j["direction"], jp + ".direction", "must be 1 or -1");
     c.per_degree = r.number(j, jp, "per_degree", ticks ? 1.0 / 0.37 : 10.0, 0.0, 1000.0, true);
     if (const YAML::Node t = j["table"]) {
-      if (!t.IsSequence() || t.size() < 2) r.fail(t, jp + ".table", "expected [[deg, value], ...] with two or more rows");
+      if (!t.IsSequence() || t.size() < 2)
+        r.fail(t, jp + ".table", "expected [[deg, value], ...] with two or more rows");
       for (const auto& row : t) {
         if (!row.IsSequence() || row.size() != 2) r.fail(row, jp + ".table", "each row is [deg, value]");
         c.table.emplace_back(r.scalar<double>(row[0], jp + ".table", "a number"),
@@ -106,7 +108,8 @@ Rig load_rig(const std::filesystem::path& file) {
         r.allow(n, "cameras", {"type", list});
         const YAML::Node s = n[list];
         if (!s || !s.IsSequence() || s.size() < 1)
-          r.fail(s ? s : n, std::string("cameras.") + list, "expected a list, one per camera of the head, in its order");
+          r.fail(s ? s : n, std::string("cameras.") + list,
+                 "expected a list, one per camera of the head, in its order");
         for (const auto& e : s) c.sources.push_back(r.scalar<std::string>(e, std::string("cameras.") + list, "a path"));
       }
     } else if (c.type != "sim") {

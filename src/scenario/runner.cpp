@@ -242,13 +242,15 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     intrinsics.push_back(sim ? sim->cameras->intrinsics(c)
                              : Intrinsics::from_fovy(s.cameras.width, s.cameras.height, head.cameras[c].fovy));
   // The controller is built against what the backend can do, and its needs are checked before anything moves.
-  auto controller = make_controller(
-      s.controller, {.head = head, .caps = backend->capabilities(), .initial = assumed, .cameras = intrinsics,
-                     .tracker = &s.tracker});
+  auto controller = make_controller(s.controller, {.head = head,
+                                                   .caps = backend->capabilities(),
+                                                   .initial = assumed,
+                                                   .cameras = intrinsics,
+                                                   .tracker = &s.tracker});
   SafetyOptions safety;
   safety.rest = head.rest;
-  SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(),
-                          now, safety, serial ? std::optional(assumed) : std::nullopt);
+  SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(), now,
+                          safety, serial ? std::optional(assumed) : std::nullopt);
 
   long packets_seen = 0;
   auto follow_board = [&] {
@@ -264,7 +266,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     packets_seen = sent;
     std::vector<JointCommand> pose;
     for (const auto& c : rig.actuators.joints)
-      if (auto v = board->mini_ssc_position(c.channel)) pose.push_back({c.joint, CommandMode::position, c.to_joint(*v)});
+      if (auto v = board->mini_ssc_position(c.channel))
+        pose.push_back({c.joint, CommandMode::position, c.to_joint(*v)});
     sim->drives->write(pose);
   };
 
@@ -341,7 +344,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                             .targets = targets,
                                             .cameras = intrinsics,
                                             .joints = states,
-                                            .disparity = perception.disparity()});
+                                            .disparity = perception.disparity(),
+                                            .point3d = std::nullopt,
+                                            .gyro = std::nullopt});
         // Due on the loop's own clock (a recorded video's frame times run at the file's pace, not the wall's).
         if (!commands.empty()) delay.push((sim ? t : now()) + s.latency, std::move(commands));
       }

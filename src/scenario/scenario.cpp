@@ -25,8 +25,7 @@ fs::path resolve(const fs::path& value, const fs::path& scenario_file) {
 
 void apply_override(YAML::Node root, const std::string& spec) {
   const auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--set", 0, spec, "expected key.path=value");
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set", 0, spec, "expected key.path=value");
   const std::string path = spec.substr(0, eq);
   YAML::Node value;
   try {
@@ -56,22 +55,31 @@ void apply_override(YAML::Node root, const std::string& spec) {
 // against its joints, cameras and off-screen buffer.
 Schema<Scenario> scenario_schema() {
   Schema<CameraSettings> cameras;
-  cameras.number("width", [](auto& c) -> int& { return c.width; }, 1.0)
-      .number("height", [](auto& c) -> int& { return c.height; }, 1.0)
-      .number("fps", [](auto& c) -> double& { return c.fps; }, 0.0, 1000.0, true);
+  cameras
+      .number(
+          "width", [](auto& c) -> int& { return c.width; }, 1.0)
+      .number(
+          "height", [](auto& c) -> int& { return c.height; }, 1.0)
+      .number(
+          "fps", [](auto& c) -> double& { return c.fps; }, 0.0, 1000.0, true);
   Schema<DistractorSpec> distractor;
   distractor.flag("enabled", [](auto& d) -> bool& { return d.enabled; })
-      .number("distance", [](auto& d) -> double& { return d.distance; }, 0.2, 3.0)
-      .number("start", [](auto& d) -> double& { return d.start; }, 0.0)
-      .number("speed", [](auto& d) -> double& { return d.speed; }, 0.0)
+      .number(
+          "distance", [](auto& d) -> double& { return d.distance; }, 0.2, 3.0)
+      .number(
+          "start", [](auto& d) -> double& { return d.start; }, 0.0)
+      .number(
+          "speed", [](auto& d) -> double& { return d.speed; }, 0.0)
       .number("from_u", [](auto& d) -> double& { return d.from_u; })
       .number("to_u", [](auto& d) -> double& { return d.to_u; })
       .number("v", [](auto& d) -> double& { return d.v; });
   Schema<Scenario> physics;
-  physics.number("timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true);
+  physics.number(
+      "timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true);
   Schema<Scenario> record;
-  record.flag("video", [](auto& s) -> bool& { return s.record_video; })
-      .flag("frames", [](auto& s) -> bool& { return s.record_frames; });
+  record.flag("video", [](auto& s) -> bool& { return s.record_video; }).flag("frames", [](auto& s) -> bool& {
+    return s.record_frames;
+  });
 
   Schema<Scenario> s;
   s.text("name", [](auto& s) -> std::string& { return s.name; })
@@ -112,12 +120,18 @@ Schema<Scenario> scenario_schema() {
             s.stimulus = detail::stimuli().read(c, n, k, "pendulum");
           },
           [](YAML::Emitter& out, const Scenario& s) { detail::stimuli().write(out, s.stimulus); })
-      .nested("distractor", [](auto& s) -> DistractorSpec& { return s.distractor; }, distractor)
-      .nested("cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
-      .nested("physics", [](auto& s) -> Scenario& { return s; }, physics)
-      .number("latency", [](auto& s) -> double& { return s.latency; }, 0.0, 1.0)
-      .number("duration", [](auto& s) -> double& { return s.duration; }, 0.0, 3600.0, true)
-      .number("controller_start", [](auto& s) -> double& { return s.controller_start; }, 0.0)
+      .nested(
+          "distractor", [](auto& s) -> DistractorSpec& { return s.distractor; }, distractor)
+      .nested(
+          "cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
+      .nested(
+          "physics", [](auto& s) -> Scenario& { return s; }, physics)
+      .number(
+          "latency", [](auto& s) -> double& { return s.latency; }, 0.0, 1.0)
+      .number(
+          "duration", [](auto& s) -> double& { return s.duration; }, 0.0, 3600.0, true)
+      .number(
+          "controller_start", [](auto& s) -> double& { return s.controller_start; }, 0.0)
       .custom(
           "seed",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -142,7 +156,8 @@ Schema<Scenario> scenario_schema() {
             s.rig = resolve(c.r.scalar<std::string>(n, k, "a rig file"), c.r.file());
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.rig.string(); })
-      .nested("record", [](auto& s) -> Scenario& { return s; }, record);
+      .nested(
+          "record", [](auto& s) -> Scenario& { return s; }, record);
   return s;
 }
 

@@ -84,7 +84,8 @@ class YamlReader {
                  std::optional<double> max = std::nullopt, bool min_exclusive = false) const {
     const double v = scalar<double>(n, k, "a number");
     if (min && (v < *min || (min_exclusive && v == *min)))
-      fail(n, k, "must be " + std::string(min_exclusive ? "greater than " : "at least ") + fmt(*min) + ", got " + n.Scalar());
+      fail(n, k,
+           "must be " + std::string(min_exclusive ? "greater than " : "at least ") + fmt(*min) + ", got " + n.Scalar());
     if (max && v > *max) fail(n, k, "must be at most " + fmt(*max) + ", got " + n.Scalar());
     return v;
   }

@@ -18,10 +18,25 @@ std::string hex(EGLint code) {
 
 // Creates a desktop-GL (compatibility profile) context on an initialised display; MuJoCo 2.2.2 needs desktop GL.
 EGLContext create_context(EGLDisplay dpy, std::string& why) {
-  const EGLint config_attribs[] = {EGL_RED_SIZE,      8, EGL_GREEN_SIZE,   8, EGL_BLUE_SIZE,         8,
-                                   EGL_ALPHA_SIZE,    8, EGL_DEPTH_SIZE,   24, EGL_STENCIL_SIZE,     8,
-                                   EGL_COLOR_BUFFER_TYPE, EGL_RGB_BUFFER, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                   EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                   8,
+                                   EGL_GREEN_SIZE,
+                                   8,
+                                   EGL_BLUE_SIZE,
+                                   8,
+                                   EGL_ALPHA_SIZE,
+                                   8,
+                                   EGL_DEPTH_SIZE,
+                                   24,
+                                   EGL_STENCIL_SIZE,
+                                   8,
+                                   EGL_COLOR_BUFFER_TYPE,
+                                   EGL_RGB_BUFFER,
+                                   EGL_SURFACE_TYPE,
+                                   EGL_PBUFFER_BIT,
+                                   EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT,
+                                   EGL_NONE};
   EGLConfig config;
   EGLint count = 0;
   if (!eglChooseConfig(dpy, config_attribs, &config, 1, &count) || count < 1) {

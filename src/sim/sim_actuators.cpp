@@ -139,8 +139,8 @@ JointCapabilities DcVelocityDrive::capabilities() const {
           .min_position = lower_,
           .max_position = upper_,
           .max_velocity = max_v_,
-          .resolution = options_.encoder_counts_per_rev > 0 ? 2.0 * std::numbers::pi / options_.encoder_counts_per_rev
-                                                            : 0.0,
+          .resolution =
+              options_.encoder_counts_per_rev > 0 ? 2.0 * std::numbers::pi / options_.encoder_counts_per_rev : 0.0,
           .position_mode = true,
           .velocity_mode = true,
           .speed_mode = true};
@@ -159,8 +159,8 @@ void DcVelocityDrive::stop(double) {
 
 double DcVelocityDrive::advance(double, double dt) {
   // The velocity the motor is asked for: a rate, or a P loop on position (capped at the move's speed).
-  double v = mode_ == CommandMode::velocity ? wanted_
-                                            : std::clamp(options_.position_gain * (wanted_ - ref_), -speed_, speed_);
+  double v =
+      mode_ == CommandMode::velocity ? wanted_ : std::clamp(options_.position_gain * (wanted_ - ref_), -speed_, speed_);
   v = std::clamp(v, -max_v_, max_v_);
   rate_ += std::clamp(v - rate_, -max_a_ * dt, max_a_ * dt);
   ref_ += rate_ * dt;

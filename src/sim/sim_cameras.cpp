@@ -1,9 +1,9 @@
 #include "gazelab/sim/sim_cameras.hpp"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace gazelab {

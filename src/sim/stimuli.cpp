@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kBallRadius = 0.0335;  // tennis ball, 67 mm
 constexpr double kBallMass = 0.058;
-constexpr double kFaceHalf = 0.1;       // the face texture spans 20 cm, about a head
+constexpr double kFaceHalf = 0.1;  // the face texture spans 20 cm, about a head
 
 void set_mocap(World& world, int mocap, const Eigen::Vector3d& p) {
   mjtNum* pos = world.data()->mocap_pos + 3 * mocap;
@@ -43,9 +43,9 @@ std::string Stimuli::mjcf(const StimulusSpec& spec) {
     const double h = kFaceHalf;
     x << "  <texture name=\"face\" type=\"2d\" file=\"face_astronaut.png\"/>\n"
          "  <material name=\"face\" texture=\"face\" emission=\"0.2\" specular=\"0.05\"/>\n"
-         "  <mesh name=\"face_slab\" vertex=\"0 " << -h << " " << -h << "  0 " << h << " " << -h << "  0 " << h << " " << h
-      << "  0 " << -h << " " << h << "  0.02 " << -h << " " << -h << "  0.02 " << h << " " << -h << "  0.02 " << h << " "
-      << h << "  0.02 " << -h << " " << h
+         "  <mesh name=\"face_slab\" vertex=\"0 "
+      << -h << " " << -h << "  0 " << h << " " << -h << "  0 " << h << " " << h << "  0 " << -h << " " << h << "  0.02 "
+      << -h << " " << -h << "  0.02 " << h << " " << -h << "  0.02 " << h << " " << h << "  0.02 " << -h << " " << h
       << "\" texcoord=\"1 1  0 1  0 0  1 0  1 1  0 1  0 0  1 0\" "
          "face=\"0 2 1  0 3 2  4 5 6  4 6 7  0 1 5  0 5 4  1 2 6  1 6 5  2 3 7  2 7 6  3 0 4  3 4 7\"/>\n";
   }
@@ -59,24 +59,31 @@ std::string Stimuli::mjcf(const StimulusSpec& spec) {
            "    <geom type=\"box\" size=\"0.02 0.02 0.01\" rgba=\"0.3 0.3 0.3 1\" contype=\"0\" conaffinity=\"0\"/>\n"
            "    <body name=\"pendulum\">\n"
            "      <joint name=\"pendulum\" type=\"hinge\" axis=\"1 0 0\" damping=\"0\"/>\n"
-           "      <geom name=\"pendulum_string\" type=\"capsule\" fromto=\"0 0 0 0 0 " << -(L - kBallRadius)
+           "      <geom name=\"pendulum_string\" type=\"capsule\" fromto=\"0 0 0 0 0 "
+        << -(L - kBallRadius)
         << "\" size=\"0.0008\" mass=\"0\" material=\"string\" contype=\"0\" conaffinity=\"0\"/>\n"
-           "      <geom name=\"pendulum_ball\" type=\"sphere\" pos=\"0 0 " << -L << "\" size=\"" << kBallRadius
-        << "\" mass=\"" << kBallMass << "\" material=\"tennis_ball\" contype=\"0\" conaffinity=\"0\"/>\n"
-           "      <site name=\"target\" pos=\"0 0 " << -L << "\" size=\"0.001\"/>\n"
+           "      <geom name=\"pendulum_ball\" type=\"sphere\" pos=\"0 0 "
+        << -L << "\" size=\"" << kBallRadius << "\" mass=\"" << kBallMass
+        << "\" material=\"tennis_ball\" contype=\"0\" conaffinity=\"0\"/>\n"
+           "      <site name=\"target\" pos=\"0 0 "
+        << -L
+        << "\" size=\"0.001\"/>\n"
            "    </body>\n  </body>\n";
       break;
     }
     case StimulusType::step:
       x << "  <body name=\"step_ball\" mocap=\"true\">\n"
-           "    <geom name=\"step_ball\" type=\"sphere\" size=\"" << kBallRadius
+           "    <geom name=\"step_ball\" type=\"sphere\" size=\""
+        << kBallRadius
         << "\" material=\"tennis_ball\" contype=\"0\" conaffinity=\"0\"/>\n"
            "    <site name=\"target\" size=\"0.001\"/>\n  </body>\n";
       break;
     case StimulusType::face:
       x << "  <body name=\"face\" mocap=\"true\">\n"
-           "    <geom name=\"face\" type=\"mesh\" mesh=\"face_slab\" material=\"face\" contype=\"0\" conaffinity=\"0\"/>\n"
-           "    <geom name=\"face_skull\" type=\"ellipsoid\" size=\"0.09 0.085 0.11\" pos=\"0.1 0 0\" material=\"skin\" "
+           "    <geom name=\"face\" type=\"mesh\" mesh=\"face_slab\" material=\"face\" contype=\"0\" "
+           "conaffinity=\"0\"/>\n"
+           "    <geom name=\"face_skull\" type=\"ellipsoid\" size=\"0.09 0.085 0.11\" pos=\"0.1 0 0\" "
+           "material=\"skin\" "
            "contype=\"0\" conaffinity=\"0\"/>\n"
            "    <site name=\"target\" size=\"0.001\"/>\n  </body>\n";
       break;
@@ -193,9 +200,7 @@ Eigen::Vector3d Stimuli::target_position(const World& world) const {
   return {p[0], p[1], p[2]};
 }
 
-double Stimuli::target_radius() const {
-  return spec_.type == StimulusType::face ? kFaceHalf : kBallRadius;
-}
+double Stimuli::target_radius() const { return spec_.type == StimulusType::face ? kFaceHalf : kBallRadius; }
 
 double Stimuli::pendulum_period_theory(const World& world) const {
   const mjtNum* g = world.model()->opt.gravity;

@@ -56,13 +56,16 @@ MjcfFacts World::describe_head(const std::filesystem::path& head_file) {
 World::World(const SceneSpec& spec) {
   // The scene is composed in memory: a main file that includes the head and the room and adds the stimuli. Its
   // name places it in models_dir, so includes and textures resolve relative to that folder.
-  const auto head = std::filesystem::relative(std::filesystem::absolute(spec.head_file),
-                                              std::filesystem::absolute(spec.models_dir));
-  const std::string xml = "<mujoco model=\"gazelab_scene\">\n"
-                          "  <compiler texturedir=\"textures/\"/>\n"
-                          "  <include file=\"" + head.string() + "\"/>\n"
-                          "  <include file=\"scenes/room.xml\"/>\n" +
-                          spec.stimulus_mjcf + "</mujoco>\n";
+  const auto head =
+      std::filesystem::relative(std::filesystem::absolute(spec.head_file), std::filesystem::absolute(spec.models_dir));
+  const std::string xml =
+      "<mujoco model=\"gazelab_scene\">\n"
+      "  <compiler texturedir=\"textures/\"/>\n"
+      "  <include file=\"" +
+      head.string() +
+      "\"/>\n"
+      "  <include file=\"scenes/room.xml\"/>\n" +
+      spec.stimulus_mjcf + "</mujoco>\n";
   const std::string main_name = (std::filesystem::absolute(spec.models_dir) / "gazelab_scene.xml").string();
   auto vfs = std::make_unique<mjVFS>();  // about 2 MB: not for the stack
   mj_defaultVFS(vfs.get());
@@ -106,12 +109,8 @@ int World::actuator_id(const JointName& joint) const {
   return it == ids_.end() ? mj_name2id(model_, mjOBJ_ACTUATOR, joint.c_str()) : it->second.second;
 }
 
-double World::joint_position(const JointName& joint) const {
-  return data_->qpos[model_->jnt_qposadr[joint_id(joint)]];
-}
-double World::joint_velocity(const JointName& joint) const {
-  return data_->qvel[model_->jnt_dofadr[joint_id(joint)]];
-}
+double World::joint_position(const JointName& joint) const { return data_->qpos[model_->jnt_qposadr[joint_id(joint)]]; }
+double World::joint_velocity(const JointName& joint) const { return data_->qvel[model_->jnt_dofadr[joint_id(joint)]]; }
 void World::set_joint_position(const JointName& joint, double q) {
   const int j = joint_id(joint);
   if (j < 0) throw std::invalid_argument("the model has no joint " + joint);

@@ -52,7 +52,8 @@ std::optional<Eigen::Vector2d> GaborVergence::disparity(const cv::Mat& left_bgr,
   const cv::Point centre(options_.width / 2, options_.height / 2);
   similarity_ = 0.0;
   cv::Scalar mean, stddev;
-  cv::meanStdDev(left(cv::Rect(centre.x - radius_, centre.y - radius_, 2 * radius_ + 1, 2 * radius_ + 1)), mean, stddev);
+  cv::meanStdDev(left(cv::Rect(centre.x - radius_, centre.y - radius_, 2 * radius_ + 1, 2 * radius_ + 1)), mean,
+                 stddev);
   if (stddev[0] < 1.0 / 255.0) return std::nullopt;  // a blank centre carries no disparity
   const Jet ref = jet(left, centre);
   double ref_norm = 0;

@@ -47,10 +47,16 @@ void BM_RenderReadback(benchmark::State& state) {
     Frame f = cameras.render(0, 0.0);
     benchmark::DoNotOptimize(f.image.data);
   }
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 // Real time: llvmpipe renders on worker threads, so the calling thread's CPU time undercounts.
-BENCHMARK(BM_RenderReadback)->Args({160, 120})->Args({320, 240})->Args({640, 480})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderReadback)
+    ->Args({160, 120})
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_PhysicsStep(benchmark::State& state) {
   auto world = pendulum_world();
@@ -59,7 +65,8 @@ void BM_PhysicsStep(benchmark::State& state) {
     servos.advance();
     world->step();
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PhysicsStep);
 

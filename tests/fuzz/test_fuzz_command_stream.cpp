@@ -18,7 +18,9 @@ class RecordingTransport : public ByteTransport {
  public:
   explicit RecordingTransport(std::vector<std::uint8_t>& sink) : sink_(sink) {}
   void write(std::span<const std::uint8_t> b) override { sink_.insert(sink_.end(), b.begin(), b.end()); }
-  std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds) override { return std::vector<std::uint8_t>(n, 0); }
+  std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds) override {
+    return std::vector<std::uint8_t>(n, 0);
+  }
   std::string describe() const override { return "recording"; }
 
  private:
@@ -38,8 +40,8 @@ TEST(Fuzz, NoOutOfLimitValueOrSyncByteReachesTheWire) {
   std::uniform_real_distribution<double> angle(-20.0, 20.0), dt(0.0, 0.05);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(cal.size()) - 1);
   double now = 0.0;
-  SafeActuators safe(backend, limits, test::head().joint_names(), {}, [&] { return now; }, {},
-                     std::map<JointName, double>{});
+  SafeActuators safe(
+      backend, limits, test::head().joint_names(), {}, [&] { return now; }, {}, std::map<JointName, double>{});
   const double specials[] = {std::nan(""), 1e300, -1e300, INFINITY, -INFINITY, 0.0};
   for (int i = 0; i < 20000; ++i) {
     now += dt(rng);

@@ -17,8 +17,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const std::vector<JointName> kEyesAndNeck{"neck_pan", "neck_tilt", "left_eye_pan",
-                                          "left_eye_tilt"};
+const std::vector<JointName> kEyesAndNeck{"neck_pan", "neck_tilt", "left_eye_pan", "left_eye_tilt"};
 
 std::vector<JointCapabilities> urdf_caps() { return capabilities_of(read_urdf_limits(test::head().urdf)); }
 
@@ -91,9 +90,11 @@ TEST(MaestroBackend, PololuFormWithDeviceNumber) {
 
 // The conformance suite: the same command sequence, the same joint behaviour within each backend's resolution.
 // For the simulator that is where the joint settles; for a board, the angle its decoded pulse stands for.
-const std::vector<std::pair<JointName, double>> kSequence{
-    {"left_eye_pan", 12.0}, {"neck_pan", -30.0}, {"left_eye_tilt", -9.5},
-    {"neck_tilt", 7.25},    {"left_eye_pan", -40.0 /* beyond the range: clamped */}};
+const std::vector<std::pair<JointName, double>> kSequence{{"left_eye_pan", 12.0},
+                                                          {"neck_pan", -30.0},
+                                                          {"left_eye_tilt", -9.5},
+                                                          {"neck_tilt", 7.25},
+                                                          {"left_eye_pan", -40.0 /* beyond the range: clamped */}};
 
 double expected_deg(JointName role, double deg) {
   for (const auto& c : urdf_caps())
@@ -182,9 +183,9 @@ struct SafetyRig {
     board = std::make_unique<EmulatorThread>(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
     backend = std::make_unique<MiniSscBackend>(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
     std::map<JointName, double> assumed{{"neck_pan", deg2rad(5.0)}};
-    safe = std::make_unique<SafeActuators>(*backend, read_urdf_limits(test::head().urdf),
-                                           test::head().joint_names(), kEyesAndNeck, [this] { return now; },
-                                           SafetyOptions{}, assumed);
+    safe = std::make_unique<SafeActuators>(
+        *backend, read_urdf_limits(test::head().urdf), test::head().joint_names(), kEyesAndNeck, [this] { return now; },
+        SafetyOptions{}, assumed);
   }
 };
 
@@ -204,8 +205,8 @@ TEST(SafeActuators, ClampsToTheUrdfLimits) {
   SafetyRig rig;
   for (int k = 1; k <= 200; ++k) {
     rig.now = 0.02 * k;
-    rig.safe->write({{"left_eye_pan", CommandMode::position, deg2rad(80.0)},
-                     {"neck_tilt", CommandMode::position, -3.0}});
+    rig.safe->write(
+        {{"left_eye_pan", CommandMode::position, deg2rad(80.0)}, {"neck_tilt", CommandMode::position, -3.0}});
   }
   EXPECT_NEAR(rad2deg(rig.safe->sent("left_eye_pan")), 21.4, 1e-4);  // the URDF keeps 6 decimals of rad
   EXPECT_NEAR(rad2deg(rig.safe->sent("neck_tilt")), -20.1, 1e-4);
@@ -239,12 +240,11 @@ TEST(SafeActuators, RefusesRigsThatDoNotFitTheHeadOrTheController) {
   const auto limits = read_urdf_limits(test::head().urdf);
   auto clock = [] { return 0.0; };
   // The controller needs the right eye, which this rig does not map.
-  EXPECT_THROW(SafeActuators(backend, limits, test::head().joint_names(),
-                             {"right_eye_pan"}, clock, {}, std::map<JointName, double>{}),
+  EXPECT_THROW(SafeActuators(backend, limits, test::head().joint_names(), {"right_eye_pan"}, clock, {},
+                             std::map<JointName, double>{}),
                std::invalid_argument);
   // A head without eyes cannot take a rig that maps them.
-  EXPECT_THROW(SafeActuators(backend, limits, {"neck_pan", "neck_tilt"}, {}, clock, {},
-                             std::map<JointName, double>{}),
+  EXPECT_THROW(SafeActuators(backend, limits, {"neck_pan", "neck_tilt"}, {}, clock, {}, std::map<JointName, double>{}),
                std::invalid_argument);
 }
 

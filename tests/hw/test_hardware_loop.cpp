@@ -95,7 +95,8 @@ TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
   // The same head, now on the hardware loop: frames from the recording, commands to the emulated Mini SSC.
   Rig rig = load_rig(data_dir() / "rigs/uc9_emulated.yaml");
   rig.cameras.type = "video";
-  rig.cameras.sources = {(dir / "sim/frames/left_eye/%06d.png").string(), (dir / "sim/frames/right_eye/%06d.png").string()};
+  rig.cameras.sources = {(dir / "sim/frames/left_eye/%06d.png").string(),
+                         (dir / "sim/frames/right_eye/%06d.png").string()};
   const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=60"});
   std::vector<std::optional<Eigen::Vector2d>> estimates;
   std::vector<double> eye_commands;

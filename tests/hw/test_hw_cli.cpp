@@ -18,8 +18,9 @@ TEST(HwCli, ProbeOpensThePortAndMovesNothing) {
   EXPECT_NE(p.output.find("one-way"), std::string::npos) << p.output;
 
   const auto dir = test::scratch_dir("hwcli");
-  std::ofstream(dir / "maestro.yaml") << "head: uc9\nactuators:\n  type: maestro\n  port: emulated\n  device: 12\n  joints:\n"
-                                         "    neck_pan: {channel: 0}\n    left_eye_pan: {channel: 2, per_degree: 8}\n";
+  std::ofstream(dir / "maestro.yaml")
+      << "head: uc9\nactuators:\n  type: maestro\n  port: emulated\n  device: 12\n  joints:\n"
+         "    neck_pan: {channel: 0}\n    left_eye_pan: {channel: 2, per_degree: 8}\n";
   p = test::run_gazelab("hw probe --rig " + (dir / "maestro.yaml").string());
   EXPECT_EQ(p.exit_code, 0) << p.output;
   EXPECT_NE(p.output.find("errors: 0x0 (none)"), std::string::npos) << p.output;
@@ -41,8 +42,9 @@ TEST(HwCli, ErrorsNameThePortTheFileOrTheJoint) {
   p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint tail --deg 3");
   EXPECT_EQ(p.exit_code, 2) << p.output;
   const auto dir = test::scratch_dir("hwcli-bad");
-  std::ofstream(dir / "bad.yaml") << "head: uc9\nactuators:\n  type: minissc\n  port: emulated\n  baud: 19200\n  joints:\n"
-                                     "    neck_pan: {channel: 0}\n";
+  std::ofstream(dir / "bad.yaml")
+      << "head: uc9\nactuators:\n  type: minissc\n  port: emulated\n  baud: 19200\n  joints:\n"
+         "    neck_pan: {channel: 0}\n";
   p = test::run_gazelab("hw probe --rig " + (dir / "bad.yaml").string());
   EXPECT_EQ(p.exit_code, 2) << p.output;
   EXPECT_NE(p.output.find((dir / "bad.yaml").string() + ":5: actuators.baud:"), std::string::npos) << p.output;

@@ -50,11 +50,11 @@ Bytes feed(MaestroEmulator& m, const Bytes& in) {
 
 TEST(MaestroEmulator, AnswersGetPositionWhileSlewingAtTheSetSpeed) {
   MaestroEmulator m;
-  feed(m, maestro::set_target(2, 6000));  // first pulse: straight there
+  feed(m, maestro::set_target(2, 6000));                              // first pulse: straight there
   EXPECT_EQ(feed(m, maestro::get_position(2)), (Bytes{0x70, 0x17}));  // 6000 = 0x1770, little-endian
-  feed(m, maestro::set_speed(2, 40));     // 40 quarter-us per 10 ms
+  feed(m, maestro::set_speed(2, 40));                                 // 40 quarter-us per 10 ms
   feed(m, maestro::set_target(2, 7000));
-  m.advance(0.1);                         // 400 quarter-us further
+  m.advance(0.1);  // 400 quarter-us further
   Bytes r = feed(m, maestro::get_position(2));
   EXPECT_EQ(r[0] | (r[1] << 8), 6400);
   m.advance(1.0);
@@ -65,18 +65,18 @@ TEST(MaestroEmulator, AnswersGetPositionWhileSlewingAtTheSetSpeed) {
 
 TEST(MaestroEmulator, MalformedInputSetsTheProtocolErrorBitAndReadingClearsIt) {
   MaestroEmulator m;
-  feed(m, Bytes{0x84, 0x02});        // Set Target cut short ...
+  feed(m, Bytes{0x84, 0x02});             // Set Target cut short ...
   feed(m, maestro::set_target(3, 6000));  // ... by the next command
   EXPECT_EQ(m.target(3), 6000);
   EXPECT_EQ(feed(m, maestro::get_errors()), (Bytes{0x10, 0x00}));
   EXPECT_EQ(feed(m, maestro::get_errors()), (Bytes{0x00, 0x00}));
-  feed(m, Bytes{0x42});              // a data byte with no command
+  feed(m, Bytes{0x42});  // a data byte with no command
   EXPECT_EQ(feed(m, maestro::get_errors()), (Bytes{0x10, 0x00}));
 }
 
 TEST(MaestroEmulator, PololuFormAnswersOnlyItsOwnDeviceNumber) {
   MaestroEmulator m(24, 12);
-  feed(m, maestro::set_target(1, 5000, 7));   // another device on the line
+  feed(m, maestro::set_target(1, 5000, 7));  // another device on the line
   EXPECT_EQ(m.target(1), 0);
   feed(m, maestro::set_target(1, 5000, 12));
   EXPECT_EQ(m.target(1), 5000);

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
-#include "gazelab/control/script_controller.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {
@@ -67,7 +67,8 @@ TEST(Uc9PendulumWatch, BallSwingsFortyPixelsAtThePendulumPeriodAndStaysInView) {
   // the nearest position the safety layer's first command can reach.
   for (const auto& q : tr.position)
     for (double v : q) ASSERT_LT(std::abs(v), deg2rad(0.75));
-  for (size_t j = 0; j < tr.position[0].size(); ++j) EXPECT_NEAR(tr.position.back()[j], tr.position[30][j], deg2rad(0.05));
+  for (size_t j = 0; j < tr.position[0].size(); ++j)
+    EXPECT_NEAR(tr.position.back()[j], tr.position[30][j], deg2rad(0.05));
 }
 
 TEST(Uc9ServoSteps, EveryStepSettlesOnItsTickBeforeTheNext) {
@@ -93,8 +94,7 @@ TEST(Uc9ServoSteps, EveryStepSettlesOnItsTickBeforeTheNext) {
     const int tick = m.tick_of_joint(st.angle);
     const double tick_size = std::abs(m.joint_of_tick(std::min(tick + 1, m.max_tick())) -
                                       m.joint_of_tick(std::min(tick + 1, m.max_tick()) - 1));
-    SCOPED_TRACE(st.joint + " step to " + std::to_string(rad2deg(st.angle)) + " at " +
-                 std::to_string(st.t));
+    SCOPED_TRACE(st.joint + " step to " + std::to_string(rad2deg(st.angle)) + " at " + std::to_string(st.t));
     EXPECT_NEAR(tr.position[k][index_of(tr, st.joint)], st.angle, tick_size);
     EXPECT_NEAR(tr.command[k][index_of(tr, st.joint)], st.angle, 1e-12);
   }

@@ -77,7 +77,8 @@ TEST(Uc9Step, WithoutAControllerNothingSettles) {
 void check_pendulum(const ScenarioTrace& tr) {
   const size_t from = tr.at(3.0);
   EXPECT_GE(share_within(tr, from, 4.0), 0.95);
-  for (size_t k = 0; k < tr.size(); ++k) ASSERT_FALSE(std::isnan(tr["left_truth_x"][k])) << "out of view at " << tr["t"][k];
+  for (size_t k = 0; k < tr.size(); ++k)
+    ASSERT_FALSE(std::isnan(tr["left_truth_x"][k])) << "out of view at " << tr["t"][k];
   // The eye swings at the pendulum's frequency: the period of its pan angle about its mean.
   const auto& eye = tr["left_eye_pan_pos"];
   double mean = 0;
@@ -107,7 +108,8 @@ TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
   const size_t from = tr.at(3.0);
   size_t ok = 0;
   for (size_t k = from; k < tr.size(); ++k) {
-    const double e = std::hypot(tr["right_est_x"][k] - tr["right_truth_x"][k], tr["right_est_y"][k] - tr["right_truth_y"][k]);
+    const double e =
+        std::hypot(tr["right_est_x"][k] - tr["right_truth_x"][k], tr["right_est_y"][k] - tr["right_truth_y"][k]);
     ok += e <= 4.0;
     EXPECT_LT(std::abs(tr["right_gaze_err_deg"][k] - tr["left_gaze_err_deg"][k]), 3.0) << "t = " << tr["t"][k];
   }

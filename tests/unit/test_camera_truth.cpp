@@ -36,8 +36,8 @@ void check_resolution(int width, int height) {
   stimuli.place(*world, world->camera_pose(world->camera_id("left_eye")), cameras.intrinsics(0));
 
   const Pose poses[] = {
-      {0, 0, 0, 0, 0, 0},          {6, 0, 0, 0, 0, 0},       {-8, 4, 3, -2, 3, -2},
-      {0, -6, -5, 4, -5, 4},       {0, 0, -3.3, 0, 3.3, 0},  {10, 3, -12, -5, -8, -5},
+      {0, 0, 0, 0, 0, 0},    {6, 0, 0, 0, 0, 0},      {-8, 4, 3, -2, 3, -2},
+      {0, -6, -5, 4, -5, 4}, {0, 0, -3.3, 0, 3.3, 0}, {10, 3, -12, -5, -8, -5},
   };
   int checked = 0;
   for (const Pose& p : poses) {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/control/script_controller.hpp"
+#include "gazelab/scenario/runner.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
 #include "test_support.hpp"
 
@@ -11,8 +11,8 @@ namespace gazelab {
 namespace {
 
 std::string run_log(const std::filesystem::path& out, std::uint64_t seed) {
-  const Scenario s = load_scenario(std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml",
-                                   {"seed=" + std::to_string(seed)});
+  const Scenario s =
+      load_scenario(std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml", {"seed=" + std::to_string(seed)});
   run_scenario(s, load_rig(s.rig), {.out_dir = out});
   return test::read_file(out / "log.csv");
 }
@@ -32,8 +32,8 @@ TEST(Determinism, SameSeedGivesByteIdenticalLog) {
 TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
   const auto dir = test::scratch_dir("runfolder");
   const auto out = dir / "run";
-  const auto p = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --set record.video=true --out " +
-                                   out.string());
+  const auto p = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) +
+                                   "/short_pendulum.yaml --set record.video=true --out " + out.string());
   ASSERT_EQ(p.exit_code, 0) << p.output;
   EXPECT_NE(p.output.find("run folder: " + out.string()), std::string::npos) << p.output;
   for (const char* f : {"scenario.yaml", "log.csv", "video.avi", "summary.json"})
@@ -50,7 +50,8 @@ TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
   EXPECT_NEAR(again.controller.as<ScriptOptions>().steps[0].angle, 8.0 * M_PI / 180.0, 1e-9);
   // A second run into the same folder is refused and leaves the first one alone.
   const auto before = test::read_file(out / "log.csv");
-  const auto q = test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --out " + out.string());
+  const auto q =
+      test::run_gazelab("run " + std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml --out " + out.string());
   EXPECT_EQ(q.exit_code, 2) << q.output;
   EXPECT_EQ(test::read_file(out / "log.csv"), before);
   std::filesystem::remove_all(dir);

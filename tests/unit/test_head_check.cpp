@@ -51,8 +51,8 @@ TEST(HeadCheck, TheShippedPanTiltScenarioPasses) {
 TEST(HeadCheck, AControllerNeedingAPartTheHeadLacks) {
   const auto dir = test::scratch_dir("needs");
   std::ofstream(dir / "s.yaml") << "head: pantilt\nstimulus: {type: step}\ncontroller:\n  type: partitioned\n";
-  expect_refused((dir / "s.yaml").string(), (dir / "s.yaml").string() + ":4: controller.type:",
-                 "needs the neck pan joint, which head pantilt");
+  expect_refused((dir / "s.yaml").string(),
+                 (dir / "s.yaml").string() + ":4: controller.type:", "needs the neck pan joint, which head pantilt");
   fs::remove_all(dir);
 }
 
@@ -64,8 +64,8 @@ TEST(HeadCheck, ARigMissingAJointTheControllerNeeds) {
   expect_refused(kStep + " --rig " + (dir / "rig.yaml").string(), (dir / "rig.yaml").string() + ":",
                  "actuators.joints: the partitioned controller needs joint left_eye_tilt, which the rig does not map");
   // Twin: the shipped rig maps it.
-  EXPECT_EQ(test::run_gazelab("check " + kStep + " --rig " + (data_dir() / "rigs/uc9_emulated.yaml").string()).exit_code,
-            0);
+  EXPECT_EQ(
+      test::run_gazelab("check " + kStep + " --rig " + (data_dir() / "rigs/uc9_emulated.yaml").string()).exit_code, 0);
   fs::remove_all(dir);
 }
 
@@ -82,7 +82,8 @@ TEST(HeadCheck, ARigMappingAJointTheHeadLacks) {
 TEST(HeadCheck, AnUnknownActuatorModel) {
   const auto dir = test::scratch_dir("model");
   const auto head = edited_head(dir, "head.yaml", "model: hobby_servo", "model: stepper");
-  expect_refused(kPanTilt + " --set head=" + head.string(), (head / "head.yaml").string() + ":10: joints.pan.actuator.model:",
+  expect_refused(kPanTilt + " --set head=" + head.string(),
+                 (head / "head.yaml").string() + ":10: joints.pan.actuator.model:",
                  "unknown actuator model 'stepper' (known: hobby_servo, dc_velocity)");
   fs::remove_all(dir);
 }
@@ -90,16 +91,16 @@ TEST(HeadCheck, AnUnknownActuatorModel) {
 TEST(HeadCheck, ADescriptionNamingAJointTheMjcfLacks) {
   const auto dir = test::scratch_dir("joint");
   const auto head = edited_head(dir, "head.yaml", "\n  tilt:", "\n  roll:");
-  expect_refused(kPanTilt + " --set head=" + head.string(), (head / "head.yaml").string() + ":12: joints.roll:",
-                 "has no limited joint roll");
+  expect_refused(kPanTilt + " --set head=" + head.string(),
+                 (head / "head.yaml").string() + ":12: joints.roll:", "has no limited joint roll");
   fs::remove_all(dir);
 }
 
 TEST(HeadCheck, MjcfAndUrdfLimitsThatDisagree) {
   const auto dir = test::scratch_dir("limits");
   const auto head = edited_head(dir, "pantilt.urdf", "lower=\"-0.698132\"", "lower=\"-0.8\"");
-  expect_refused(kPanTilt + " --set head=" + head.string(), (head / "pantilt.urdf").string() + ":11: tilt.limit:",
-                 "disagree with the MJCF's range");
+  expect_refused(kPanTilt + " --set head=" + head.string(),
+                 (head / "pantilt.urdf").string() + ":11: tilt.limit:", "disagree with the MJCF's range");
   fs::remove_all(dir);
 }
 

@@ -55,8 +55,8 @@ TEST(ServoModel, TicksFollowTableOneResolutionsAndTheLinkageIsNonLinear) {
   const struct {
     JointName joint;
     double resolution_deg;
-  } table1[] = {{"left_eye_pan", 0.37}, {"left_eye_tilt", 0.28}, {"right_eye_pan", 0.33},
-                {"right_eye_tilt", 0.27}, {"neck_pan", 0.71},   {"neck_tilt", 0.17}};
+  } table1[] = {{"left_eye_pan", 0.37},   {"left_eye_tilt", 0.28}, {"right_eye_pan", 0.33},
+                {"right_eye_tilt", 0.27}, {"neck_pan", 0.71},      {"neck_tilt", 0.17}};
   for (const auto& row : table1) {
     const ServoModel& m = servos.servo(row.joint);
     SCOPED_TRACE(row.joint);
@@ -80,15 +80,14 @@ TEST(ServoModel, TicksFollowTableOneResolutionsAndTheLinkageIsNonLinear) {
 }
 
 TEST(SimActuators, StepsReachTheirTargetWithinOneTick) {
-  for (JointName role : {"left_eye_pan", "left_eye_tilt", "right_eye_pan",
-                         "neck_pan", "neck_tilt", "jaw"}) {
+  for (JointName role : {"left_eye_pan", "left_eye_tilt", "right_eye_pan", "neck_pan", "neck_tilt", "jaw"}) {
     for (double deg : {5.0, 12.3, -17.0}) {
       double target = deg2rad(deg);
       if (role == "jaw") target = deg2rad(std::abs(deg));
       SCOPED_TRACE(role + " to " + std::to_string(rad2deg(target)) + " deg");
       auto world = test::empty_world();
       auto drives = test::drives(*world);
-  SimActuators& servos = *drives;
+      SimActuators& servos = *drives;
       const ServoModel& m = servos.servo(role);
       const int tick = m.tick_of_joint(target);
       const double tick_size = std::abs(m.joint_of_tick(tick + 1) - m.joint_of_tick(tick));

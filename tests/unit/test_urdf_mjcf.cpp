@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "gazelab/core/units.hpp"
 #include "gazelab/core/error.hpp"
+#include "gazelab/core/units.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "test_support.hpp"
@@ -36,7 +36,7 @@ TEST(UrdfMjcf, TableOneRangesCentredOnStraightAhead) {
   const struct {
     JointName joint;
     double range_deg;
-  } table1[] = {{"left_eye_pan", 42.8},  {"left_eye_tilt", 35.3}, {"right_eye_pan", 37.9},
+  } table1[] = {{"left_eye_pan", 42.8},   {"left_eye_tilt", 35.3}, {"right_eye_pan", 37.9},
                 {"right_eye_tilt", 33.4}, {"neck_pan", 180.0},     {"neck_tilt", 40.2}};
   for (const auto& row : table1) {
     const int j = world->joint_id(row.joint);

@@ -81,8 +81,8 @@ TEST(DcVelocityDrive, TakesPositionCommandsThroughItsVelocityLoop) {
 struct Guarded {
   std::unique_ptr<World> world = dc_world();
   std::unique_ptr<SimActuators> drives = test::drives(*world, dc_head());
-  SafeActuators safe{*drives, read_urdf_limits(dc_head().urdf), dc_head().joint_names(), {"yaw"},
-                     [this] { return world->time(); }};
+  SafeActuators safe{
+      *drives, read_urdf_limits(dc_head().urdf), dc_head().joint_names(), {"yaw"}, [this] { return world->time(); }};
 };
 
 TEST(SafeVelocity, StaleVelocityCommandsStopTheJointWithinTheWatchdogTime) {

@@ -11,7 +11,7 @@
 namespace gazelab {
 
 struct CentringOptions {
-  double gain = 6.0;          // 1/s: the angular error closed per second
+  double gain = 6.0;           // 1/s: the angular error closed per second
   double dead_zone_deg = 0.0;  // errors smaller than this are left alone
   enum class Mode { position, velocity } mode = Mode::position;
 };

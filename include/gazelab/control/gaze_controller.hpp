@@ -13,8 +13,8 @@ namespace gazelab {
 
 // What the loop hands a controller each frame of the fastest camera.
 struct Percept {
-  double t = 0.0;   // s
-  double dt = 0.0;  // s since the previous percept (one frame period on the first)
+  double t = 0.0;                   // s
+  double dt = 0.0;                  // s since the previous percept (one frame period on the first)
   std::vector<Target> targets;      // per camera, in the head's camera order (invalid: none this frame)
   std::vector<Intrinsics> cameras;  // the same order
   std::vector<JointState> joints;

@@ -26,14 +26,14 @@ struct PartitionedOptions {
   PdGains neck_vertical{0.0474, 0.1};
   // Vergence: disparity in full-resolution pixels to right-eye ticks per frame.
   PdGains vergence{0.075, 0.1};
-  int tracking_width = 160;     // the visual error is measured in pixels of this width
-  int full_width = 640;         // the camera's full resolution, for the dead zone and vergence
-  double dead_zone_px = 2.0;    // full-resolution pixels (F1)
-  double dead_zone_ticks = 1.0; // F2
+  int tracking_width = 160;       // the visual error is measured in pixels of this width
+  int full_width = 640;           // the camera's full resolution, for the dead zone and vergence
+  double dead_zone_px = 2.0;      // full-resolution pixels (F1)
+  double dead_zone_ticks = 1.0;   // F2
   double vergence_gate_px = 3.0;  // vergence acts while the left error is within this (tracking pixels)
   bool predictor = true;
-  bool neck = true;             // false: eyes only (the first step of the paper's tuning rule)
-  bool neck_compensation = true; // efference copy of the neck command counter-rotates the eyes
+  bool neck = true;               // false: eyes only (the first step of the paper's tuning rule)
+  bool neck_compensation = true;  // efference copy of the neck command counter-rotates the eyes
   enum class Binocular { vergence, both_eyes, none } binocular = Binocular::vergence;
 };
 
@@ -57,11 +57,11 @@ class PartitionedController : public GazeController {
     PdGains eye_gains, neck_gains;
     double eye_tick = 0, neck_tick = 0, right_tick = 0;  // rad per tick
     double eye_lo = 0, eye_hi = 0, neck_lo = 0, neck_hi = 0, right_lo = 0, right_hi = 0;
-    double eye0 = 0, neck0 = 0, right0 = 0;  // initial angles
-    double eye_ticks = 0;      // x_eye (eq. 7)
-    double neck_ticks = 0;     // the neck's commanded deviation
-    double right_ticks = 0;    // both_eyes mode: the right eye's own estimate
-    double vergence_ticks = 0; // vergence mode: the right eye's offset from conjugate
+    double eye0 = 0, neck0 = 0, right0 = 0;     // initial angles
+    double eye_ticks = 0;                       // x_eye (eq. 7)
+    double neck_ticks = 0;                      // the neck's commanded deviation
+    double right_ticks = 0;                     // both_eyes mode: the right eye's own estimate
+    double vergence_ticks = 0;                  // vergence mode: the right eye's offset from conjugate
     std::optional<double> previous_left_error;  // the raw left error one frame back
     std::optional<double> last_error, last_raw, last_right_error, last_right_raw, last_disparity;
   };

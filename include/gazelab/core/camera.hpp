@@ -38,9 +38,9 @@ struct GroundTruth {
 };
 
 struct Frame {
-  double t = 0.0;    // seconds (simulation time in a scenario run)
+  double t = 0.0;  // seconds (simulation time in a scenario run)
   std::string camera;
-  cv::Mat image;     // BGR, 8 bit, top row first
+  cv::Mat image;  // BGR, 8 bit, top row first
   Intrinsics K;
   std::optional<GroundTruth> truth;
 };

@@ -59,6 +59,8 @@ struct JointNeed {
   enum class Which { dominant, other, named } which = Which::dominant;
   std::string camera;  // Which::named
   std::string describe() const;
+  static JointNeed of(Part part, Axis axis) { return {part, axis, Which::dominant, {}}; }
+  static JointNeed of_camera(Axis axis, Which which) { return {Part::camera, axis, which, {}}; }
 };
 
 struct HeadSpec {

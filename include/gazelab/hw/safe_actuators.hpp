@@ -15,8 +15,8 @@
 namespace gazelab {
 
 struct SafetyOptions {
-  double stale_after = 0.08;           // s without a command before the layer holds and stops the backend
-  std::map<JointName, double> rest;    // rad; joints not named rest at 0 (or the nearest limit)
+  double stale_after = 0.08;         // s without a command before the layer holds and stops the backend
+  std::map<JointName, double> rest;  // rad; joints not named rest at 0 (or the nearest limit)
 };
 
 class SafeActuators : public Actuators {
@@ -39,7 +39,7 @@ class SafeActuators : public Actuators {
   void tick();
   void rest();  // the rest pose, clamped, sent at once (velocity-only joints: zero velocity)
   bool stopped() const { return stopped_; }
-  double sent(const JointName& joint) const;  // rad, the last position passed (or, for velocity, the estimate)
+  double sent(const JointName& joint) const;           // rad, the last position passed (or, for velocity, the estimate)
   double sent_velocity(const JointName& joint) const;  // rad/s, the last rate passed (0 for position joints)
 
  private:

@@ -76,7 +76,7 @@ class MaestroBackend : public SerialServoBackend {
   void write(const std::vector<JointCommand>& commands) override;
   std::vector<JointState> read() override;
   void set_speed(const JointName& joint, int speed);  // (0.25 us) / (10 ms), 0 = unlimited
-  std::uint16_t errors();                     // Get Errors (reading clears them)
+  std::uint16_t errors();                             // Get Errors (reading clears them)
 
  private:
   std::optional<int> device_;

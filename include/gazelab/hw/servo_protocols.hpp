@@ -56,7 +56,7 @@ class MaestroEmulator {
   struct Channel {
     int target = 0;  // quarter-us, 0 = no pulses
     double position = 0;
-    int speed = 0;   // (0.25 us) / (10 ms), 0 = unlimited
+    int speed = 0;  // (0.25 us) / (10 ms), 0 = unlimited
     int accel = 0;
   };
   std::vector<std::uint8_t> execute();

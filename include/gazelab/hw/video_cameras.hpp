@@ -17,8 +17,9 @@ namespace gazelab {
 
 class VideoCameras : public Cameras {
  public:
-  // sources: one per camera, named by names (the head's cameras, in order). devices: V4L2 (timestamps from the steady clock) or files (from the file's own clock).
-  // Frames are resized to width x height; K comes from the vertical field of view fovy (rad).
+  // sources: one per camera, named by names (the head's cameras, in order). devices: V4L2 (timestamps from the steady
+  // clock) or files (from the file's own clock). Frames are resized to width x height; K comes from the vertical field
+  // of view fovy (rad).
   VideoCameras(const std::vector<std::string>& sources, std::vector<std::string> names, bool devices, int width,
                int height, double fps, double fovy);
   ~VideoCameras() override;

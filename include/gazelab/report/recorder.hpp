@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gazelab/core/camera.hpp"
@@ -24,8 +24,8 @@ namespace gazelab {
 
 struct LogRow {
   double t = 0.0;
-  std::vector<double> command;   // per role, rad (NaN: never commanded)
-  std::vector<double> position;  // per role, rad
+  std::vector<double> command;                           // per role, rad (NaN: never commanded)
+  std::vector<double> position;                          // per role, rad
   std::vector<std::optional<Eigen::Vector2d>> truth;     // per camera, pixels
   std::vector<std::optional<Eigen::Vector2d>> estimate;  // per camera, pixels
   std::vector<double> extra;                             // the extra columns, in their order
@@ -34,9 +34,10 @@ struct LogRow {
 class Recorder {
  public:
   // joints: the logged joints, in column order; cameras: each camera's column prefix (the head's log_prefix:
-  // left -> left_truth_x). extra: names of further columns (tracker diagnostics, gaze errors, ...), written after the fixed ones.
-  Recorder(const std::filesystem::path& dir, std::vector<JointName> roles, std::vector<std::string> cameras,
-           double fps, bool video, std::vector<std::string> extra = {});
+  // left -> left_truth_x). extra: names of further columns (tracker diagnostics, gaze errors, ...), written after the
+  // fixed ones.
+  Recorder(const std::filesystem::path& dir, std::vector<JointName> roles, std::vector<std::string> cameras, double fps,
+           bool video, std::vector<std::string> extra = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;

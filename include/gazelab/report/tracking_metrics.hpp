@@ -8,12 +8,12 @@
 namespace gazelab {
 
 struct TrackingScore {
-  size_t frames = 0;     // frames with the target in view
-  size_t lost = 0;       // of those, frames without an estimate
-  double mean = 0.0;     // centre error over frames with an estimate, pixels
+  size_t frames = 0;  // frames with the target in view
+  size_t lost = 0;    // of those, frames without an estimate
+  double mean = 0.0;  // centre error over frames with an estimate, pixels
   double median = 0.0;
   double p95 = 0.0;
-  double precision_2 = 0.0;   // share of in-view frames with error <= 2 px (lost frames count as misses)
+  double precision_2 = 0.0;  // share of in-view frames with error <= 2 px (lost frames count as misses)
   double precision_5 = 0.0;
   double precision_10 = 0.0;
 };

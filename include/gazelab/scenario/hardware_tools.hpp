@@ -24,6 +24,7 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
 
 // Ramps one joint to deg at its URDF speed through SafeActuators, then holds it. On a one-way board the other
 // mapped joints are held at 0 deg, the pose it must assume.
-void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out);
+void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg,
+               std::ostream& out);
 
 }  // namespace gazelab

@@ -11,10 +11,10 @@
 namespace gazelab {
 
 struct ActuatorRig {
-  std::string type = "sim";   // sim | minissc | maestro
-  std::string port;           // a serial device, or "emulated": the board's emulator on a pseudo-terminal
+  std::string type = "sim";  // sim | minissc | maestro
+  std::string port;          // a serial device, or "emulated": the board's emulator on a pseudo-terminal
   int baud = 9600;
-  std::optional<int> device;  // Maestro: the Pololu-protocol device number (none: compact protocol)
+  std::optional<int> device;      // Maestro: the Pololu-protocol device number (none: compact protocol)
   double update_period = 0.0225;  // s between command rounds on the line (9 servos at 9600 baud)
   std::vector<JointCalibration> joints;
   int line = 0;         // where the file names the backend

@@ -18,9 +18,9 @@ namespace gazelab {
 
 // What the loop saw and did at one camera frame, for observers (tests, live metrics).
 struct FrameRecord {
-  const LogRow& row;                          // as written to log.csv (radians and pixels)
-  const std::vector<JointName>& roles;        // the order of row.command and row.position
-  const std::vector<Frame>& frames;           // the cameras' images with ground truth
+  const LogRow& row;                    // as written to log.csv (radians and pixels)
+  const std::vector<JointName>& roles;  // the order of row.command and row.position
+  const std::vector<Frame>& frames;     // the cameras' images with ground truth
   const std::vector<Target>& targets;
   const std::vector<std::string>& extra_names;  // the names of row.extra
 };

@@ -14,7 +14,7 @@ namespace gazelab {
 // What a drive knows of its joint when it is built.
 struct DriveContext {
   JointName joint;
-  double lower = 0.0;       // rad, the MJCF range
+  double lower = 0.0;  // rad, the MJCF range
   double upper = 0.0;
   double q0 = 0.0;          // rad, where the joint stands at power-on
   double kv_over_kp = 0.0;  // of the MJCF position actuator: ctrl = r + (kv/kp) * rdot follows r without lag
@@ -45,10 +45,10 @@ class JointDrive {
 
 // hobby_servo: one servo and its linkage.
 struct HobbyServoOptions {
-  double resolution_deg = 0.5;  // average joint angle per tick
+  double resolution_deg = 0.5;   // average joint angle per tick
   double max_speed_deg_s = 300;  // shaft
   double max_accel_deg_s2 = 5000;
-  double linkage = 0.0;          // cubic share of the four-bar map
+  double linkage = 0.0;  // cubic share of the four-bar map
   int neutral_tick = 127;
   double update_period = 0.0225;  // s between updates on the shared serial line
 };

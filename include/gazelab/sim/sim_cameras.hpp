@@ -1,13 +1,12 @@
 #pragma once
 // The head's eyes rendered off-screen (EGL) into BGR images, each with the target's ground truth.
 
+#include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "gazelab/core/camera.hpp"
 #include "gazelab/sim/egl_context.hpp"

@@ -19,9 +19,9 @@ enum class PathType { line, circle, random_walk };
 // initial pose, at a distance in metres along that eye's optical axis. Paths are in metres in the plane at that
 // distance, u to the image right and v up.
 struct PendulumSpec {
-  double length = 1.0;         // m, pivot to ball centre
-  double distance = 0.56;      // m
-  double amplitude_px = 40.0;  // initial lateral displacement, left-eye pixels
+  double length = 1.0;                                  // m, pivot to ball centre
+  double distance = 0.56;                               // m
+  double amplitude_px = 40.0;                           // initial lateral displacement, left-eye pixels
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // rest position, offset from the image centre
 };
 
@@ -39,17 +39,17 @@ struct FaceSpec {
   PathType path = PathType::line;
   Eigen::Vector2d from = Eigen::Vector2d(-0.25, 0.0);  // line end points (m)
   Eigen::Vector2d to = Eigen::Vector2d(0.25, 0.0);
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();    // circle / random-walk centre (m)
-  double radius = 0.2;                                 // circle radius, random-walk bound (m)
-  double period = 8.0;                                 // s, one there-and-back (line) or one turn (circle)
-  double speed = 0.15;                                 // random walk: rms speed (m/s)
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // circle / random-walk centre (m)
+  double radius = 0.2;                               // circle radius, random-walk bound (m)
+  double period = 8.0;                               // s, one there-and-back (line) or one turn (circle)
+  double speed = 0.15;                               // random walk: rms speed (m/s)
 };
 
 struct DistractorSpec {
   bool enabled = false;
   double distance = 0.8;
-  double start = 1.0;   // s, when it sets off
-  double speed = 0.4;   // m/s along u
+  double start = 1.0;  // s, when it sets off
+  double speed = 0.4;  // m/s along u
   double from_u = -1.0;
   double to_u = 1.0;
   double v = 0.0;
@@ -77,7 +77,7 @@ class Stimuli {
 
   bool has_target() const { return spec_.type != StimulusType::none; }
   Eigen::Vector3d target_position(const World& world) const;
-  double target_radius() const;             // m, for ground-truth boxes
+  double target_radius() const;                             // m, for ground-truth boxes
   double pendulum_period_theory(const World& world) const;  // 2*pi*sqrt(L/g)
 
  private:

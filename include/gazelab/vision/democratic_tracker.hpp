@@ -3,10 +3,9 @@
 // prediction cues whose saliency maps are summed by reliabilities that follow each cue's agreement with the result.
 
 #include <array>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-
-#include <opencv2/core.hpp>
 
 #include "gazelab/vision/tracker.hpp"
 
@@ -14,10 +13,10 @@ namespace gazelab {
 
 // The colour cue's initial model: a colour (R, G, B 0..255) and the widths of its pie slice in UV.
 struct ColorPrior {
-  cv::Vec3d rgb{204, 230, 70};  // the rendered tennis ball
-  double hue_width = 0.30;      // sigma_h, rad: slice half-width and the patch-hue threshold
-  double saturation_width = 25; // sigma_s, UV units
-  double brightness_width = 70; // sigma_Y, Y units
+  cv::Vec3d rgb{204, 230, 70};   // the rendered tennis ball
+  double hue_width = 0.30;       // sigma_h, rad: slice half-width and the patch-hue threshold
+  double saturation_width = 25;  // sigma_s, UV units
+  double brightness_width = 70;  // sigma_Y, Y units
 };
 
 struct DemocraticOptions {
@@ -33,7 +32,7 @@ struct DemocraticOptions {
   double alpha_reliability = 0.1;
   double alpha_cue = 0.05;
   std::array<double, 4> initial_reliability{0.55, 0.45, 0.0, 0.0};  // motion, colour, shape, prediction
-  std::array<bool, 4> disabled{false, false, false, false};          // switched-off cues keep reliability 0
+  std::array<bool, 4> disabled{false, false, false, false};         // switched-off cues keep reliability 0
   ColorPrior color;
 };
 

@@ -4,10 +4,9 @@
 // point gives a coarse shift and the jets' phase differences refine it to sub-pixel.
 
 #include <Eigen/Core>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace gazelab {
 
@@ -17,8 +16,8 @@ struct GaborVergenceOptions {
   int orientations = 4;
   int width = 160;  // processing resolution; images are resized to it
   int height = 120;
-  int grid_step = 3;        // px between grid jets
-  int grid_half_x = 8;      // grid jets either side of the centre, horizontally
+  int grid_step = 3;    // px between grid jets
+  int grid_half_x = 8;  // grid jets either side of the centre, horizontally
   int grid_half_y = 2;
   double min_similarity = 0.9;  // below: no estimate
 };
@@ -39,8 +38,8 @@ class GaborVergence {
   Jet jet(const cv::Mat& gray, cv::Point at) const;
 
   GaborVergenceOptions options_;
-  std::vector<cv::Mat> even_, odd_;       // kernels, CV_32F
-  std::vector<Eigen::Vector2d> k_;        // wave vectors (rad/px)
+  std::vector<cv::Mat> even_, odd_;  // kernels, CV_32F
+  std::vector<Eigen::Vector2d> k_;   // wave vectors (rad/px)
   int radius_ = 0;
   double similarity_ = 0.0;
 };
