@@ -27,7 +27,7 @@ add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/t
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
-  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp)
+  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <thread>
 
+#include "backends.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
@@ -13,24 +14,8 @@
 
 namespace gazelab {
 SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf) {
-  if (rig.actuators.type == "sim") throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
-  const std::vector<JointCapabilities> limits = capabilities_of(read_urdf_limits(urdf));
-  SerialConnection c;
-  std::unique_ptr<ByteTransport> line;
-  if (rig.actuators.emulated()) {
-    auto pty = PtyPair::open();
-    c.board = std::make_unique<EmulatorThread>(
-        rig.actuators.type == "minissc" ? EmulatorThread::Kind::mini_ssc : EmulatorThread::Kind::maestro,
-        std::move(pty.device), rig.actuators.device.value_or(12));
-    line = std::move(pty.host);
-  } else {
-    line = open_serial_port(rig.actuators.port, rig.actuators.baud);
-  }
-  if (rig.actuators.type == "minissc")
-    c.backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
-  else
-    c.backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits, rig.actuators.device);
-  return c;
+  if (rig.actuators.simulated()) throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
+  return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)));
 }
 
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out) {

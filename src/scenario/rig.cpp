@@ -1,5 +1,8 @@
 #include "gazelab/scenario/rig.hpp"
 
+#include <algorithm>
+
+#include "backends.hpp"
 #include "yaml_reader.hpp"
 
 namespace gazelab {
@@ -7,11 +10,10 @@ namespace {
 
 using detail::YamlReader;
 
-void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
+void read_joints(const YamlReader& r, const YAML::Node& n, const detail::ActuatorBackend& b, ActuatorRig& a) {
   const std::string p = "actuators.joints";
   if (!n || !n.IsMap() || n.size() == 0)
     r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {joint: {channel, ...}}");
-  const bool ticks = a.type == "minissc";
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string name = it->first.as<std::string>();
     const std::string jp = p + "." + name;
@@ -21,11 +23,11 @@ void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
     JointCalibration c;
     c.joint = name;
     c.line = YamlReader::line(it->first);
-    c.channel = static_cast<int>(r.number(j, jp, "channel", 0, 0, ticks ? 254 : 23));
-    c.neutral = r.number(j, jp, "neutral", ticks ? 127.0 : 1500.0, ticks ? 0.0 : 500.0, ticks ? 254.0 : 2500.0);
+    c.channel = static_cast<int>(r.number(j, jp, "channel", 0, 0, b.max_channel));
+    c.neutral = r.number(j, jp, "neutral", b.neutral, b.min_value, b.max_value);
     c.direction = r.number(j, jp, "direction", 1.0, -1.0, 1.0);
     if (c.direction != 1.0 && c.direction != -1.0) r.fail(j["direction"], jp + ".direction", "must be 1 or -1");
-    c.per_degree = r.number(j, jp, "per_degree", ticks ? 1.0 / 0.37 : 10.0, 0.0, 1000.0, true);
+    c.per_degree = r.number(j, jp, "per_degree", b.per_degree, 0.0, 1000.0, true);
     if (const YAML::Node t = j["table"]) {
       if (!t.IsSequence() || t.size() < 2)
         r.fail(t, jp + ".table", "expected [[deg, value], ...] with two or more rows");
@@ -45,23 +47,27 @@ void read_joints(const YamlReader& r, const YAML::Node& n, ActuatorRig& a) {
   }
 }
 
-// A backend is named either as "key: NAME" or as "key: {type: NAME, ...}"; only the listed names are built here.
-std::string backend_type(const YamlReader& r, const YAML::Node& n, const std::string& key,
-                         std::initializer_list<std::string_view> available) {
+// A backend is named either as "key: NAME" or as "key: {type: NAME, ...}", among the registered ones.
+template <class Entry>
+const Entry& backend_of(const YamlReader& r, const YAML::Node& n, const std::string& key,
+                        const std::vector<Entry>& available) {
   const YAML::Node type_node = n.IsMap() ? n["type"] : n;
   if (!type_node) r.fail(n, key + ".type", "missing");
   const auto type = r.scalar<std::string>(type_node, n.IsMap() ? key + ".type" : key, "a backend name");
   std::string list;
-  bool known = false;
-  for (auto name : available) {
-    list += (list.empty() ? "" : ", ") + std::string(name);
-    known = known || name == type;
+  for (const auto& e : available) {
+    if (e.name == type) return e;
+    list += (list.empty() ? "" : ", ") + e.name;
   }
-  if (!known) r.fail(type_node, key, "backend '" + type + "' is not available (available: " + list + ")");
-  return type;
+  r.fail(type_node, key, "backend '" + type + "' is not available (available: " + list + ")");
 }
 
 }  // namespace
+
+bool ActuatorRig::simulated() const { return detail::actuator_backend(type).simulated; }
+bool ActuatorRig::drives_simulation() const { return detail::actuator_backend(type).drives_simulation; }
+bool CameraRig::simulated() const { return detail::camera_source(type).simulated; }
+bool CameraRig::devices() const { return detail::camera_source(type).devices; }
 
 Rig load_rig(const std::filesystem::path& file) {
   const YamlReader r(file);
@@ -72,37 +78,43 @@ Rig load_rig(const std::filesystem::path& file) {
   rig.head = r.text(root, "", "head", "");
   if (const YAML::Node n = root["actuators"]) {
     auto& a = rig.actuators;
-    a.type = backend_type(r, n, "actuators", {"sim", "minissc", "maestro"});
+    const auto& b = backend_of(r, n, "actuators", detail::actuator_backends());
+    a.type = b.name;
     a.line = YamlReader::line(n);
     if (n.IsMap()) {
-      if (a.type == "sim") {
+      if (b.simulated) {
         r.allow(n, "actuators", {"type"});
       } else {
         r.allow(n, "actuators", {"type", "port", "baud", "device", "update_period", "joints"});
         if (!n["port"]) r.fail(n, "actuators.port", "missing (a serial device, or emulated)");
         a.port = r.text(n, "actuators", "port", "");
         a.baud = static_cast<int>(r.number(n, "actuators", "baud", a.baud, 300, 4000000));
-        if (a.type == "minissc" && a.baud != 2400 && a.baud != 9600)
-          r.fail(n["baud"], "actuators.baud", "the Mini SSC II runs at 2400 or 9600 baud");
+        if (!b.bauds.empty() && std::find(b.bauds.begin(), b.bauds.end(), a.baud) == b.bauds.end()) {
+          std::string rates;
+          for (int baud : b.bauds) rates += (rates.empty() ? "" : " or ") + std::to_string(baud);
+          r.fail(n["baud"], "actuators.baud", "the " + b.name + " board runs at " + rates + " baud");
+        }
         if (n["device"]) {
-          if (a.type != "maestro") r.fail(n["device"], "actuators.device", "only the Maestro has device numbers");
+          if (!b.device_numbers)
+            r.fail(n["device"], "actuators.device", "the " + b.name + " board has no device numbers");
           a.device = static_cast<int>(r.number(n, "actuators", "device", 12, 0, 127));
         }
         a.update_period = r.number(n, "actuators", "update_period", a.update_period, 0.0, 1.0, true);
         a.joints_line = YamlReader::line(n["joints"] ? n["joints"] : n);
-        read_joints(r, n["joints"], a);
+        read_joints(r, n["joints"], b, a);
       }
-    } else if (a.type != "sim") {
+    } else if (!b.simulated) {
       r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
     }
   }
   if (const YAML::Node n = root["cameras"]) {
     auto& c = rig.cameras;
-    c.type = backend_type(r, n, "cameras", {"sim", "v4l2", "video"});
+    const auto& src = backend_of(r, n, "cameras", detail::camera_sources());
+    c.type = src.name;
     c.line = YamlReader::line(n);
     if (n.IsMap()) {
-      const char* list = c.type == "v4l2" ? "devices" : "files";
-      if (c.type == "sim") {
+      const std::string list = src.list_key;
+      if (src.simulated) {
         r.allow(n, "cameras", {"type"});
       } else {
         r.allow(n, "cameras", {"type", list});
@@ -112,8 +124,8 @@ Rig load_rig(const std::filesystem::path& file) {
                  "expected a list, one per camera of the head, in its order");
         for (const auto& e : s) c.sources.push_back(r.scalar<std::string>(e, std::string("cameras.") + list, "a path"));
       }
-    } else if (c.type != "sim") {
-      r.fail(n, "cameras", "a real camera source needs {type, devices or files}");
+    } else if (!src.simulated) {
+      r.fail(n, "cameras", "a real camera source needs {type, " + src.list_key + "}");
     }
   }
   return rig;

@@ -194,7 +194,7 @@ struct Simulation {
 
 RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const bool lockstep = rig.cameras.type == "sim";
+  const bool lockstep = rig.cameras.simulated();
   const HeadSpec& head = s.head;
 
   // Sense: the simulator's cameras (and its world, in lockstep), or real or recorded ones on the wall clock.
@@ -205,7 +205,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     sim = std::make_unique<Simulation>(s);
     cameras = sim->cameras.get();
   } else {
-    video = std::make_unique<VideoCameras>(rig.cameras.sources, camera_names(head), rig.cameras.type == "v4l2",
+    video = std::make_unique<VideoCameras>(rig.cameras.sources, camera_names(head), rig.cameras.devices(),
                                            s.cameras.width, s.cameras.height, s.cameras.fps, head.dominant().fovy);
     cameras = video.get();
   }
@@ -219,7 +219,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   SerialConnection connection;
   Actuators* backend = sim ? static_cast<Actuators*>(sim->drives.get()) : nullptr;
   double tick_period = sim ? sim->drives->update_period() : 0.0;
-  if (rig.actuators.type != "sim") {
+  if (!rig.actuators.simulated()) {
     connection = connect_rig(rig, head.urdf);
     backend = connection.backend.get();
     tick_period = rig.actuators.update_period;
@@ -427,23 +427,23 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
 
 void check_rig(const Scenario& s, const Rig& rig) {
   const std::string file = rig.file.string();
-  if (rig.cameras.type == "sim" && rig.actuators.type != "sim" && !rig.actuators.emulated())
+  if (rig.cameras.simulated() && !rig.actuators.simulated() && !rig.actuators.emulated())
     throw ConfigError(file, rig.cameras.line, "cameras",
                       "a real board moves a real head: its cameras must be real too (v4l2, or video to replay)");
-  if (rig.cameras.type != "sim" && rig.actuators.type == "sim")
+  if (!rig.cameras.simulated() && rig.actuators.simulated())
     throw ConfigError(file, rig.actuators.line, "actuators",
                       "real cameras drive a real (or emulated) board, not the simulator");
-  if (rig.cameras.type == "sim" && rig.actuators.type != "sim" && rig.actuators.type != "minissc")
-    throw ConfigError(file, rig.actuators.line, "actuators.port",
-                      "a scenario run drives the simulated head: only the emulated Mini SSC (port: emulated) can "
-                      "stand in for its servos");
-  if (rig.cameras.type != "sim" && s.tracker.type == "truth")
+  if (rig.cameras.simulated() && !rig.actuators.simulated() && !rig.actuators.drives_simulation())
+    throw ConfigError(file, rig.actuators.line, "actuators.type",
+                      "a scenario run drives the simulated head: the " + rig.actuators.type +
+                          " emulator cannot stand in for its drives");
+  if (!rig.cameras.simulated() && s.tracker.type == "truth")
     throw ConfigError(s.file.string(), s.tracker.line, "tracker",
                       "real cameras have no ground truth: use a tracker that looks at the images");
   if (rig.cameras.sources.size() > s.head.cameras.size())
     throw ConfigError(file, rig.cameras.line, "cameras",
                       "head " + s.head.name + " has " + std::to_string(s.head.cameras.size()) + " camera(s)");
-  if (rig.actuators.type == "sim") return;
+  if (rig.actuators.simulated()) return;
   for (const auto& c : rig.actuators.joints)
     if (!s.head.joint(c.joint))
       throw ConfigError(file, c.line, "actuators.joints." + c.joint, "head " + s.head.name + " has no such joint");

@@ -11,8 +11,10 @@
 namespace gazelab {
 
 struct ActuatorRig {
-  std::string type = "sim";  // sim | minissc | maestro
-  std::string port;          // a serial device, or "emulated": the board's emulator on a pseudo-terminal
+  std::string type = "sim";        // a registered actuator backend: sim | minissc | maestro
+  bool simulated() const;          // the simulator's drives
+  bool drives_simulation() const;  // its emulator can stand in for the simulated head's drives
+  std::string port;                // a serial device, or "emulated": the board's emulator on a pseudo-terminal
   int baud = 9600;
   std::optional<int> device;      // Maestro: the Pololu-protocol device number (none: compact protocol)
   double update_period = 0.0225;  // s between command rounds on the line (9 servos at 9600 baud)
@@ -23,7 +25,9 @@ struct ActuatorRig {
 };
 
 struct CameraRig {
-  std::string type = "sim";          // sim | v4l2 | video
+  std::string type = "sim";          // a registered camera source: sim | v4l2 | video
+  bool simulated() const;            // rendered by the simulator (the loop runs in lockstep)
+  bool devices() const;              // devices (V4L2), not files
   std::vector<std::string> sources;  // v4l2 devices or video files / image sequences, in the head's camera order
   int line = 0;
 };

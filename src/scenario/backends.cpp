@@ -1,0 +1,84 @@
+#include "backends.hpp"
+
+#include <stdexcept>
+
+#include "gazelab/hw/byte_transport.hpp"
+#include "gazelab/hw/serial_backends.hpp"
+
+namespace gazelab::detail {
+namespace {
+
+std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, EmulatorThread::Kind kind) {
+  if (!rig.actuators.emulated()) return open_serial_port(rig.actuators.port, rig.actuators.baud);
+  auto pty = PtyPair::open();
+  c.board = std::make_unique<EmulatorThread>(kind, std::move(pty.device), rig.actuators.device.value_or(12));
+  return std::move(pty.host);
+}
+
+std::vector<ActuatorBackend> build_backends() {
+  std::vector<ActuatorBackend> b;
+  b.push_back({.name = "sim", .summary = "the simulated head's drives", .simulated = true});
+  b.push_back({.name = "minissc",
+               .summary = "Mini SSC II: one-way, 0xFF servo position, ticks 0..254",
+               .max_channel = 254,
+               .min_value = 0,
+               .max_value = 254,
+               .neutral = 127,
+               .per_degree = 1.0 / 0.37,
+               .bauds = {2400, 9600},
+               .drives_simulation = true,
+               .connect = [](const Rig& rig, const std::vector<JointCapabilities>& limits) {
+                 SerialConnection c;
+                 auto line = open_line(rig, c, EmulatorThread::Kind::mini_ssc);
+                 c.backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
+                 return c;
+               }});
+  b.push_back({.name = "maestro",
+               .summary = "Pololu Maestro: compact or Pololu protocol, microseconds, positions read back",
+               .max_channel = 23,
+               .min_value = 500,
+               .max_value = 2500,
+               .neutral = 1500,
+               .per_degree = 10.0,
+               .device_numbers = true,
+               .connect = [](const Rig& rig, const std::vector<JointCapabilities>& limits) {
+                 SerialConnection c;
+                 auto line = open_line(rig, c, EmulatorThread::Kind::maestro);
+                 c.backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
+                                                              rig.actuators.device);
+                 return c;
+               }});
+  return b;
+}
+
+template <class T>
+const T& named(const std::vector<T>& list, const std::string& name, const char* kind) {
+  std::string names;
+  for (const auto& e : list) {
+    if (e.name == name) return e;
+    names += (names.empty() ? "" : ", ") + e.name;
+  }
+  throw std::invalid_argument(std::string("unknown ") + kind + " '" + name + "' (known: " + names + ")");
+}
+
+}  // namespace
+
+const std::vector<ActuatorBackend>& actuator_backends() {
+  static const std::vector<ActuatorBackend> b = build_backends();
+  return b;
+}
+
+const std::vector<CameraSource>& camera_sources() {
+  static const std::vector<CameraSource> c{
+      {.name = "sim", .summary = "the simulated head's cameras, rendered off-screen", .simulated = true},
+      {.name = "v4l2", .summary = "V4L2 devices", .devices = true, .list_key = "devices"},
+      {.name = "video", .summary = "video files or image sequences (%06d.png)", .list_key = "files"}};
+  return c;
+}
+
+const ActuatorBackend& actuator_backend(const std::string& name) {
+  return named(actuator_backends(), name, "actuator backend");
+}
+const CameraSource& camera_source(const std::string& name) { return named(camera_sources(), name, "camera source"); }
+
+}  // namespace gazelab::detail

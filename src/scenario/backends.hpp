@@ -1,0 +1,42 @@
+#pragma once
+// The backends a rig file can name, each registered once: actuator backends (the simulator's drives, serial servo
+// boards) with what their values mean and how a line to them is opened, and camera sources.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/scenario/rig.hpp"
+
+namespace gazelab::detail {
+
+struct ActuatorBackend {
+  std::string name = {};
+  std::string summary = {};
+  bool simulated = false;  // the simulator's own drives: no line, no calibration
+  // A serial board's channels and values: the highest channel, the value range, neutral and per-degree defaults.
+  int max_channel = 0;
+  double min_value = 0, max_value = 0, neutral = 0, per_degree = 1;
+  std::vector<int> bauds = {};  // the only rates it runs at (empty: any)
+  bool device_numbers = false;
+  // Its emulator's decoded positions can drive the simulated head (hardware in the loop).
+  bool drives_simulation = false;
+  // Opens the line (a real port, or the emulator on a pty) and the backend on it.
+  std::function<SerialConnection(const Rig&, const std::vector<JointCapabilities>& limits)> connect = nullptr;
+};
+
+struct CameraSource {
+  std::string name = {};
+  std::string summary = {};
+  bool simulated = false;  // the simulator renders them: lockstep
+  bool devices = false;    // V4L2 devices (else files)
+  std::string list_key = {};  // the key that lists one source per camera
+};
+
+const std::vector<ActuatorBackend>& actuator_backends();
+const std::vector<CameraSource>& camera_sources();
+const ActuatorBackend& actuator_backend(const std::string& name);  // std::invalid_argument for an unknown one
+const CameraSource& camera_source(const std::string& name);
+
+}  // namespace gazelab::detail
