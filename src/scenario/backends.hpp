@@ -29,8 +29,8 @@ struct ActuatorBackend {
 struct CameraSource {
   std::string name = {};
   std::string summary = {};
-  bool simulated = false;  // the simulator renders them: lockstep
-  bool devices = false;    // V4L2 devices (else files)
+  bool simulated = false;     // the simulator renders them: lockstep
+  bool devices = false;       // V4L2 devices (else files)
   std::string list_key = {};  // the key that lists one source per camera
 };
 

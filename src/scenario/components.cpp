@@ -110,11 +110,20 @@ TrackerRegistry build_trackers() {
           d.height = std::max(1, static_cast<int>(std::lround(1.0 * d.width * ctx.height / ctx.width)));
         return std::make_unique<DemocraticTracker>(d);
       });
+  r.at("truth").traits.needs_truth = true;
+  r.at("democratic").traits.every_camera = [](const std::any& o) {
+    return std::any_cast<const DemocraticChoice&>(o).both_eyes;
+  };
+  r.at("democratic").traits.working_width = [](const std::any& o, int) {
+    return std::any_cast<const DemocraticChoice&>(o).d.width;
+  };
   for (const char* kind : {"csrt", "kcf", "mil"})
     r.add<NoOptions>(kind, std::string("OpenCV's ") + kind + " tracker, started on the first ground-truth box", {},
-                     Schema<NoOptions>(), [kind](const NoOptions&, const TrackerContext&) -> std::unique_ptr<Tracker> {
+                     Schema<NoOptions>(),
+                     [kind](const NoOptions&, const TrackerContext&) -> std::unique_ptr<Tracker> {
                        return std::make_unique<OpenCvTracker>(kind);
-                     });
+                     })
+        .traits.needs_truth = true;
   return r;
 }
 
@@ -246,9 +255,7 @@ ControllerRegistry build_controllers() {
         const size_t dom = ctx.head.dominant_index();
         o.full_width = ctx.head.cameras[dom].width;  // the camera's native resolution (dead zone, vergence)
         const int rendered = dom < ctx.cameras.size() ? ctx.cameras[dom].width : o.full_width;
-        o.tracking_width = rendered;
-        if (ctx.tracker && ctx.tracker->type == "democratic")
-          o.tracking_width = ctx.tracker->as<DemocraticChoice>().d.width;
+        o.tracking_width = ctx.tracker ? tracking_width(*ctx.tracker, rendered) : rendered;
         PartitionedController::Joints joints;
         const Axis axes[2] = {Axis::pan, Axis::tilt};
         for (int i = 0; i < 2; ++i) {
@@ -258,6 +265,16 @@ ControllerRegistry build_controllers() {
         }
         return std::make_unique<PartitionedController>(o, ctx.caps, ctx.initial, joints);
       });
+  r.at("partitioned").traits.wants_disparity = [](const std::any& o) {
+    return std::any_cast<const PartitionedOptions&>(o).binocular == B::vergence;
+  };
+  r.at("script").traits.named_joints = [](const std::any& o) {
+    const auto& s = std::any_cast<const ScriptOptions&>(o);
+    std::vector<JointName> joints;
+    for (const auto& st : s.steps) joints.push_back(st.joint);
+    for (const auto& sn : s.sines) joints.push_back(sn.joint);
+    return joints;
+  };
   r.needs<PartitionedOptions>("partitioned", [](const PartitionedOptions&) {
     std::vector<JointNeed> n;
     for (Axis a : {Axis::pan, Axis::tilt}) {
@@ -494,7 +511,13 @@ std::unique_ptr<Tracker> make_tracker(const ComponentChoice& choice, const Track
 }
 
 bool tracks_every_camera(const ComponentChoice& choice) {
-  return choice.type == "democratic" && choice.as<detail::DemocraticChoice>().both_eyes;
+  return detail::trackers().traits_of(choice).every_camera(choice.options);
+}
+
+bool tracker_needs_truth(const ComponentChoice& choice) { return detail::trackers().traits_of(choice).needs_truth; }
+
+int tracking_width(const ComponentChoice& choice, int camera_width) {
+  return detail::trackers().traits_of(choice).working_width(choice.options, camera_width);
 }
 
 std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, const ControllerContext& ctx) {
@@ -506,8 +529,14 @@ std::vector<JointNeed> controller_needs(const ComponentChoice& choice) {
 }
 
 bool controller_wants_disparity(const ComponentChoice& choice) {
-  return choice.type == "partitioned" &&
-         choice.as<PartitionedOptions>().binocular == PartitionedOptions::Binocular::vergence;
+  return detail::controllers().traits_of(choice).wants_disparity(choice.options);
+}
+
+std::vector<JointName> controller_joints(const ComponentChoice& choice, const HeadSpec& head) {
+  std::vector<JointName> joints = detail::controllers().traits_of(choice).named_joints(choice.options);
+  for (const JointNeed& need : controller_needs(choice))
+    if (auto j = head.find(need)) joints.push_back(*j);
+  return joints;
 }
 
 StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec& distractor) {

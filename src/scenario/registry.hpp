@@ -12,10 +12,28 @@
 
 namespace gazelab::detail {
 
-template <class Made, class Ctx>
+struct NoTraits {};
+
+// What a kind of component tells the loop about one of its members, from its options.
+struct TrackerTraits {
+  std::function<bool(const std::any&)> every_camera = [](const std::any&) { return false; };
+  bool needs_truth = false;  // it reads the simulator's ground truth (to report it, or to start on it)
+  // The image width it works at, given the camera's.
+  std::function<int(const std::any&, int)> working_width = [](const std::any&, int w) { return w; };
+};
+struct ControllerTraits {
+  std::function<bool(const std::any&)> wants_disparity = [](const std::any&) { return false; };
+  // Joints it commands by name (besides those its needs resolve to).
+  std::function<std::vector<JointName>(const std::any&)> named_joints = [](const std::any&) {
+    return std::vector<JointName>{};
+  };
+};
+
+template <class Made, class Ctx, class Traits = NoTraits>
 class Registry {
  public:
   struct Entry {
+    Traits traits;
     std::string name;
     std::string summary;
     std::function<std::any()> defaults;
@@ -103,14 +121,15 @@ class Registry {
 
   Made make(const ComponentChoice& choice, const Ctx& ctx) const { return at(choice.type).make(choice.options, ctx); }
   std::vector<JointNeed> needs_of(const ComponentChoice& choice) const { return at(choice.type).needs(choice.options); }
+  const Traits& traits_of(const ComponentChoice& choice) const { return at(choice.type).traits; }
 
  private:
   std::string kind_;
   std::vector<Entry> entries_;
 };
 
-using TrackerRegistry = Registry<std::unique_ptr<Tracker>, TrackerContext>;
-using ControllerRegistry = Registry<std::unique_ptr<GazeController>, ControllerContext>;
+using TrackerRegistry = Registry<std::unique_ptr<Tracker>, TrackerContext, TrackerTraits>;
+using ControllerRegistry = Registry<std::unique_ptr<GazeController>, ControllerContext, ControllerTraits>;
 using StimulusRegistry = Registry<StimulusSpec, DistractorSpec>;
 using ActuatorModelRegistry = Registry<std::unique_ptr<JointDrive>, DriveContext>;
 

@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/delay_line.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
@@ -437,7 +436,7 @@ void check_rig(const Scenario& s, const Rig& rig) {
     throw ConfigError(file, rig.actuators.line, "actuators.type",
                       "a scenario run drives the simulated head: the " + rig.actuators.type +
                           " emulator cannot stand in for its drives");
-  if (!rig.cameras.simulated() && s.tracker.type == "truth")
+  if (!rig.cameras.simulated() && tracker_needs_truth(s.tracker))
     throw ConfigError(s.file.string(), s.tracker.line, "tracker",
                       "real cameras have no ground truth: use a tracker that looks at the images");
   if (rig.cameras.sources.size() > s.head.cameras.size())
@@ -448,11 +447,7 @@ void check_rig(const Scenario& s, const Rig& rig) {
     if (!s.head.joint(c.joint))
       throw ConfigError(file, c.line, "actuators.joints." + c.joint, "head " + s.head.name + " has no such joint");
   // What the controller will command must have a channel.
-  std::vector<JointName> needed;
-  for (const JointNeed& need : controller_needs(s.controller))
-    if (auto j = s.head.find(need)) needed.push_back(*j);
-  if (s.controller.type == "script")
-    for (const auto& st : s.controller.as<ScriptOptions>().steps) needed.push_back(st.joint);
+  const std::vector<JointName> needed = controller_joints(s.controller, s.head);
   for (const auto& j : needed) {
     bool mapped = false;
     for (const auto& c : rig.actuators.joints) mapped = mapped || c.joint == j;

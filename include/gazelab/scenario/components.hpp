@@ -48,6 +48,10 @@ struct TrackerContext {
 std::unique_ptr<Tracker> make_tracker(const ComponentChoice& choice, const TrackerContext& ctx);
 // Trackers that run on every camera, not only the dominant one (the two-tracker scheme).
 bool tracks_every_camera(const ComponentChoice& choice);
+// Trackers that read the simulator's ground truth: they cannot run on real cameras.
+bool tracker_needs_truth(const ComponentChoice& choice);
+// The image width a tracker measures its pixels in, for a camera image of camera_width.
+int tracking_width(const ComponentChoice& choice, int camera_width);
 
 struct ControllerContext {
   const HeadSpec& head;
@@ -61,6 +65,8 @@ std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, c
 std::vector<JointNeed> controller_needs(const ComponentChoice& choice);
 // Whether a controller wants the binocular disparity (vergence) computed each frame.
 bool controller_wants_disparity(const ComponentChoice& choice);
+// The joints a controller will command on a head: those its needs resolve to and those it names.
+std::vector<JointName> controller_joints(const ComponentChoice& choice, const HeadSpec& head);
 
 StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec& distractor);
 
