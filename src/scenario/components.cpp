@@ -30,12 +30,6 @@ const YAML::Node& mapping(const ReadContext& c, const YAML::Node& n, const std::
   return n;
 }
 
-JointName joint_of(const ReadContext& c, const YAML::Node& n, const std::string& key) {
-  const auto name = c.r.scalar<std::string>(n, key, "a joint name");
-  if (!c.head.joint(name)) c.r.fail(n, key, "head " + c.head.name + " has no joint '" + name + "'");
-  return name;
-}
-
 TrackerRegistry build_trackers() {
   TrackerRegistry r("tracker");
   r.add<TruthTrackerOptions>("truth", "the simulator's ground truth, optionally noisy and delayed", {},
@@ -129,36 +123,16 @@ TrackerRegistry build_trackers() {
 
 Schema<ScriptStep> step_schema() {
   return Schema<ScriptStep>()
-      .custom(
-          "joint",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptStep& s) {
-            s.joint = joint_of(c, n, k);
-          },
-          [](YAML::Emitter& out, const ScriptStep& s) { out << s.joint; })
+      .joint("joint", [](auto& s) -> JointName& { return s.joint; })
       .number(
           "t", [](auto& s) -> double& { return s.t; }, 0.0)
-      .custom(
-          "deg",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptStep& s) {
-            s.angle = deg2rad(c.r.checked(n, k));
-          },
-          [](YAML::Emitter& out, const ScriptStep& s) { out << rad2deg(s.angle); });
+      .degrees("deg", [](auto& s) -> double& { return s.angle; });
 }
 
 Schema<ScriptSine> sine_schema() {
   return Schema<ScriptSine>()
-      .custom(
-          "joint",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
-            s.joint = joint_of(c, n, k);
-          },
-          [](YAML::Emitter& out, const ScriptSine& s) { out << s.joint; })
-      .custom(
-          "amplitude_deg",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
-            s.amplitude = deg2rad(c.r.checked(n, k));
-          },
-          [](YAML::Emitter& out, const ScriptSine& s) { out << rad2deg(s.amplitude); })
+      .joint("joint", [](auto& s) -> JointName& { return s.joint; })
+      .degrees("amplitude_deg", [](auto& s) -> double& { return s.amplitude; })
       .number(
           "freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
       .number(

@@ -48,22 +48,45 @@ class Schema {
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
   }
 
-  template <class Get>
-  Schema& flag(std::string key, Get get) {
+  // A scalar of type V (bool, std::string, ...), `what` naming it in messages.
+  template <class V, class Get>
+  Schema& scalar(std::string key, Get get, const char* what) {
     return custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
-          get(o) = c.r.template scalar<bool>(n, k, "true or false");
+          get(o) = c.r.template scalar<V>(n, k, what);
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
   }
-
+  template <class Get>
+  Schema& flag(std::string key, Get get) {
+    return scalar<bool>(std::move(key), get, "true or false");
+  }
   template <class Get>
   Schema& text(std::string key, Get get) {
+    return scalar<std::string>(std::move(key), get, "a string");
+  }
+
+  // Degrees in the file, radians inside.
+  template <class Get>
+  Schema& degrees(std::string key, Get get) {
     return custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
-          get(o) = c.r.template scalar<std::string>(n, k, "a string");
+          get(o) = c.r.checked(n, k) * 3.14159265358979323846 / 180.0;
+        },
+        [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)) * 180.0 / 3.14159265358979323846; });
+  }
+
+  // The name of one of the head's joints.
+  template <class Get>
+  Schema& joint(std::string key, Get get) {
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          const auto name = c.r.template scalar<std::string>(n, k, "a joint name");
+          if (!c.head.joint(name)) c.r.fail(n, k, "head " + c.head.name + " has no joint '" + name + "'");
+          get(o) = name;
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
   }
