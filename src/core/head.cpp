@@ -40,7 +40,7 @@ bool JointSpec::takes(CommandMode mode) const {
 }
 
 std::string JointNeed::describe() const {
-  const std::string a = axis_name(axis);
+  const std::string a = std::string(axis_name(axis)) + (stepped ? " (stepped)" : "");
   switch (part) {
     case Part::neck:
       return "the neck " + a + " joint";
@@ -86,7 +86,7 @@ const CameraSpec* HeadSpec::camera(const std::string& n) const {
 std::optional<JointName> HeadSpec::find(const JointNeed& need) const {
   if (need.part == Part::camera && cameras.empty()) return std::nullopt;
   for (const auto& j : joints) {
-    if (j.part != need.part || j.axis != need.axis) continue;
+    if (j.part != need.part || j.axis != need.axis || (need.stepped && j.resolution <= 0)) continue;
     if (need.part != Part::camera) return j.name;
     const bool is_dominant = j.camera == dominant().name;
     if ((need.which == JointNeed::Which::dominant && is_dominant) ||

@@ -251,10 +251,11 @@ ControllerRegistry build_controllers() {
   };
   r.needs<PartitionedOptions>("partitioned", [](const PartitionedOptions&) {
     std::vector<JointNeed> n;
+    // Table 2's gains are counted in servo ticks: every joint needs a tick to count them in.
     for (Axis a : {Axis::pan, Axis::tilt}) {
-      n.push_back(JointNeed::of_camera(a, JointNeed::Which::dominant));
-      n.push_back(JointNeed::of(Part::neck, a));
-      n.push_back(JointNeed::of_camera(a, JointNeed::Which::other));
+      n.push_back(JointNeed::of_camera(a, JointNeed::Which::dominant).in_steps());
+      n.push_back(JointNeed::of(Part::neck, a).in_steps());
+      n.push_back(JointNeed::of_camera(a, JointNeed::Which::other).in_steps());
     }
     return n;
   });

@@ -163,7 +163,9 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     entry->read(ctx, a, ap, j.actuator_options, {"model"});
     // A model that cannot be built for this joint's range says so now, not at run time.
     try {
-      entry->make(j.actuator_options, DriveContext{.joint = j.name, .lower = j.lower, .upper = j.upper});
+      j.resolution = entry->make(j.actuator_options, DriveContext{.joint = j.name, .lower = j.lower, .upper = j.upper})
+                         ->capabilities()
+                         .resolution;
     } catch (const std::invalid_argument& e) {
       r.fail(a, ap, e.what());
     }

@@ -139,8 +139,7 @@ JointCapabilities DcVelocityDrive::capabilities() const {
           .min_position = lower_,
           .max_position = upper_,
           .max_velocity = max_v_,
-          .resolution =
-              options_.encoder_counts_per_rev > 0 ? 2.0 * std::numbers::pi / options_.encoder_counts_per_rev : 0.0,
+          .resolution = 0.0,  // commands are continuous; the encoder quantises only the readout
           .position_mode = true,
           .velocity_mode = true,
           .speed_mode = true};

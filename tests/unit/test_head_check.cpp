@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 const std::string kPanTilt = data_dir().string() + "/scenarios/pantilt_step.yaml";
 const std::string kStep = data_dir().string() + "/scenarios/uc9_step.yaml";
 
-// A copy of the pantilt head with one file edited: `from` replaced by `to`.
-fs::path edited_head(const fs::path& dir, const std::string& file, const std::string& from, const std::string& to) {
-  fs::copy(data_dir() / "models/heads/pantilt", dir / "head", fs::copy_options::recursive);
+// A copy of a shipped head with one file edited: `from` replaced by `to`.
+fs::path edited_head(const fs::path& dir, const std::string& file, const std::string& from, const std::string& to,
+                     const std::string& head = "pantilt") {
+  fs::copy(data_dir() / "models/heads" / head, dir / "head", fs::copy_options::recursive);
   const std::string text = test::read_file(dir / "head" / file);
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -51,8 +52,8 @@ TEST(HeadCheck, TheShippedPanTiltScenarioPasses) {
 TEST(HeadCheck, AControllerNeedingAPartTheHeadLacks) {
   const auto dir = test::scratch_dir("needs");
   std::ofstream(dir / "s.yaml") << "head: pantilt\nstimulus: {type: step}\ncontroller:\n  type: partitioned\n";
-  expect_refused((dir / "s.yaml").string(),
-                 (dir / "s.yaml").string() + ":4: controller.type:", "needs the neck pan joint, which head pantilt");
+  expect_refused((dir / "s.yaml").string(), (dir / "s.yaml").string() + ":4: controller.type:",
+                 "needs the neck pan (stepped) joint, which head pantilt");
   fs::remove_all(dir);
 }
 
@@ -101,6 +102,19 @@ TEST(HeadCheck, MjcfAndUrdfLimitsThatDisagree) {
   const auto head = edited_head(dir, "pantilt.urdf", "lower=\"-0.698132\"", "lower=\"-0.8\"");
   expect_refused(kPanTilt + " --set head=" + head.string(),
                  (head / "pantilt.urdf").string() + ":11: tilt.limit:", "disagree with the MJCF's range");
+  fs::remove_all(dir);
+}
+
+TEST(HeadCheck, GainsCountedInTicksOnAContinuousJoint) {
+  // The partitioned controller's gains are servo ticks per frame (Table 2): a neck on a DC velocity drive has no tick.
+  const auto dir = test::scratch_dir("ticks");
+  const auto head =
+      edited_head(dir, "head.yaml",
+                  "actuator: {model: hobby_servo, resolution_deg: 0.71, max_speed_deg_s: 200, max_accel_deg_s2: 3000, "
+                  "linkage: 0.06}",
+                  "actuator: {model: dc_velocity, max_velocity_deg_s: 200, max_accel_deg_s2: 3000}", "uc9");
+  expect_refused(kStep + " --set head=" + head.string(),
+                 "controller.type:", "needs the neck pan (stepped) joint, which head uc9");
   fs::remove_all(dir);
 }
 

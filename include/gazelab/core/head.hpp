@@ -28,6 +28,7 @@ struct JointSpec {
   std::vector<CommandMode> commands{CommandMode::position};
   double lower = 0.0;  // rad, from the MJCF
   double upper = 0.0;
+  double resolution = 0.0;    // rad per command step of its actuator model (servo tick); 0 = continuous
   std::string actuator;       // the simulated actuator model's registered name
   std::any actuator_options;  // that model's options
   int description_line = 0;   // where head.yaml describes it
@@ -57,10 +58,16 @@ struct JointNeed {
   Part part = Part::neck;
   Axis axis = Axis::pan;
   enum class Which { dominant, other, named } which = Which::dominant;
-  std::string camera;  // Which::named
+  std::string camera;    // Which::named
+  bool stepped = false;  // it must move in steps (a servo tick): gains counted in ticks need one
   std::string describe() const;
-  static JointNeed of(Part part, Axis axis) { return {part, axis, Which::dominant, {}}; }
-  static JointNeed of_camera(Axis axis, Which which) { return {Part::camera, axis, which, {}}; }
+  static JointNeed of(Part part, Axis axis) { return {part, axis, Which::dominant, {}, false}; }
+  static JointNeed of_camera(Axis axis, Which which) { return {Part::camera, axis, which, {}, false}; }
+  JointNeed in_steps() const {
+    JointNeed n = *this;
+    n.stepped = true;
+    return n;
+  }
 };
 
 struct HeadSpec {
