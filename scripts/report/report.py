@@ -66,6 +66,10 @@ class Run:
     def controller(self):
         return self.scenario.get("controller", {}).get("type", "none")
 
+    def closed_loop(self):
+        """A controller that looks at the images (not none, not an open-loop script): step and tracking metrics."""
+        return self.controller() not in ("none", "script")
+
     def stimulus(self):
         return self.scenario.get("stimulus", {}).get("type", "none")
 
@@ -96,7 +100,7 @@ def compute_metrics(run):
     m = {"run": run.name, "scenario": run.scenario.get("name", run.name)}
     t = run.t
     gaze_joints = run.head.pan_chain()
-    if run.controller() == "partitioned" and run.has(run.cam("truth_x")):
+    if run.closed_loop() and run.has(run.cam("truth_x")):
         t0 = run.start()
         m["step_response"] = {"from_t": t0,
                               "visual_error_px": metrics.step_info(t, run.visual_error_px(), t0, reference=0.0)}
@@ -106,7 +110,7 @@ def compute_metrics(run):
                            ("neck_deviation_deg", run.head.joint("neck", "pan"))):
             if run.logs(joint):
                 m["step_response"][key] = metrics.step_info(t, run[f"{joint}_pos"], t0)
-    if (run.stimulus() == "pendulum" and run.controller() == "partitioned" and run.has(run.cam("truth_x"))
+    if (run.stimulus() == "pendulum" and run.closed_loop() and run.has(run.cam("truth_x"))
             and gaze_joints and all(run.logs(j) for j in gaze_joints)):
         length = float(run.scenario["stimulus"]["length"])
         f0 = math.sqrt(9.81 / length) / (2 * math.pi)

@@ -79,7 +79,9 @@ double PartitionedController::eye_step(Axis& a, std::optional<double> raw, std::
 std::vector<JointCommand> PartitionedController::update(const Percept& in) {
   if (in.targets.empty() || in.cameras.empty())
     throw std::invalid_argument("the partitioned controller needs a target");
-  const Intrinsics& K = in.cameras[0];
+  const size_t cams[2] = {options_.dominant_camera, options_.second_camera};
+  if (cams[0] >= in.cameras.size()) throw std::invalid_argument("the partitioned controller needs its dominant camera");
+  const Intrinsics& K = in.cameras[cams[0]];
   const double to_tracking = static_cast<double>(options_.tracking_width) / K.width;
   const bool both = options_.binocular == PartitionedOptions::Binocular::both_eyes;
   std::vector<JointCommand> out;
@@ -87,9 +89,10 @@ std::vector<JointCommand> PartitionedController::update(const Percept& in) {
     Axis& a = axes_[i];
     // Visual error in tracking pixels, signed so that a positive error asks for a positive joint move: positive
     // pan looks left (image x decreases), positive tilt looks up (image y decreases).
-    auto error_of = [&](size_t eye) -> std::optional<double> {
-      if (eye >= in.targets.size() || !in.targets[eye].valid) return std::nullopt;
-      const Intrinsics& k = in.cameras[std::min(eye, in.cameras.size() - 1)];
+    auto error_of = [&](size_t which) -> std::optional<double> {
+      const size_t eye = cams[which];
+      if (eye >= in.targets.size() || eye >= in.cameras.size() || !in.targets[eye].valid) return std::nullopt;
+      const Intrinsics& k = in.cameras[eye];
       const double centre = i == 0 ? k.cx : k.cy;
       return -(in.targets[eye].pixel[i] - centre) * to_tracking;
     };
@@ -133,7 +136,8 @@ std::vector<JointCommand> PartitionedController::update(const Percept& in) {
       const bool still = previous_left_error && left_error && std::abs(*left_error - *previous_left_error) <= 1.0;
       const bool fixated = still && std::abs(*left_error) <= options_.vergence_gate_px;
       if (options_.binocular == PartitionedOptions::Binocular::vergence && in.disparity && i == 0 && fixated) {
-        const double d_full = -(*in.disparity)[i] * static_cast<double>(options_.full_width) / in.cameras.back().width;
+        const double d_full = -(*in.disparity)[i] * static_cast<double>(options_.full_width) /
+                              in.cameras[std::min(cams[1], in.cameras.size() - 1)].width;
         const double dd = a.last_disparity ? d_full - *a.last_disparity : 0.0;
         a.last_disparity = d_full;
         a.vergence_ticks += options_.vergence.kp * d_full + options_.vergence.kd * dd;

@@ -68,6 +68,7 @@ std::vector<JointCapabilities> SafeActuators::capabilities() const {
 }
 
 void SafeActuators::write(const std::vector<JointCommand>& commands) {
+  bool accepted = false;  // only a command that is used keeps the watchdog quiet
   for (const auto& c : commands) {
     if (!std::isfinite(c.value) || (c.mode == CommandMode::position_speed && !std::isfinite(c.speed)))
       continue;  // never forward a NaN
@@ -78,16 +79,20 @@ void SafeActuators::write(const std::vector<JointCommand>& commands) {
         throw std::invalid_argument("joint " + j.name + " does not take " + mode_name(c.mode) + " commands");
       if (j.mode == CommandMode::velocity && position_like) j.target = j.current;
       j.mode = c.mode;
+      accepted = true;
       if (position_like) {
         j.target = std::clamp(c.value, j.limits.lower, j.limits.upper);
-        j.speed = c.mode == CommandMode::position_speed ? std::clamp(std::abs(c.speed), 0.0, j.limits.velocity)
-                                                        : j.limits.velocity;
+        // A speed of 0 (or none) means as fast as the limits allow, as a plain position command.
+        const double speed = std::abs(c.speed);
+        j.speed =
+            c.mode == CommandMode::position_speed && speed > 0 ? std::min(speed, j.limits.velocity) : j.limits.velocity;
         j.rate = 0.0;
       } else {
         j.rate = std::clamp(c.value, -j.limits.velocity, j.limits.velocity);
       }
     }
   }
+  if (!accepted) return;
   last_write_ = clock_();
   stopped_ = false;
   tick();
@@ -120,10 +125,11 @@ void SafeActuators::tick() {
   std::vector<JointCommand> out;
   for (auto& j : joints_) {
     if (j.mode == CommandMode::velocity) {
-      // Never drive further into a limit: the rate that would cross it in this tick is cut to what reaches it.
-      double v = j.rate;
-      if (v > 0 && j.current >= j.limits.upper) v = 0;
-      if (v < 0 && j.current <= j.limits.lower) v = 0;
+      // Never drive past a limit: a rate that would cross it before the next tick (one tick interval ahead) is cut
+      // to the one that reaches it.
+      const double ahead = std::max(dt, 1e-3);
+      const double v = std::clamp(j.rate, std::min(0.0, (j.limits.lower - j.current) / ahead),
+                                  std::max(0.0, (j.limits.upper - j.current) / ahead));
       out.push_back({j.name, CommandMode::velocity, v});
       continue;
     }

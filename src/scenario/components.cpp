@@ -94,7 +94,7 @@ TrackerRegistry build_trackers() {
           .number(
               "alpha_cue", [](auto& o) -> double& { return o.d.alpha_cue; }, 0.0, 1.0)
           .number(
-              "threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 1.0)
+              "threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 4.0)
           .number(
               "width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0),
       [](const DemocraticChoice& o, const TrackerContext& ctx) {
@@ -137,8 +137,12 @@ Schema<ScriptSine> sine_schema() {
           "freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
       .number(
           "start", [](auto& s) -> double& { return s.start; }, 0.0)
-      .number(
-          "stop", [](auto& s) -> double& { return s.stop; }, 0.0);
+      .custom(
+          "stop",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
+            s.stop = c.r.checked(n, k, s.start);  // read after start: a sine stops no earlier than it starts
+          },
+          [](YAML::Emitter& out, const ScriptSine& s) { out << s.stop; });
 }
 
 // A list of mappings, each read by its schema; `required` keys must be present in each.
@@ -230,6 +234,12 @@ ControllerRegistry build_controllers() {
         o.full_width = ctx.head.cameras[dom].width;  // the camera's native resolution (dead zone, vergence)
         const int rendered = dom < ctx.cameras.size() ? ctx.cameras[dom].width : o.full_width;
         o.tracking_width = ctx.tracker ? tracking_width(*ctx.tracker, rendered) : rendered;
+        o.dominant_camera = dom;
+        for (size_t c = 0; c < ctx.head.cameras.size(); ++c)
+          if (c != dom) {
+            o.second_camera = c;
+            break;
+          }
         PartitionedController::Joints joints;
         const Axis axes[2] = {Axis::pan, Axis::tilt};
         for (int i = 0; i < 2; ++i) {
@@ -287,6 +297,9 @@ ControllerRegistry build_controllers() {
         return std::make_unique<CentringController>(o, ctx.head.dominant_index(), pan, tilt, at(pan), at(tilt),
                                                     range(pan), range(tilt));
       });
+  r.at("centring").traits.command_mode = [](const std::any& o) {
+    return std::any_cast<const CentringOptions&>(o).mode == M::velocity ? CommandMode::velocity : CommandMode::position;
+  };
   r.needs<CentringOptions>("centring", [](const CentringOptions& o) {
     (void)o;
     return std::vector<JointNeed>{JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant),
@@ -505,6 +518,10 @@ std::vector<JointNeed> controller_needs(const ComponentChoice& choice) {
 
 bool controller_wants_disparity(const ComponentChoice& choice) {
   return detail::controllers().traits_of(choice).wants_disparity(choice.options);
+}
+
+CommandMode controller_mode(const ComponentChoice& choice) {
+  return detail::controllers().traits_of(choice).command_mode(choice.options);
 }
 
 std::vector<JointName> controller_joints(const ComponentChoice& choice, const HeadSpec& head) {

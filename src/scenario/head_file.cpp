@@ -79,7 +79,7 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     if (!cams.IsMap()) r.fail(cams, "cameras", "expected a mapping of camera: {...}");
     for (auto it = cams.begin(); it != cams.end(); ++it) {
       CameraSpec c;
-      c.name = it->first.as<std::string>();
+      c.name = r.key(it->first, "cameras");
       const std::string p = "cameras." + c.name;
       const auto fovy = mjcf.camera_fovy.find(c.name);
       if (fovy == mjcf.camera_fovy.end())
@@ -94,6 +94,13 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       c.projection = r.text(n, p, "projection", c.projection);
       if (c.projection != "pinhole") r.fail(n["projection"], p + ".projection", "expected pinhole");
       c.log_prefix = r.text(n, p, "log_prefix", c.name);
+      if (c.width > mjcf.offscreen_width || c.height > mjcf.offscreen_height) {
+        const bool wide = c.width > mjcf.offscreen_width;
+        r.fail(n[wide ? "width" : "height"] ? n[wide ? "width" : "height"] : n, p + (wide ? ".width" : ".height"),
+               std::to_string(c.width) + "x" + std::to_string(c.height) + " is larger than the off-screen buffer " +
+                   std::to_string(mjcf.offscreen_width) + "x" + std::to_string(mjcf.offscreen_height) + " of " +
+                   h.mjcf.string() + " (<visual><global offwidth offheight>)");
+      }
       for (const auto& other : h.cameras)
         if (other.dominant && c.dominant)
           r.fail(n["dominant"], p + ".dominant", "camera " + other.name + " already is");
@@ -107,7 +114,7 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
   std::map<JointName, JointLimits> urdf = read_urdf_limits(h.urdf);
   for (auto it = joints.begin(); it != joints.end(); ++it) {
     JointSpec j;
-    j.name = it->first.as<std::string>();
+    j.name = r.key(it->first, "joints");
     j.description_line = YamlReader::line(it->first);
     const std::string p = "joints." + j.name;
     const auto range = mjcf.ranges.find(j.name);
@@ -161,14 +168,19 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     j.actuator = model;
     j.actuator_options = entry->defaults();
     entry->read(ctx, a, ap, j.actuator_options, {"model"});
-    // A model that cannot be built for this joint's range says so now, not at run time.
+    // A model that cannot be built for this joint's range says so now, not at run time; the commands the joint
+    // is said to take are ones the model takes.
+    JointCapabilities caps;
     try {
-      j.resolution = entry->make(j.actuator_options, DriveContext{.joint = j.name, .lower = j.lower, .upper = j.upper})
-                         ->capabilities()
-                         .resolution;
+      caps = entry->make(j.actuator_options, DriveContext{.joint = j.name, .lower = j.lower, .upper = j.upper})
+                 ->capabilities();
     } catch (const std::invalid_argument& e) {
       r.fail(a, ap, e.what());
     }
+    j.resolution = caps.resolution;
+    for (CommandMode m : j.commands)
+      if (!caps.accepts(m))
+        r.fail(n["commands"], p + ".commands", "the " + j.actuator + " model takes no " + mode_name(m) + " commands");
     for (const auto& other : h.joints)
       if (other.part == j.part && other.axis == j.axis && other.camera == j.camera && j.axis != Axis::other &&
           j.part != Part::other)
@@ -180,7 +192,7 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     if (!sensors.IsMap()) r.fail(sensors, "sensors", "expected a mapping of sensor: {kind, site}");
     for (auto it = sensors.begin(); it != sensors.end(); ++it) {
       SensorSpec s;
-      s.name = it->first.as<std::string>();
+      s.name = r.key(it->first, "sensors");
       const std::string p = "sensors." + s.name;
       r.allow(it->second, p, {"kind", "site"});
       s.kind = r.text(it->second, p, "kind", "");
@@ -195,7 +207,7 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
   if (const YAML::Node rest = root["rest"]) {
     if (!rest.IsMap()) r.fail(rest, "rest", "expected a mapping of joint: degrees");
     for (auto it = rest.begin(); it != rest.end(); ++it) {
-      const std::string name = it->first.as<std::string>();
+      const std::string name = r.key(it->first, "rest");
       const JointSpec* j = h.joint(name);
       if (!j) r.fail(it->first, "rest." + name, "the description has no joint " + name);
       const double q =

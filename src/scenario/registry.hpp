@@ -23,6 +23,8 @@ struct TrackerTraits {
 };
 struct ControllerTraits {
   std::function<bool(const std::any&)> wants_disparity = [](const std::any&) { return false; };
+  // The mode of the commands it sends.
+  std::function<CommandMode(const std::any&)> command_mode = [](const std::any&) { return CommandMode::position; };
   // Joints it commands by name (besides those its needs resolve to).
   std::function<std::vector<JointName>(const std::any&)> named_joints = [](const std::any&) {
     return std::vector<JointName>{};

@@ -10,12 +10,13 @@ namespace {
 
 using detail::YamlReader;
 
-void read_joints(const YamlReader& r, const YAML::Node& n, const detail::ActuatorBackend& b, ActuatorRig& a) {
+void read_joints(const YamlReader& r, const YAML::Node& actuators, const detail::ActuatorBackend& b, ActuatorRig& a) {
   const std::string p = "actuators.joints";
+  const YAML::Node n = actuators["joints"];
   if (!n || !n.IsMap() || n.size() == 0)
-    r.fail(n ? n : YAML::Node(), p, "a serial backend needs joints: {joint: {channel, ...}}");
+    r.fail(n ? n : actuators, p, "a serial backend needs joints: {joint: {channel, ...}}");
   for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string name = it->first.as<std::string>();
+    const std::string name = r.key(it->first, p);
     const std::string jp = p + "." + name;
     const YAML::Node j = it->second;
     r.allow(j, jp, {"channel", "neutral", "direction", "per_degree", "table"});
@@ -101,7 +102,7 @@ Rig load_rig(const std::filesystem::path& file) {
         }
         a.update_period = r.number(n, "actuators", "update_period", a.update_period, 0.0, 1.0, true);
         a.joints_line = YamlReader::line(n["joints"] ? n["joints"] : n);
-        read_joints(r, n["joints"], b, a);
+        read_joints(r, n, b, a);
       }
     } else if (!b.simulated) {
       r.fail(n, "actuators", "a serial backend needs {type, port, joints}");

@@ -117,7 +117,7 @@ class Perception {
     auto* lead = dynamic_cast<DemocraticTracker*>(trackers_[dominant_].get());
     targets_[dominant_] = trackers_[dominant_]->track(images[dominant_]);
     for (size_t c = 0; c < trackers_.size() && c < images.size(); ++c) {
-      if (c == dominant_ || !trackers_[c]) continue;
+      if (c == dominant_ || !trackers_[c]) continue;  // (cameras without a source have no image: c < images)
       if (auto* di = dynamic_cast<DemocraticTracker*>(trackers_[c].get()); di && lead) di->share_models_from(*lead);
       targets_[c] = trackers_[c]->track(images[c]);
     }
@@ -281,8 +281,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
 
   // Commands reach the actuators one processing latency after the frame that caused them.
   DelayLine<std::vector<JointCommand>> delay;
-  std::map<JointName, double> commanded;
-  for (const auto& j : joints) commanded[j] = std::nan("");
+  std::map<JointName, double> commanded = assumed;  // the pose it starts from, until commanded
   auto deliver = [&](double t) {
     for (auto& commands : delay.pop_due(t)) {
       actuators.write(commands);
@@ -336,7 +335,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       const auto& targets = perception.targets();
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
-      const auto states = backend->read();
+      // What the joints measure: the simulated head's sensors in simulation (an emulated one-way board only echoes).
+      const auto states = sim ? sim->drives->read() : backend->read();
       if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update({.t = t,
                                             .dt = t - last_t,
@@ -346,8 +346,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                             .disparity = perception.disparity(),
                                             .point3d = std::nullopt,
                                             .gyro = std::nullopt});
-        // Due on the loop's own clock (a recorded video's frame times run at the file's pace, not the wall's).
-        if (!commands.empty()) delay.push((sim ? t : now()) + s.latency, std::move(commands));
+        // In simulation the scenario's processing latency delays them; on hardware the processing itself is the
+        // latency, so they are due at once (on the wall clock: a recorded video's frame times run at its own pace).
+        if (!commands.empty()) delay.push(sim ? t + s.latency : now(), std::move(commands));
       }
       last_t = t;
       if (!sim) {
@@ -360,7 +361,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       row.command.clear();
       row.position.clear();
       for (const auto& j : joints) {
-        row.command.push_back(commanded[j]);
+        // Hardware logs what the safety layer sent (clamped, ramped), simulation what the controller commanded.
+        row.command.push_back(sim ? commanded[j] : actuators.sent(j));
         double q = std::nan("");
         if (sim) {
           q = sim->world.joint_position(j);
@@ -370,8 +372,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         }
         row.position.push_back(q);
       }
-      row.truth.clear();
-      for (const Frame& f : images) row.truth.push_back(in_view_pixel(f));
+      row.truth.assign(head.cameras.size(), std::nullopt);
+      for (size_t c = 0; c < images.size() && c < row.truth.size(); ++c) row.truth[c] = in_view_pixel(images[c]);
       perception.log(row);
       if (sim)
         for (const Frame& f : images)
@@ -439,9 +441,12 @@ void check_rig(const Scenario& s, const Rig& rig) {
   if (!rig.cameras.simulated() && tracker_needs_truth(s.tracker))
     throw ConfigError(s.file.string(), s.tracker.line, "tracker",
                       "real cameras have no ground truth: use a tracker that looks at the images");
-  if (rig.cameras.sources.size() > s.head.cameras.size())
+  if (!rig.cameras.simulated() &&
+      (rig.cameras.sources.size() > s.head.cameras.size() || rig.cameras.sources.size() <= s.head.dominant_index()))
     throw ConfigError(file, rig.cameras.line, "cameras",
-                      "head " + s.head.name + " has " + std::to_string(s.head.cameras.size()) + " camera(s)");
+                      "head " + s.head.name + " has " + std::to_string(s.head.cameras.size()) +
+                          " camera(s), listed in its order; the dominant one, " + s.head.dominant().name +
+                          ", needs a source");
   if (rig.actuators.simulated()) return;
   for (const auto& c : rig.actuators.joints)
     if (!s.head.joint(c.joint))

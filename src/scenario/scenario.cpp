@@ -100,8 +100,8 @@ Schema<Scenario> scenario_schema() {
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             if (!n.IsMap()) c.r.fail(n, k, "expected a mapping of joint: degrees");
             for (auto it = n.begin(); it != n.end(); ++it) {
-              const std::string key = k + "." + it->first.as<std::string>();
-              const std::string name = it->first.as<std::string>();
+              const std::string name = c.r.key(it->first, k);
+              const std::string key = k + "." + name;
               const JointSpec* j = s.head.joint(name);
               if (!j) c.r.fail(it->first, key, "head " + s.head.name + " has no joint '" + name + "'");
               const double q = deg2rad(c.r.scalar<double>(it->second, key, "degrees"));
@@ -120,8 +120,13 @@ Schema<Scenario> scenario_schema() {
             s.stimulus = detail::stimuli().read(c, n, k, "pendulum");
           },
           [](YAML::Emitter& out, const Scenario& s) { detail::stimuli().write(out, s.stimulus); })
-      .nested(
-          "distractor", [](auto& s) -> DistractorSpec& { return s.distractor; }, distractor)
+      .custom(
+          "distractor",
+          [distractor](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
+            s.distractor.enabled = true;  // naming one switches it on, unless it says enabled: false
+            distractor.read(c, n, k, s.distractor);
+          },
+          [distractor](YAML::Emitter& out, const Scenario& s) { distractor.write(out, s.distractor); })
       .nested(
           "cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
       .nested(
@@ -214,6 +219,23 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       r.fail(at, n && n.IsMap() ? "controller.type" : "controller",
              "the " + s.controller.type + " controller needs " + need.describe() + ", which head " + s.head.name +
                  " (" + s.head.description.string() + ") lacks");
+    }
+  const CommandMode mode = controller_mode(s.controller);
+  for (const JointName& j : controller_joints(s.controller, s.head))
+    if (!s.head.joint(j)->takes(mode)) {
+      const YAML::Node n = root["controller"];
+      const YAML::Node at = n && n.IsMap() && n["mode"] ? n["mode"] : n && n.IsMap() && n["type"] ? n["type"] : n;
+      r.fail(
+          at, n && n.IsMap() && n["mode"] ? "controller.mode" : "controller",
+          "the " + s.controller.type + " controller sends " + mode_name(mode) + " commands; joint " + j + " of head " +
+              s.head.name + " takes " +
+              [&] {
+                std::string list;
+                for (CommandMode m : s.head.joint(j)->commands)
+                  list += (list.empty() ? "" : ", ") + std::string(mode_name(m));
+                return list;
+              }() +
+              " (" + s.head.description.string() + ")");
     }
   if (!fs::is_regular_file(s.rig))
     r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());

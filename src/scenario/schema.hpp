@@ -6,11 +6,13 @@
 
 #include <Eigen/Core>
 #include <any>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,7 +45,10 @@ class Schema {
     return custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
-          get(o) = static_cast<std::remove_reference_t<decltype(get(o))>>(c.r.checked(n, k, min, max, min_exclusive));
+          using V = std::remove_reference_t<decltype(get(o))>;
+          const double v = c.r.checked(n, k, min, max, min_exclusive);
+          if (std::is_integral_v<V> && v != std::floor(v)) c.r.fail(n, k, "expected a whole number, got " + n.Scalar());
+          get(o) = static_cast<V>(v);
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
   }
@@ -140,7 +145,7 @@ class Schema {
             const std::vector<std::string>& also_allowed = {}) const {
     if (!map.IsMap()) c.r.fail(map, path, "expected a mapping");
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const auto key = it->first.as<std::string>();
+      const auto key = c.r.key(it->first, path);
       bool known = std::find(also_allowed.begin(), also_allowed.end(), key) != also_allowed.end();
       for (const auto& f : fields_) known = known || f.key == key;
       if (!known) c.r.fail(it->first, YamlReader::join(path, key), "unknown key (known here: " + key_list() + ")");

@@ -46,7 +46,7 @@ class YamlReader {
   void allow(const YAML::Node& map, const std::string& path, std::initializer_list<std::string_view> keys) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping");
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      const std::string key = this->key(it->first, path);
       bool known = false;
       for (auto k : keys) known = known || k == key;
       if (!known) {
@@ -55,6 +55,12 @@ class YamlReader {
         fail(it->first, join(path, key), "unknown key (known here: " + list + ")");
       }
     }
+  }
+
+  // A mapping's key as text; a key that is not a plain word (a list, a mapping) fails at its line.
+  std::string key(const YAML::Node& k, const std::string& path) const {
+    if (!k.IsScalar()) fail(k, path, "expected a plain key here, got a " + std::string(k.IsMap() ? "mapping" : "list"));
+    return k.Scalar();
   }
 
   static std::string join(const std::string& path, const std::string& key) {

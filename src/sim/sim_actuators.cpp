@@ -24,6 +24,9 @@ ServoModel ServoModel::from_options(const HobbyServoOptions& o, double lower, do
   s.half_ticks = static_cast<int>(std::lround(s.joint_half / resolution));
   if (s.half_ticks < 1 || s.half_ticks > 127)
     throw std::invalid_argument("resolution_deg: the range needs 1..127 ticks a side");
+  if (s.min_tick() < 0 || s.max_tick() > 254)
+    throw std::invalid_argument("neutral_tick: ticks " + std::to_string(s.min_tick()) + ".." +
+                                std::to_string(s.max_tick()) + " leave the servo's 0..254");
   s.tick_angle = s.joint_half / s.half_ticks;  // shaft and joint agree at the ends
   s.max_speed = deg2rad(o.max_speed_deg_s);
   s.max_accel = deg2rad(o.max_accel_deg_s2);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "scenario_trace.hpp"
 
@@ -29,6 +30,37 @@ TEST(PanTilt, TheCameraCentresAStepTarget) {
   EXPECT_LE(settled_error(tr), 3.0);
   EXPECT_LT(tr["pan_pos"].back(), -10.0);
   EXPECT_LT(tr["tilt_pos"].back(), -6.0);
+}
+
+// The same head on DC velocity drives: the centring controller sends rates through the safety layer.
+std::filesystem::path dc_pantilt(const std::filesystem::path& dir) {
+  std::filesystem::copy(data_dir() / "models/heads/pantilt", dir / "head", std::filesystem::copy_options::recursive);
+  std::ofstream(dir / "head/head.yaml")
+      << "mjcf: pantilt.xml\nurdf: pantilt.urdf\njoints:\n"
+         "  pan: {part: camera, camera: cam, axis: pan, commands: [velocity, position],\n"
+         "        actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "  tilt: {part: camera, camera: cam, axis: tilt, commands: [velocity, position],\n"
+         "         actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "cameras:\n  cam: {dominant: true, width: 320, height: 240, fps: 30}\n";
+  return dir / "head";
+}
+
+TEST(PanTilt, VelocityCommandsOnDcDrivesCentreItToo) {
+  const auto dir = test::scratch_dir("dc-pantilt");
+  const auto tr =
+      test::run_trace("pantilt_step.yaml", {"head=" + dc_pantilt(dir).string(), "controller.mode=velocity"});
+  EXPECT_LE(settled_error(tr), 3.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PanTilt, AVelocityControllerOnPositionServosIsRefused) {
+  const auto p = test::run_gazelab("check " + (data_dir() / "scenarios/pantilt_step.yaml").string() +
+                                   " --set controller.mode=velocity");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("controller.mode: the centring controller sends velocity commands; joint pan of head "
+                          "pantilt takes position"),
+            std::string::npos)
+      << p.output;
 }
 
 TEST(PanTilt, WithoutTheControllerTheTargetStaysOffCentre) {

@@ -97,3 +97,26 @@ TEST(Rig, UnknownBackendIsNamed) {
 
 }  // namespace
 }  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+TEST(Distractor, NamingOneSwitchesItOnUnlessItSaysOtherwise) {
+  const auto face = data_dir() / "scenarios/uc9_face.yaml";
+  EXPECT_TRUE(load_scenario(face).distractor.enabled);
+  EXPECT_FALSE(load_scenario(face, {"distractor.enabled=false"}).distractor.enabled);
+  EXPECT_FALSE(load_scenario(data_dir() / "scenarios/uc9_step.yaml").distractor.enabled);  // none named
+}
+
+TEST(Keys, AKeyThatIsNotAWordIsRefusedAtItsLine) {
+  const auto dir = test::scratch_dir("keys");
+  std::ofstream(dir / "s.yaml") << "head: uc9\ninitial_pose:\n  [a, b]: 3\n";
+  const auto p = test::run_gazelab("check " + (dir / "s.yaml").string());
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find((dir / "s.yaml").string() + ":3: initial_pose: expected a plain key"), std::string::npos)
+      << p.output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gazelab

@@ -26,6 +26,8 @@ struct PartitionedOptions {
   PdGains neck_vertical{0.0474, 0.1};
   // Vergence: disparity in full-resolution pixels to right-eye ticks per frame.
   PdGains vergence{0.075, 0.1};
+  size_t dominant_camera = 0;     // indices into the percept's cameras: the eye that leads ...
+  size_t second_camera = 1;       // ... and the one that follows it (conjugate, vergence)
   int tracking_width = 160;       // the visual error is measured in pixels of this width
   int full_width = 640;           // the camera's full resolution, for the dead zone and vergence
   double dead_zone_px = 2.0;      // full-resolution pixels (F1)

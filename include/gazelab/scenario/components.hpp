@@ -65,6 +65,8 @@ std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, c
 std::vector<JointNeed> controller_needs(const ComponentChoice& choice);
 // Whether a controller wants the binocular disparity (vergence) computed each frame.
 bool controller_wants_disparity(const ComponentChoice& choice);
+// The mode of the commands a controller sends.
+CommandMode controller_mode(const ComponentChoice& choice);
 // The joints a controller will command on a head: those its needs resolve to and those it names.
 std::vector<JointName> controller_joints(const ComponentChoice& choice, const HeadSpec& head);
 
