@@ -112,18 +112,20 @@ class Perception {
   const Tracker& dominant() const { return *trackers_[dominant_]; }
   size_t dominant_index() const { return dominant_; }
 
-  void see(const std::vector<Frame>& images, StageClock& clock) {
-    targets_.assign(trackers_.size(), Target{});
+  // fresh: which cameras delivered a new image this frame; the others keep their last target.
+  void see(const std::vector<Frame>& images, const std::vector<bool>& fresh, StageClock& clock) {
+    targets_.resize(trackers_.size());
     auto* lead = dynamic_cast<DemocraticTracker*>(trackers_[dominant_].get());
-    targets_[dominant_] = trackers_[dominant_]->track(images[dominant_]);
+    if (fresh[dominant_]) targets_[dominant_] = trackers_[dominant_]->track(images[dominant_]);
     for (size_t c = 0; c < trackers_.size() && c < images.size(); ++c) {
-      if (c == dominant_ || !trackers_[c]) continue;  // (cameras without a source have no image: c < images)
+      if (c == dominant_ || !trackers_[c] || !fresh[c]) continue;  // (cameras without a source: c >= images)
       if (auto* di = dynamic_cast<DemocraticTracker*>(trackers_[c].get()); di && lead) di->share_models_from(*lead);
       targets_[c] = trackers_[c]->track(images[c]);
     }
     clock.lap("track");
     disparity_.reset();
-    if (vergence_ && *second_ < images.size())
+    // Disparity compares two images of one instant.
+    if (vergence_ && *second_ < images.size() && fresh[dominant_] && fresh[*second_])
       disparity_ = vergence_->disparity(images[dominant_].image, images[*second_].image);
     clock.lap("vergence");
   }
@@ -165,7 +167,7 @@ std::vector<std::string> log_prefixes(const HeadSpec& head) {
 
 // The simulated side of a run: the world, its stimuli, rendered cameras and drives.
 struct Simulation {
-  Simulation(const Scenario& s)
+  explicit Simulation(const Scenario& s)
       : world({.models_dir = data_dir() / "models",
                .head_file = s.head.mjcf,
                .joints = s.head.joint_names(),
@@ -297,6 +299,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   const auto loop_start = std::chrono::steady_clock::now();
   double next_tick = now();
   double last_t = -1.0 / s.cameras.fps;
+  std::vector<Frame> images(head.cameras.size());
+  std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;
   try {
     for (; lockstep ? k < frames : wall() < s.duration; ++k) {
@@ -305,9 +309,10 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         break;
       }
       clock.start();
+      const double t_frame = static_cast<double>(k) / s.cameras.fps;  // this frame's nominal time (lockstep)
       if (sim) {
         // Lockstep: physics up to this frame, commands delivered and sent on the line's cadence on the way.
-        const double t_frame = static_cast<double>(k) / s.cameras.fps;
+
         const double dt = sim->world.timestep();
         while (sim->world.time() < t_frame - 0.5 * dt) {
           if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
@@ -325,13 +330,28 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         sim->world.forward();  // camera poses and sites at this instant
         clock.lap("physics");
       }
-      std::vector<Frame> images = cameras->grab(now());
-      if (images.empty()) {
-        note = "the video ended";
-        break;
+      // Sense: every camera whose frame is due (all of them at one rate: one render, one readback).
+      std::vector<bool> fresh(head.cameras.size(), true);
+      if (sim) {
+        // Due by nominal frame times: the physics clock lands within half a step of them.
+        for (size_t c = 0; c < fresh.size(); ++c) fresh[c] = t_frame >= next_frame[c] - 1e-6;
+        if (std::all_of(fresh.begin(), fresh.end(), [](bool f) { return f; })) {
+          images = cameras->grab(now());
+        } else {
+          for (size_t c = 0; c < fresh.size(); ++c)
+            if (fresh[c]) images[c] = sim->cameras->render(c, now());
+        }
+        for (size_t c = 0; c < fresh.size(); ++c)
+          if (fresh[c]) next_frame[c] += 1.0 / s.cameras.rate_of(head.cameras[c].name);
+      } else {
+        images = cameras->grab(now());
+        if (images.empty()) {
+          note = "the video ended";
+          break;
+        }
       }
       clock.lap("render");
-      perception.see(images, clock);
+      perception.see(images, fresh, clock);
       const auto& targets = perception.targets();
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
@@ -379,7 +399,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         for (const Frame& f : images)
           row.extra.push_back(f.truth && sim->stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
       recorder.write(row);
-      for (size_t c = 0; c < archives.size() && c < images.size(); ++c) archives[c].add(images[c]);
+      for (size_t c = 0; c < archives.size() && c < images.size(); ++c)
+        if (fresh[c]) archives[c].add(images[c]);
       clock.lap("log");
       recorder.video_frame(images, targets);
       clock.lap("video");

@@ -61,7 +61,24 @@ Schema<Scenario> scenario_schema() {
       .number(
           "height", [](auto& c) -> int& { return c.height; }, 1.0)
       .number(
-          "fps", [](auto& c) -> double& { return c.fps; }, 0.0, 1000.0, true);
+          "fps", [](auto& c) -> double& { return c.fps; }, 0.0, 1000.0, true)
+      .custom(
+          "rates",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, CameraSettings& s) {
+            if (!n.IsMap()) c.r.fail(n, k, "expected a mapping of camera: Hz");
+            for (auto it = n.begin(); it != n.end(); ++it) {
+              const std::string name = c.r.key(it->first, k);
+              if (!c.head.camera(name))
+                c.r.fail(it->first, k + "." + name, "head " + c.head.name + " has no camera " + name);
+              // The loop runs at the fastest camera: fps, read before this key.
+              s.rates[name] = c.r.checked(it->second, k + "." + name, 0.0, s.fps, true);
+            }
+          },
+          [](YAML::Emitter& out, const CameraSettings& s) {
+            out << YAML::Flow << YAML::BeginMap;
+            for (const auto& [name, hz] : s.rates) out << YAML::Key << name << YAML::Value << hz;
+            out << YAML::EndMap;
+          });
   Schema<DistractorSpec> distractor;
   distractor.flag("enabled", [](auto& d) -> bool& { return d.enabled; })
       .number(
@@ -92,7 +109,7 @@ Schema<Scenario> scenario_schema() {
             s.head = load_head(value, c.r.file());
             if (s.head.cameras.empty()) c.r.fail(n, k, "head " + s.head.name + " has no camera to run a scenario on");
             const auto& dom = s.head.dominant();
-            s.cameras = {dom.width, dom.height, dom.fps};
+            s.cameras = {dom.width, dom.height, dom.fps, {}};
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.head.description.string(); })
       .custom(

@@ -20,7 +20,12 @@ std::filesystem::path data_dir();
 struct CameraSettings {
   int width = 160;
   int height = 120;
-  double fps = 30.0;
+  double fps = 30.0;                    // the loop's rate, and every camera's unless `rates` gives it a slower one
+  std::map<std::string, double> rates;  // Hz, by camera name: cameras that render less often than the loop
+  double rate_of(const std::string& camera) const {
+    const auto it = rates.find(camera);
+    return it == rates.end() ? fps : it->second;
+  }
 };
 
 struct Scenario {
