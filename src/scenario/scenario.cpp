@@ -196,8 +196,11 @@ fs::path data_dir() {
 }
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
-  const YamlReader r(file);
+  YamlReader r(file);
   YAML::Node root = r.load();
+  std::vector<std::string> set_keys;
+  for (const auto& o : overrides) set_keys.push_back(o.substr(0, o.find('=')));
+  r.set_overridden(set_keys);
   for (const auto& o : overrides) {
     try {
       apply_override(root, o);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gazelab/core/error.hpp"
 
@@ -37,8 +38,13 @@ class YamlReader {
     return m.is_null() ? 0 : m.line + 1;
   }
 
+  // Keys set on the command line (--set key.path=value): their values have no line in the file.
+  void set_overridden(std::vector<std::string> paths) { overridden_ = std::move(paths); }
+
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& message) const {
-    const int l = line(node);
+    int l = line(node);
+    for (const auto& p : overridden_)
+      if (key == p || key.starts_with(p + ".") || key.starts_with(p + "[")) l = 0;
     throw ConfigError(file_.string(), l, key, l == 0 ? message + " (set on the command line)" : message);
   }
 
@@ -125,6 +131,7 @@ class YamlReader {
   }
 
   std::filesystem::path file_;
+  std::vector<std::string> overridden_;
 };
 
 }  // namespace gazelab::detail

@@ -16,8 +16,8 @@ size_t changes(const std::vector<double>& v) {
 }
 
 TEST(CameraRates, ASlowerCameraRendersOnlyAtItsOwnRate) {
-  const auto tr = test::run_trace("uc9_pendulum_watch.yaml", {"duration=1.5", "record.video=false",
-                                                               "cameras.rates={right_eye: 10}"});
+  const auto tr = test::run_trace("uc9_pendulum_watch.yaml",
+                                  {"duration=1.5", "record.video=false", "cameras.rates={right_eye: 10}"});
   ASSERT_EQ(tr.size(), 45u);  // the loop at 30 Hz
   EXPECT_GE(changes(tr["left_truth_x"]), 40u);
   EXPECT_LE(changes(tr["right_truth_x"]), 15u);  // 10 Hz: a new image every third frame
