@@ -3,49 +3,124 @@
 #include <algorithm>
 
 #include "backends.hpp"
-#include "yaml_reader.hpp"
+#include "schema.hpp"
 
 namespace gazelab {
 namespace {
 
+using detail::ReadContext;
+using detail::Schema;
 using detail::YamlReader;
 
-void read_joints(const YamlReader& r, const YAML::Node& actuators, const detail::ActuatorBackend& b, ActuatorRig& a) {
-  const std::string p = "actuators.joints";
-  const YAML::Node n = actuators["joints"];
-  if (!n || !n.IsMap() || n.size() == 0)
-    r.fail(n ? n : actuators, p, "a serial backend needs joints: {joint: {channel, ...}}");
-  for (auto it = n.begin(); it != n.end(); ++it) {
-    const std::string name = r.key(it->first, p);
-    const std::string jp = p + "." + name;
-    const YAML::Node j = it->second;
-    r.allow(j, jp, {"channel", "neutral", "direction", "per_degree", "table"});
-    if (!j["channel"]) r.fail(j, jp + ".channel", "missing");
-    JointCalibration c;
-    c.joint = name;
-    c.line = YamlReader::line(it->first);
-    c.channel = static_cast<int>(r.number(j, jp, "channel", 0, 0, b.max_channel));
-    c.neutral = r.number(j, jp, "neutral", b.neutral, b.min_value, b.max_value);
-    c.direction = r.number(j, jp, "direction", 1.0, -1.0, 1.0);
-    if (c.direction != 1.0 && c.direction != -1.0) r.fail(j["direction"], jp + ".direction", "must be 1 or -1");
-    c.per_degree = r.number(j, jp, "per_degree", b.per_degree, 0.0, 1000.0, true);
-    if (const YAML::Node t = j["table"]) {
-      if (!t.IsSequence() || t.size() < 2)
-        r.fail(t, jp + ".table", "expected [[deg, value], ...] with two or more rows");
-      for (const auto& row : t) {
-        if (!row.IsSequence() || row.size() != 2) r.fail(row, jp + ".table", "each row is [deg, value]");
-        c.table.emplace_back(r.scalar<double>(row[0], jp + ".table", "a number"),
-                             r.scalar<double>(row[1], jp + ".table", "a number"));
-      }
-      for (size_t i = 1; i < c.table.size(); ++i)
-        if (c.table[i].first <= c.table[i - 1].first ||
-            (c.table[i].second - c.table[i - 1].second) * (c.table.back().second - c.table.front().second) <= 0)
-          r.fail(t[i], jp + ".table", "rows must rise in degrees and run one way in value");
-    }
-    for (const auto& other : a.joints)
-      if (other.channel == c.channel) r.fail(j["channel"], jp + ".channel", "channel already used by " + other.joint);
-    a.joints.push_back(c);
-  }
+// One joint's calibration, in the backend's values.
+Schema<JointCalibration> calibration_schema(const detail::ActuatorBackend& b) {
+  return Schema<JointCalibration>()
+      .number(
+          "channel", [](auto& c) -> int& { return c.channel; }, 0.0, b.max_channel)
+      .number(
+          "neutral", [](auto& c) -> double& { return c.neutral; }, b.min_value, b.max_value)
+      .custom(
+          "direction",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, JointCalibration& j) {
+            j.direction = c.r.checked(n, k);
+            if (j.direction != 1.0 && j.direction != -1.0) c.r.fail(n, k, "must be 1 or -1");
+          },
+          [](YAML::Emitter& out, const JointCalibration& j) { out << j.direction; })
+      .number(
+          "per_degree", [](auto& c) -> double& { return c.per_degree; }, 0.0, 1000.0, true)
+      .custom(
+          "table",
+          [](const ReadContext& c, const YAML::Node& t, const std::string& k, JointCalibration& j) {
+            // [] is no table: the linear calibration.
+            if (!t.IsSequence() || t.size() == 1) c.r.fail(t, k, "expected [[deg, value], ...] with two or more rows");
+            for (const auto& row : t) {
+              const Eigen::Vector2d v = c.r.pair(row, k);
+              j.table.emplace_back(v.x(), v.y());
+            }
+            for (size_t i = 1; i < j.table.size(); ++i)
+              if (j.table[i].first <= j.table[i - 1].first ||
+                  (j.table[i].second - j.table[i - 1].second) * (j.table.back().second - j.table.front().second) <= 0)
+                c.r.fail(t[i], k, "rows must rise in degrees and run one way in value");
+          },
+          [](YAML::Emitter& out, const JointCalibration& j) {
+            out << YAML::Flow << YAML::BeginSeq;
+            for (const auto& [deg, value] : j.table)
+              out << YAML::Flow << YAML::BeginSeq << deg << value << YAML::EndSeq;
+            out << YAML::EndSeq;
+          });
+}
+
+// A serial board's line and its joints' calibrations.
+Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
+  auto calibration = std::make_shared<Schema<JointCalibration>>(calibration_schema(b));
+  Schema<ActuatorRig> s;
+  s.text("port", [](auto& a) -> std::string& { return a.port; })
+      .custom(
+          "baud",
+          [b](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
+            a.baud = static_cast<int>(c.r.checked(n, k, 300, 4000000));
+            if (!b.bauds.empty() && std::find(b.bauds.begin(), b.bauds.end(), a.baud) == b.bauds.end()) {
+              std::string rates;
+              for (int baud : b.bauds) rates += (rates.empty() ? "" : " or ") + std::to_string(baud);
+              c.r.fail(n, k, "the " + b.name + " board runs at " + rates + " baud");
+            }
+          },
+          [](YAML::Emitter& out, const ActuatorRig& a) { out << a.baud; });
+  if (b.device_numbers)
+    s.custom(
+        "device",
+        [](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
+          if (n.IsNull()) return a.device.reset();  // the compact protocol
+          a.device = static_cast<int>(c.r.checked(n, k, 0, 127));
+        },
+        [](YAML::Emitter& out, const ActuatorRig& a) {
+          if (a.device)
+            out << *a.device;
+          else
+            out << YAML::Null;
+        });
+  s.number(
+       "update_period", [](auto& a) -> double& { return a.update_period; }, 0.0, 1.0, true)
+      .custom(
+          "joints",
+          [calibration](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
+            if (!n.IsMap() || n.size() == 0) c.r.fail(n, k, "a serial backend needs joints: {joint: {channel, ...}}");
+            a.joints_line = YamlReader::line(n);
+            for (auto it = n.begin(); it != n.end(); ++it) {
+              JointCalibration j;
+              j.joint = c.r.key(it->first, k);
+              j.line = YamlReader::line(it->first);
+              const std::string jk = k + "." + j.joint;
+              if (!it->second.IsMap() || !it->second["channel"]) c.r.fail(it->second, jk + ".channel", "missing");
+              calibration->read(c, it->second, jk, j);
+              for (const auto& other : a.joints)
+                if (other.channel == j.channel)
+                  c.r.fail(it->second["channel"], jk + ".channel", "channel already used by " + other.joint);
+              a.joints.push_back(j);
+            }
+          },
+          [calibration](YAML::Emitter& out, const ActuatorRig& a) {
+            out << YAML::BeginMap;
+            for (const auto& j : a.joints) {
+              out << YAML::Key << j.joint << YAML::Value << YAML::Flow;
+              calibration->write(out, j);
+            }
+            out << YAML::EndMap;
+          });
+  return s;
+}
+
+Schema<CameraRig> camera_schema(const detail::CameraSource& src) {
+  Schema<CameraRig> s;
+  if (src.simulated) return s;
+  return s.custom(
+      src.list_key,
+      [](const ReadContext& c, const YAML::Node& n, const std::string& k, CameraRig& r) {
+        if (!n.IsSequence() || n.size() < 1)
+          c.r.fail(n, k, "expected a list, one per camera of the head, in its order");
+        for (const auto& e : n) r.sources.push_back(c.r.scalar<std::string>(e, k, "a path"));
+      },
+      [](YAML::Emitter& out, const CameraRig& r) { out << YAML::Flow << r.sources; });
 }
 
 // A backend is named either as "key: NAME" or as "key: {type: NAME, ...}", among the registered ones.
@@ -63,6 +138,11 @@ const Entry& backend_of(const YamlReader& r, const YAML::Node& n, const std::str
   r.fail(type_node, key, "backend '" + type + "' is not available (available: " + list + ")");
 }
 
+const HeadSpec& no_head() {
+  static const HeadSpec none;
+  return none;
+}
+
 }  // namespace
 
 bool ActuatorRig::simulated() const { return detail::actuator_backend(type).simulated; }
@@ -74,6 +154,7 @@ Rig load_rig(const std::filesystem::path& file) {
   const YamlReader r(file);
   const YAML::Node root = r.load();
   r.allow(root, "", {"head", "actuators", "cameras"});
+  const ReadContext ctx{r, no_head()};
   Rig rig;
   rig.file = file;
   rig.head = r.text(root, "", "head", "");
@@ -82,30 +163,14 @@ Rig load_rig(const std::filesystem::path& file) {
     const auto& b = backend_of(r, n, "actuators", detail::actuator_backends());
     a.type = b.name;
     a.line = YamlReader::line(n);
-    if (n.IsMap()) {
-      if (b.simulated) {
-        r.allow(n, "actuators", {"type"});
-      } else {
-        r.allow(n, "actuators", {"type", "port", "baud", "device", "update_period", "joints"});
-        if (!n["port"]) r.fail(n, "actuators.port", "missing (a serial device, or emulated)");
-        a.port = r.text(n, "actuators", "port", "");
-        a.baud = static_cast<int>(r.number(n, "actuators", "baud", a.baud, 300, 4000000));
-        if (!b.bauds.empty() && std::find(b.bauds.begin(), b.bauds.end(), a.baud) == b.bauds.end()) {
-          std::string rates;
-          for (int baud : b.bauds) rates += (rates.empty() ? "" : " or ") + std::to_string(baud);
-          r.fail(n["baud"], "actuators.baud", "the " + b.name + " board runs at " + rates + " baud");
-        }
-        if (n["device"]) {
-          if (!b.device_numbers)
-            r.fail(n["device"], "actuators.device", "the " + b.name + " board has no device numbers");
-          a.device = static_cast<int>(r.number(n, "actuators", "device", 12, 0, 127));
-        }
-        a.update_period = r.number(n, "actuators", "update_period", a.update_period, 0.0, 1.0, true);
-        a.joints_line = YamlReader::line(n["joints"] ? n["joints"] : n);
-        read_joints(r, n, b, a);
-      }
-    } else if (!b.simulated) {
-      r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
+    if (!b.simulated) {
+      if (!n.IsMap()) r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
+      for (const char* key : {"port", "joints"})
+        if (!n[key]) r.fail(n, std::string("actuators.") + key, "missing");
+      a.baud = b.bauds.empty() ? a.baud : b.bauds.back();
+      serial_schema(b).read(ctx, n, "actuators", a, {"type"});
+    } else if (n.IsMap()) {
+      Schema<ActuatorRig>().read(ctx, n, "actuators", a, {"type"});
     }
   }
   if (const YAML::Node n = root["cameras"]) {
@@ -113,23 +178,28 @@ Rig load_rig(const std::filesystem::path& file) {
     const auto& src = backend_of(r, n, "cameras", detail::camera_sources());
     c.type = src.name;
     c.line = YamlReader::line(n);
-    if (n.IsMap()) {
-      const std::string list = src.list_key;
-      if (src.simulated) {
-        r.allow(n, "cameras", {"type"});
-      } else {
-        r.allow(n, "cameras", {"type", list});
-        const YAML::Node s = n[list];
-        if (!s || !s.IsSequence() || s.size() < 1)
-          r.fail(s ? s : n, std::string("cameras.") + list,
-                 "expected a list, one per camera of the head, in its order");
-        for (const auto& e : s) c.sources.push_back(r.scalar<std::string>(e, std::string("cameras.") + list, "a path"));
-      }
-    } else if (!src.simulated) {
-      r.fail(n, "cameras", "a real camera source needs {type, " + src.list_key + "}");
-    }
+    if (!src.simulated && (!n.IsMap() || !n[src.list_key]))
+      r.fail(n, "cameras." + src.list_key, "a " + src.name + " camera source needs " + src.list_key + ": [...]");
+    if (n.IsMap()) camera_schema(src).read(ctx, n, "cameras", c, {"type"});
   }
   return rig;
+}
+
+std::string to_yaml(const Rig& rig) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(9);
+  out << YAML::BeginMap;
+  if (!rig.head.empty()) out << YAML::Key << "head" << YAML::Value << rig.head;
+  out << YAML::Key << "actuators" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+      << rig.actuators.type;
+  const auto& b = detail::actuator_backend(rig.actuators.type);
+  if (!b.simulated) serial_schema(b).write_keys(out, rig.actuators);
+  out << YAML::EndMap;
+  out << YAML::Key << "cameras" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+      << rig.cameras.type;
+  camera_schema(detail::camera_source(rig.cameras.type)).write_keys(out, rig.cameras);
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace gazelab

@@ -491,7 +491,11 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   fs::remove_all(partial);
   fs::create_directories(partial);
   try {
-    write_text(partial / "scenario.yaml", to_yaml(scenario));
+    // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
+    Scenario as_run = scenario;
+    as_run.rig = "rig.yaml";
+    write_text(partial / "scenario.yaml", to_yaml(as_run));
+    write_text(partial / "rig.yaml", to_yaml(rig));
     write_text(partial / "head.json",
                head_json(scenario.head, scenario.cameras.width, scenario.cameras.height, scenario.cameras.fps));
     RunSummary summary = run_in(scenario, rig, partial, options);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gazelab/core/error.hpp"
+#include "gazelab/scenario/rig.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {
@@ -115,6 +116,32 @@ TEST(Keys, AKeyThatIsNotAWordIsRefusedAtItsLine) {
   EXPECT_EQ(p.exit_code, 2) << p.output;
   EXPECT_NE(p.output.find((dir / "s.yaml").string() + ":3: initial_pose: expected a plain key"), std::string::npos)
       << p.output;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+TEST(RigFiles, EveryShippedRigWritesBackToItself) {
+  const auto dir = test::scratch_dir("rigs");
+  for (const auto& entry : std::filesystem::directory_iterator(data_dir() / "rigs")) {
+    SCOPED_TRACE(entry.path().string());
+    const Rig rig = load_rig(entry.path());
+    const std::string written = to_yaml(rig);
+    std::ofstream(dir / "rig.yaml") << written;
+    const Rig again = load_rig(dir / "rig.yaml");
+    EXPECT_EQ(to_yaml(again), written);
+    EXPECT_EQ(again.actuators.joints.size(), rig.actuators.joints.size());
+    for (size_t i = 0; i < rig.actuators.joints.size(); ++i) {
+      EXPECT_EQ(again.actuators.joints[i].channel, rig.actuators.joints[i].channel);
+      EXPECT_EQ(again.actuators.joints[i].table, rig.actuators.joints[i].table);
+    }
+    EXPECT_EQ(again.cameras.sources, rig.cameras.sources);
+    EXPECT_EQ(again.actuators.device, rig.actuators.device);
+  }
   std::filesystem::remove_all(dir);
 }
 

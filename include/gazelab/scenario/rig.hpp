@@ -42,4 +42,7 @@ struct Rig {
 // Throws ConfigError naming file, line and key.
 Rig load_rig(const std::filesystem::path& file);
 
+// The rig as YAML, every default filled in, written from the same descriptions that read it.
+std::string to_yaml(const Rig& rig);
+
 }  // namespace gazelab
