@@ -79,6 +79,7 @@ void SafeActuators::write(const std::vector<JointCommand>& commands) {
         throw std::invalid_argument("joint " + j.name + " does not take " + mode_name(c.mode) + " commands");
       if (j.mode == CommandMode::velocity && position_like) j.target = j.current;
       j.mode = c.mode;
+      j.commanded_at = clock_();
       accepted = true;
       if (position_like) {
         j.target = std::clamp(c.value, j.limits.lower, j.limits.upper);
@@ -125,6 +126,8 @@ void SafeActuators::tick() {
   std::vector<JointCommand> out;
   for (auto& j : joints_) {
     if (j.mode == CommandMode::velocity) {
+      // A rate no longer renewed stops, whatever the other joints are told.
+      if (now - j.commanded_at > options_.stale_after) j.rate = 0.0;
       // Never drive past a limit: a rate that would cross it before the next tick (one tick interval ahead) is cut
       // to the one that reaches it.
       const double ahead = std::max(dt, 1e-3);

@@ -95,6 +95,29 @@ TEST(SafeVelocity, StaleVelocityCommandsStopTheJointWithinTheWatchdogTime) {
   EXPECT_LT(g.world->joint_position("yaw"), deg2rad(60.0) * (0.08 + 0.14));
 }
 
+// The turntable's rate sent once, or renewed every 20 ms, while the tilt servo is commanded every 20 ms.
+double yaw_rate_after(bool renew) {
+  Guarded g;
+  int k = 0;
+  run(*g.world, *g.drives, 0.4, [&] {
+    if (k++ % 20 == 0) {
+      std::vector<JointCommand> c{{"pitch", CommandMode::position, deg2rad(5.0)}};
+      if (k == 1 || renew) c.push_back({"yaw", CommandMode::velocity, deg2rad(60.0)});
+      g.safe.write(c);
+    }
+    g.safe.tick();
+  });
+  return g.world->joint_velocity("yaw");
+}
+
+TEST(SafeVelocity, ARateNotRenewedStopsWhileOtherJointsAreCommanded) {
+  EXPECT_NEAR(yaw_rate_after(false), 0.0, deg2rad(0.5));
+}
+
+TEST(SafeVelocity, ARateRenewedAlongsideTheOtherJointsKeepsTurning) {
+  EXPECT_NEAR(yaw_rate_after(true), deg2rad(60.0), deg2rad(1.0));
+}
+
 TEST(SafeVelocity, FreshVelocityCommandsKeepTheJointMoving) {
   // The twin: the same rate, repeated every 20 ms, keeps it turning.
   Guarded g;

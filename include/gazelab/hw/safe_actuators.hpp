@@ -51,6 +51,7 @@ class SafeActuators : public Actuators {
     double target = 0, current = 0;  // rad
     double speed = 0;                // rad/s, the ramp's speed
     double rate = 0;                 // rad/s, velocity mode
+    double commanded_at = 0;         // s, its last command: a rate not renewed goes stale on its own
   };
   Joint& joint(const JointName& name);
   Actuators& backend_;
