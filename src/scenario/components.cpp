@@ -41,8 +41,6 @@ TrackerRegistry build_trackers() {
                              [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
                                return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
                              });
-  const std::vector<std::pair<std::string, std::string>> cue_words{
-      {"motion", "motion"}, {"color", "color"}, {"shape", "shape"}, {"prediction", "prediction"}};
   r.add<DemocraticChoice>(
       "democratic", "Democratic Integration: motion, colour, shape and prediction cues", {},
       Schema<DemocraticChoice>()
@@ -300,8 +298,7 @@ ControllerRegistry build_controllers() {
   r.at("centring").traits.command_mode = [](const std::any& o) {
     return std::any_cast<const CentringOptions&>(o).mode == M::velocity ? CommandMode::velocity : CommandMode::position;
   };
-  r.needs<CentringOptions>("centring", [](const CentringOptions& o) {
-    (void)o;
+  r.needs<CentringOptions>("centring", [](const CentringOptions&) {
     return std::vector<JointNeed>{JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant),
                                   JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant)};
   });
