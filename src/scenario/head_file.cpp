@@ -181,6 +181,17 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     for (CommandMode m : j.commands)
       if (!caps.accepts(m))
         r.fail(n["commands"], p + ".commands", "the " + j.actuator + " model takes no " + mode_name(m) + " commands");
+    // The convention controllers rely on, checked on the model: positive pan turns the view left, positive tilt up.
+    if ((j.axis == Axis::pan || j.axis == Axis::tilt) && j.part != Part::other) {
+      const std::string cam = j.part == Part::camera ? j.camera : h.cameras.empty() ? "" : h.dominant().name;
+      const auto turn = mjcf.view_turn.find({j.name, cam});
+      const double along = turn == mjcf.view_turn.end() ? 0.0 : turn->second[j.axis == Axis::pan ? 0 : 1];
+      if (!cam.empty() && along <= 0.5)
+        r.fail(n["axis"] ? n["axis"] : it->first, p + ".axis",
+               std::string("a positive move of ") + j.name + " does not turn camera " + cam + "'s view " +
+                   (j.axis == Axis::pan ? "left" : "up") + " in " + h.mjcf.string() +
+                   " (positive pan turns the view left, positive tilt up: flip the joint's axis)");
+    }
     for (const auto& other : h.joints)
       if (other.part == j.part && other.axis == j.axis && other.camera == j.camera && j.axis != Axis::other &&
           j.part != Part::other)

@@ -49,6 +49,27 @@ MjcfFacts World::describe_head(const std::filesystem::path& head_file) {
   for (int c = 0; c < m->ncam; ++c) d.camera_fovy[mj_id2name(m, mjOBJ_CAMERA, c)] = m->cam_fovy[c] * mjPI / 180.0;
   d.offscreen_width = m->vis.global.offwidth;
   d.offscreen_height = m->vis.global.offheight;
+  // How a small positive move of each hinge turns each camera's view, at the model's rest pose: the optical axis's
+  // change along the camera's left and up directions (MuJoCo camera axes: x right, y up, looking along -z).
+  mjData* data = mj_makeData(m);
+  mj_forward(m, data);
+  std::vector<mjtNum> xmat0(data->cam_xmat, data->cam_xmat + 9 * m->ncam);
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (!name || m->jnt_type[j] != mjJNT_HINGE) continue;
+    mj_resetData(m, data);
+    data->qpos[m->jnt_qposadr[j]] += 1e-3;
+    mj_forward(m, data);
+    for (int c = 0; c < m->ncam; ++c) {
+      const mjtNum* r0 = xmat0.data() + 9 * c;  // row-major: column k is camera axis k in world
+      const mjtNum* r1 = data->cam_xmat + 9 * c;
+      Eigen::Vector3d forward0(-r0[2], -r0[5], -r0[8]), forward1(-r1[2], -r1[5], -r1[8]);
+      const Eigen::Vector3d right(r0[0], r0[3], r0[6]), up(r0[1], r0[4], r0[7]);
+      const Eigen::Vector3d turn = (forward1 - forward0) / 1e-3;
+      if (turn.norm() > 1e-6) d.view_turn[{name, mj_id2name(m, mjOBJ_CAMERA, c)}] = {-turn.dot(right), turn.dot(up)};
+    }
+  }
+  mj_deleteData(data);
   mj_deleteModel(m);
   return d;
 }

@@ -105,6 +105,16 @@ TEST(HeadCheck, MjcfAndUrdfLimitsThatDisagree) {
   fs::remove_all(dir);
 }
 
+TEST(HeadCheck, AJointThatTurnsTheViewTheWrongWay) {
+  // Controllers rely on positive tilt turning the view up: a tilt axis flipped in the MJCF is refused.
+  const auto dir = test::scratch_dir("axis");
+  const auto head =
+      edited_head(dir, "pantilt.xml", "<joint name=\"tilt\" axis=\"0 -1 0\"", "<joint name=\"tilt\" axis=\"0 1 0\"");
+  expect_refused(kPanTilt + " --set head=" + head.string(), (head / "head.yaml").string() + ":13: joints.tilt.axis:",
+                 "a positive move of tilt does not turn camera cam's view up");
+  fs::remove_all(dir);
+}
+
 TEST(HeadCheck, GainsCountedInTicksOnAContinuousJoint) {
   // The partitioned controller's gains are servo ticks per frame (Table 2): a neck on a DC velocity drive has no tick.
   const auto dir = test::scratch_dir("ticks");

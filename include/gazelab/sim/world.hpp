@@ -32,7 +32,9 @@ struct MjcfFacts {
   std::vector<std::string> actuators;
   std::vector<std::string> sites;
   std::map<std::string, double> camera_fovy;  // rad, by camera name
-  int offscreen_width = 0;                    // <visual><global offwidth offheight>
+  // Per (hinge, camera) it moves: how a positive move turns that camera's view, (left, up) per radian.
+  std::map<std::pair<JointName, std::string>, Eigen::Vector2d> view_turn;
+  int offscreen_width = 0;  // <visual><global offwidth offheight>
   int offscreen_height = 0;
 };
 
