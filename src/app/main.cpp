@@ -13,6 +13,7 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/report/report_builder.hpp"
+#include "gazelab/scenario/components.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/head_file.hpp"
 #include "gazelab/scenario/replay.hpp"
@@ -132,6 +133,10 @@ int main(int argc, char** argv) {
   report_cmd->add_option("runs", report_runs, "run folders")->required();
   report_cmd->add_option("--out", report_out, "folder for a comparison of several runs");
 
+  CLI::App* list = app.add_subcommand("list",
+                                      "the registered trackers, controllers, stimuli, actuator models, "
+                                      "backends and camera sources, with their options and defaults");
+
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   try {
@@ -141,6 +146,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (list->parsed()) {
+      std::cout << describe_components();
+      return 0;
+    }
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
     if (hw->parsed()) {
       const Rig rig = load_rig(hw_rig);

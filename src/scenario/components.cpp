@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "backends.hpp"
 #include "gazelab/control/centring_controller.hpp"
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
@@ -530,6 +531,38 @@ std::vector<JointName> controller_joints(const ComponentChoice& choice, const He
 
 StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec& distractor) {
   return detail::stimuli().make(stimulus, distractor);
+}
+
+namespace {
+
+template <class R>
+void describe(std::string& out, const char* kind, const R& registry) {
+  out += std::string(kind) + ":\n";
+  for (const auto& name : registry.names()) {
+    const auto& e = registry.at(name);
+    YAML::Emitter y;
+    y.SetDoublePrecision(6);
+    y << YAML::Flow << YAML::BeginMap;
+    e.write_keys(y, e.defaults());
+    y << YAML::EndMap;
+    out += "  " + name + ": " + e.summary + "\n    " + y.c_str() + "\n";
+  }
+}
+
+}  // namespace
+
+std::string describe_components() {
+  std::string out;
+  describe(out, "trackers (scenario: tracker)", detail::trackers());
+  describe(out, "controllers (scenario: controller)", detail::controllers());
+  describe(out, "stimuli (scenario: stimulus)", detail::stimuli());
+  describe(out, "actuator models (head.yaml: joints.NAME.actuator.model)", detail::actuator_models());
+  out += "actuator backends (rig: actuators.type):\n";
+  for (const auto& b : detail::actuator_backends()) out += "  " + b.name + ": " + b.summary + "\n";
+  out += "camera sources (rig: cameras.type):\n";
+  for (const auto& c : detail::camera_sources())
+    out += "  " + c.name + ": " + c.summary + (c.list_key.empty() ? "" : " {" + c.list_key + ": [...]}") + "\n";
+  return out;
 }
 
 std::vector<std::unique_ptr<JointDrive>> make_drives(const HeadSpec& head, const World& world) {

@@ -72,6 +72,10 @@ std::vector<JointName> controller_joints(const ComponentChoice& choice, const He
 
 StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec& distractor);
 
+// Every registered component by kind: name, what it is, and its options with their defaults (YAML), for
+// `gazelab list`. Backends and camera sources are listed too.
+std::string describe_components();
+
 // One drive per joint of the head, each built by its actuator model.
 std::vector<std::unique_ptr<JointDrive>> make_drives(const HeadSpec& head, const World& world);
 
