@@ -312,7 +312,6 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       const double t_frame = static_cast<double>(k) / s.cameras.fps;  // this frame's nominal time (lockstep)
       if (sim) {
         // Lockstep: physics up to this frame, commands delivered and sent on the line's cadence on the way.
-
         const double dt = sim->world.timestep();
         while (sim->world.time() < t_frame - 0.5 * dt) {
           if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
