@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
       if (probe->parsed()) {
         probe_rig(rig, urdf, std::cout);
       } else {
-        jog_joint(rig, urdf, hw_joint, hw_deg, std::cout);
+        if (!jog_joint(rig, urdf, hw_joint, hw_deg, std::cout, &interrupted)) return interrupted ? 130 : 1;
       }
       return 0;
     }

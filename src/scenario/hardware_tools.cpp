@@ -32,8 +32,11 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
   }
 }
 
-void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg,
-               std::ostream& out) {
+bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out,
+               const std::atomic<bool>* interrupt) {
+  // A target that is no angle (inf, nan, 1e308) would never be reached: refused before the line opens.
+  if (!std::isfinite(deg) || std::abs(deg) > 360.0)
+    throw ConfigError("--deg", 0, "", "expected an angle within +-360 degrees, got " + std::to_string(deg));
   SerialConnection c = connect_rig(rig, urdf);
   const auto limits = read_urdf_limits(urdf);
   const auto start = std::chrono::steady_clock::now();
@@ -46,12 +49,21 @@ void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);
   const double target = deg2rad(deg);
   const double reachable = std::clamp(target, limits.at(joint).lower, limits.at(joint).upper);
+  // The ramp takes distance / speed; past that and a margin something is wrong, and the joint is stopped.
+  const double deadline = std::abs(reachable - safe.sent(joint)) / limits.at(joint).velocity + 2.0;
   while (std::abs(safe.sent(joint) - reachable) > 1e-9) {
+    if ((interrupt && interrupt->load()) || clock() > deadline) {
+      safe.stop();
+      out << joint << ": stopped at " << rad2deg(safe.sent(joint)) << " deg ("
+          << (clock() > deadline ? "the ramp overran its time" : "interrupted") << ")\n";
+      return false;
+    }
     safe.write({{joint, CommandMode::position, target}});
     std::this_thread::sleep_for(std::chrono::duration<double>(rig.actuators.update_period));
   }
   out << joint << ": " << rad2deg(safe.sent(joint)) << " deg"
       << (reachable != target ? " (clamped to the URDF's limit)" : "") << " after " << clock() << " s\n";
+  return true;
 }
 
 }  // namespace gazelab

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <regex>
 
 #include "test_support.hpp"
@@ -48,6 +49,17 @@ TEST(HwCli, ErrorsNameThePortTheFileOrTheJoint) {
   p = test::run_gazelab("hw probe --rig " + (dir / "bad.yaml").string());
   EXPECT_EQ(p.exit_code, 2) << p.output;
   EXPECT_NE(p.output.find((dir / "bad.yaml").string() + ":5: actuators.baud:"), std::string::npos) << p.output;
+}
+
+TEST(HwCli, AJogToNoAngleIsRefusedAtOnce) {
+  // inf was clamped to the limit the layer then never reached (it drops non-finite targets): the jog never ended.
+  for (const char* deg : {"inf", "nan", "1e308", "-inf"}) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint left_eye_pan --deg " + deg);
+    EXPECT_EQ(p.exit_code, 2) << deg << ": " << p.output;
+    EXPECT_NE(p.output.find("--deg: expected an angle within +-360 degrees"), std::string::npos) << p.output;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  }
 }
 
 }  // namespace

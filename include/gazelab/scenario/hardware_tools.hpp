@@ -1,6 +1,7 @@
 #pragma once
 // gazelab hw: probe a rig's board without moving anything, and jog one joint through the safety layer.
 
+#include <atomic>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -23,8 +24,9 @@ SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf);
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out);
 
 // Ramps one joint to deg at its URDF speed through SafeActuators, then holds it. On a one-way board the other
-// mapped joints are held at 0 deg, the pose it must assume.
-void jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg,
-               std::ostream& out);
+// mapped joints are held at 0 deg, the pose it must assume. A non-finite or absurd angle is a ConfigError before
+// anything is sent; an interrupt, or a ramp that overruns its time, stops the joint and returns false.
+bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out,
+               const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace gazelab
