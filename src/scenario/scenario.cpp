@@ -51,6 +51,18 @@ void apply_override(YAML::Node root, const std::string& spec) {
   }
 }
 
+// A key naming a registered component: read and written by its registry.
+template <class R>
+Schema<Scenario>::Reader component_reader(const R& registry, ComponentChoice Scenario::*member, std::string fallback) {
+  return [&registry, member, fallback](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
+    s.*member = registry.read(c, n, k, fallback);
+  };
+}
+template <class R>
+Schema<Scenario>::Writer component_writer(const R& registry, ComponentChoice Scenario::*member) {
+  return [&registry, member](YAML::Emitter& out, const Scenario& s) { registry.write(out, s.*member); };
+}
+
 // One description of the scenario file's keys, in reading order: the head first, so that later keys are checked
 // against its joints, cameras and off-screen buffer.
 Schema<Scenario> scenario_schema() {
@@ -104,8 +116,8 @@ Schema<Scenario> scenario_schema() {
           "head",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             const auto value = c.r.scalar<std::string>(n, k, "a head name or folder");
-            if (!fs::is_regular_file(head_description(value, c.r.file())))
-              c.r.fail(n, k, "head model not found: " + head_description(value, c.r.file()).string());
+            const fs::path description = head_description(value, c.r.file());
+            if (!fs::is_regular_file(description)) c.r.fail(n, k, "head model not found: " + description.string());
             s.head = load_head(value, c.r.file());
             if (s.head.cameras.empty()) c.r.fail(n, k, "head " + s.head.name + " has no camera to run a scenario on");
             const auto& dom = s.head.dominant();
@@ -131,12 +143,8 @@ Schema<Scenario> scenario_schema() {
             for (const auto& [joint, q] : s.initial_pose) out << YAML::Key << joint << YAML::Value << rad2deg(q);
             out << YAML::EndMap;
           })
-      .custom(
-          "stimulus",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
-            s.stimulus = detail::stimuli().read(c, n, k, "pendulum");
-          },
-          [](YAML::Emitter& out, const Scenario& s) { detail::stimuli().write(out, s.stimulus); })
+      .custom("stimulus", component_reader(detail::stimuli(), &Scenario::stimulus, "pendulum"),
+              component_writer(detail::stimuli(), &Scenario::stimulus))
       .custom(
           "distractor",
           [distractor](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -160,18 +168,10 @@ Schema<Scenario> scenario_schema() {
             s.seed = c.r.scalar<std::uint64_t>(n, k, "a non-negative integer");
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.seed; })
-      .custom(
-          "tracker",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
-            s.tracker = detail::trackers().read(c, n, k, "truth");
-          },
-          [](YAML::Emitter& out, const Scenario& s) { detail::trackers().write(out, s.tracker); })
-      .custom(
-          "controller",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
-            s.controller = detail::controllers().read(c, n, k, "none");
-          },
-          [](YAML::Emitter& out, const Scenario& s) { detail::controllers().write(out, s.controller); })
+      .custom("tracker", component_reader(detail::trackers(), &Scenario::tracker, "truth"),
+              component_writer(detail::trackers(), &Scenario::tracker))
+      .custom("controller", component_reader(detail::controllers(), &Scenario::controller, "none"),
+              component_writer(detail::controllers(), &Scenario::controller))
       .custom(
           "rig",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -232,30 +232,24 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   if (s.controller_start > s.duration)
     r.fail(root["controller_start"], "controller_start", "must be at most the duration");
   // What the controller asks of the head, asked now: a head that cannot answer is refused before anything runs.
+  // Its problems are named at the controller's key (`sub`) when the file sets it, else at its type.
+  const YAML::Node controller = root["controller"];
+  auto fail_controller = [&](const char* sub, const std::string& message) {
+    const bool map = controller && controller.IsMap();
+    const char* key = map && controller[sub] ? sub : map && controller["type"] ? "type" : nullptr;
+    r.fail(key ? controller[key] : controller, key ? std::string("controller.") + key : "controller",
+           "the " + s.controller.type + " controller " + message + " (" + s.head.description.string() + ")");
+  };
   for (const JointNeed& need : controller_needs(s.controller))
-    if (!s.head.find(need)) {
-      const YAML::Node n = root["controller"];
-      const YAML::Node at = n && n.IsMap() && n["type"] ? n["type"] : n;
-      r.fail(at, n && n.IsMap() ? "controller.type" : "controller",
-             "the " + s.controller.type + " controller needs " + need.describe() + ", which head " + s.head.name +
-                 " (" + s.head.description.string() + ") lacks");
-    }
+    if (!s.head.find(need))
+      fail_controller("type", "needs " + need.describe() + ", which head " + s.head.name + " lacks");
   const CommandMode mode = controller_mode(s.controller);
   for (const JointName& j : controller_joints(s.controller, s.head))
     if (!s.head.joint(j)->takes(mode)) {
-      const YAML::Node n = root["controller"];
-      const YAML::Node at = n && n.IsMap() && n["mode"] ? n["mode"] : n && n.IsMap() && n["type"] ? n["type"] : n;
-      r.fail(
-          at, n && n.IsMap() && n["mode"] ? "controller.mode" : "controller",
-          "the " + s.controller.type + " controller sends " + mode_name(mode) + " commands; joint " + j + " of head " +
-              s.head.name + " takes " +
-              [&] {
-                std::string list;
-                for (CommandMode m : s.head.joint(j)->commands)
-                  list += (list.empty() ? "" : ", ") + std::string(mode_name(m));
-                return list;
-              }() +
-              " (" + s.head.description.string() + ")");
+      std::string takes;
+      for (CommandMode m : s.head.joint(j)->commands) takes += (takes.empty() ? "" : ", ") + std::string(mode_name(m));
+      fail_controller("mode", std::string("sends ") + mode_name(mode) + " commands; joint " + j + " of head " +
+                                  s.head.name + " takes " + takes);
     }
   if (!fs::is_regular_file(s.rig))
     r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());

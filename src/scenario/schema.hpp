@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gazelab/core/head.hpp"
+#include "gazelab/core/units.hpp"
 #include "yaml_reader.hpp"
 
 namespace gazelab::detail {
@@ -78,9 +79,9 @@ class Schema {
     return custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
-          get(o) = c.r.checked(n, k) * 3.14159265358979323846 / 180.0;
+          get(o) = deg2rad(c.r.checked(n, k));
         },
-        [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)) * 180.0 / 3.14159265358979323846; });
+        [=](YAML::Emitter& out, const T& o) { out << rad2deg(get(const_cast<T&>(o))); });
   }
 
   // The name of one of the head's joints.
