@@ -15,6 +15,16 @@ std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, Em
   return std::move(pty.host);
 }
 
+// Opens the board's line and puts the backend make_backend builds on it.
+template <class Make>
+auto on_line(EmulatorThread::Kind kind, Make make_backend) {
+  return [kind, make_backend](const Rig& rig, const std::vector<JointCapabilities>& limits) {
+    SerialConnection c;
+    c.backend = make_backend(open_line(rig, c, kind), rig, limits);
+    return c;
+  };
+}
+
 std::vector<ActuatorBackend> build_backends() {
   std::vector<ActuatorBackend> b;
   b.push_back({.name = "sim", .summary = "the simulated head's drives", .simulated = true});
@@ -27,12 +37,9 @@ std::vector<ActuatorBackend> build_backends() {
                .per_degree = 1.0 / 0.37,
                .bauds = {2400, 9600},
                .drives_simulation = true,
-               .connect = [](const Rig& rig, const std::vector<JointCapabilities>& limits) {
-                 SerialConnection c;
-                 auto line = open_line(rig, c, EmulatorThread::Kind::mini_ssc);
-                 c.backend = std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
-                 return c;
-               }});
+               .connect = on_line(EmulatorThread::Kind::mini_ssc, [](auto line, const Rig& rig, const auto& limits) {
+                 return std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
+               })});
   b.push_back({.name = "maestro",
                .summary = "Pololu Maestro: compact or Pololu protocol, microseconds, positions read back",
                .max_channel = 23,
@@ -41,24 +48,17 @@ std::vector<ActuatorBackend> build_backends() {
                .neutral = 1500,
                .per_degree = 10.0,
                .device_numbers = true,
-               .connect = [](const Rig& rig, const std::vector<JointCapabilities>& limits) {
-                 SerialConnection c;
-                 auto line = open_line(rig, c, EmulatorThread::Kind::maestro);
-                 c.backend = std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
-                                                              rig.actuators.device);
-                 return c;
-               }});
+               .connect = on_line(EmulatorThread::Kind::maestro, [](auto line, const Rig& rig, const auto& limits) {
+                 return std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
+                                                         rig.actuators.device);
+               })});
   return b;
 }
 
 template <class T>
 const T& named(const std::vector<T>& list, const std::string& name, const char* kind) {
-  std::string names;
-  for (const auto& e : list) {
-    if (e.name == name) return e;
-    names += (names.empty() ? "" : ", ") + e.name;
-  }
-  throw std::invalid_argument(std::string("unknown ") + kind + " '" + name + "' (known: " + names + ")");
+  if (const T* e = find_named(list, name)) return *e;
+  throw std::invalid_argument(std::string("unknown ") + kind + " '" + name + "' (known: " + names_of(list) + ")");
 }
 
 }  // namespace

@@ -34,6 +34,20 @@ struct CameraSource {
   std::string list_key = {};  // the key that lists one source per camera
 };
 
+// The entry of that name in a registered list, or none; and the list's names, for messages.
+template <class T>
+const T* find_named(const std::vector<T>& list, const std::string& name) {
+  for (const auto& e : list)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+template <class T>
+std::string names_of(const std::vector<T>& list) {
+  std::string names;
+  for (const auto& e : list) names += (names.empty() ? "" : ", ") + e.name;
+  return names;
+}
+
 const std::vector<ActuatorBackend>& actuator_backends();
 const std::vector<CameraSource>& camera_sources();
 const ActuatorBackend& actuator_backend(const std::string& name);  // std::invalid_argument for an unknown one

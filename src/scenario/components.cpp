@@ -239,13 +239,9 @@ ControllerRegistry build_controllers() {
             o.second_camera = c;
             break;
           }
-        PartitionedController::Joints joints;
-        const Axis axes[2] = {Axis::pan, Axis::tilt};
-        for (int i = 0; i < 2; ++i) {
-          joints[i][0] = *ctx.head.find(JointNeed::of_camera(axes[i], JointNeed::Which::dominant));
-          joints[i][1] = *ctx.head.find(JointNeed::of(Part::neck, axes[i]));
-          joints[i][2] = *ctx.head.find(JointNeed::of_camera(axes[i], JointNeed::Which::other));
-        }
+        PartitionedController::Joints joints;  // per axis: the dominant eye's, the neck's, the second eye's
+        for (size_t i = 0; i < 2; ++i)
+          for (size_t k = 0; k < 3; ++k) joints[i][k] = ctx.needed.at(3 * i + k);
         return std::make_unique<PartitionedController>(o, ctx.caps, ctx.initial, joints);
       });
   r.at("partitioned").traits.wants_disparity = [](const std::any& o) {
@@ -258,7 +254,7 @@ ControllerRegistry build_controllers() {
     for (const auto& sn : s.sines) joints.push_back(sn.joint);
     return joints;
   };
-  r.needs<PartitionedOptions>("partitioned", [](const PartitionedOptions&) {
+  r.at("partitioned").traits.needs = [](const std::any&) {
     std::vector<JointNeed> n;
     // Table 2's gains are counted in servo ticks: every joint needs a tick to count them in.
     for (Axis a : {Axis::pan, Axis::tilt}) {
@@ -267,7 +263,7 @@ ControllerRegistry build_controllers() {
       n.push_back(JointNeed::of_camera(a, JointNeed::Which::other).in_steps());
     }
     return n;
-  });
+  };
 
   using M = CentringOptions::Mode;
   r.add<CentringOptions>(
@@ -281,8 +277,8 @@ ControllerRegistry build_controllers() {
               "mode", [](auto& o) -> M& { return o.mode; },
               std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}}),
       [](const CentringOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
-        const JointName pan = *ctx.head.find(JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant));
-        const JointName tilt = *ctx.head.find(JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant));
+        const JointName& pan = ctx.needed.at(0);
+        const JointName& tilt = ctx.needed.at(1);
         auto at = [&](const JointName& j) {
           const auto it = ctx.initial.find(j);
           return it == ctx.initial.end() ? 0.0 : it->second;
@@ -299,10 +295,10 @@ ControllerRegistry build_controllers() {
   r.at("centring").traits.command_mode = [](const std::any& o) {
     return std::any_cast<const CentringOptions&>(o).mode == M::velocity ? CommandMode::velocity : CommandMode::position;
   };
-  r.needs<CentringOptions>("centring", [](const CentringOptions&) {
+  r.at("centring").traits.needs = [](const std::any&) {
     return std::vector<JointNeed>{JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant),
                                   JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant)};
-  });
+  };
   return r;
 }
 
@@ -507,11 +503,18 @@ int tracking_width(const ComponentChoice& choice, int camera_width) {
 }
 
 std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, const ControllerContext& ctx) {
-  return detail::controllers().make(choice, ctx);
+  ControllerContext resolved = ctx;
+  resolved.needed.clear();
+  for (const JointNeed& need : controller_needs(choice)) {
+    const auto joint = ctx.head.find(need);
+    if (!joint) throw std::invalid_argument("the " + choice.type + " controller needs " + need.describe());
+    resolved.needed.push_back(*joint);
+  }
+  return detail::controllers().make(choice, resolved);
 }
 
 std::vector<JointNeed> controller_needs(const ComponentChoice& choice) {
-  return detail::controllers().needs_of(choice);
+  return detail::controllers().traits_of(choice).needs(choice.options);
 }
 
 bool controller_wants_disparity(const ComponentChoice& choice) {

@@ -22,6 +22,10 @@ struct TrackerTraits {
   std::function<int(const std::any&, int)> working_width = [](const std::any&, int w) { return w; };
 };
 struct ControllerTraits {
+  // The joints it asks for, by part and axis; its factory finds them resolved, in this order, in ctx.needed.
+  std::function<std::vector<JointNeed>(const std::any&)> needs = [](const std::any&) {
+    return std::vector<JointNeed>{};
+  };
   std::function<bool(const std::any&)> wants_disparity = [](const std::any&) { return false; };
   // The mode of the commands it sends.
   std::function<CommandMode(const std::any&)> command_mode = [](const std::any&) { return CommandMode::position; };
@@ -45,9 +49,6 @@ class Registry {
         read;
     std::function<void(YAML::Emitter&, const std::any&)> write_keys;
     std::function<Made(const std::any&, const Ctx&)> make;
-    std::function<std::vector<JointNeed>(const std::any&)> needs = [](const std::any&) {
-      return std::vector<JointNeed>{};
-    };
   };
 
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
@@ -66,12 +67,6 @@ class Registry {
     e.make = [make](const std::any& o, const Ctx& ctx) { return make(std::any_cast<const O&>(o), ctx); };
     entries_.push_back(std::move(e));
     return entries_.back();
-  }
-
-  // Declares what joints a component needs, from its options.
-  template <class O>
-  void needs(const std::string& name, std::function<std::vector<JointNeed>(const O&)> f) {
-    at(name).needs = [f](const std::any& o) { return f(std::any_cast<const O&>(o)); };
   }
 
   const Entry* find(const std::string& name) const {
@@ -122,7 +117,6 @@ class Registry {
   }
 
   Made make(const ComponentChoice& choice, const Ctx& ctx) const { return at(choice.type).make(choice.options, ctx); }
-  std::vector<JointNeed> needs_of(const ComponentChoice& choice) const { return at(choice.type).needs(choice.options); }
   const Traits& traits_of(const ComponentChoice& choice) const { return at(choice.type).traits; }
 
  private:

@@ -130,12 +130,8 @@ const Entry& backend_of(const YamlReader& r, const YAML::Node& n, const std::str
   const YAML::Node type_node = n.IsMap() ? n["type"] : n;
   if (!type_node) r.fail(n, key + ".type", "missing");
   const auto type = r.scalar<std::string>(type_node, n.IsMap() ? key + ".type" : key, "a backend name");
-  std::string list;
-  for (const auto& e : available) {
-    if (e.name == type) return e;
-    list += (list.empty() ? "" : ", ") + e.name;
-  }
-  r.fail(type_node, key, "backend '" + type + "' is not available (available: " + list + ")");
+  if (const Entry* e = detail::find_named(available, type)) return *e;
+  r.fail(type_node, key, "backend '" + type + "' is not available (available: " + detail::names_of(available) + ")");
 }
 
 const HeadSpec& no_head() {

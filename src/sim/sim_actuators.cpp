@@ -199,17 +199,14 @@ JointDrive& SimActuators::drive(const JointName& joint) const {
   throw std::invalid_argument("this head has no joint " + joint);
 }
 
-const ServoModel& SimActuators::servo(const JointName& joint) const {
+const HobbyServo& SimActuators::hobby_servo(const JointName& joint) const {
   auto* s = dynamic_cast<const HobbyServo*>(&drive(joint));
   if (!s) throw std::invalid_argument("joint " + joint + " is not a hobby servo");
-  return s->model();
+  return *s;
 }
 
-int SimActuators::target_tick(const JointName& joint) const {
-  auto* s = dynamic_cast<const HobbyServo*>(&drive(joint));
-  if (!s) throw std::invalid_argument("joint " + joint + " is not a hobby servo");
-  return s->target_tick();
-}
+const ServoModel& SimActuators::servo(const JointName& joint) const { return hobby_servo(joint).model(); }
+int SimActuators::target_tick(const JointName& joint) const { return hobby_servo(joint).target_tick(); }
 
 std::vector<JointCapabilities> SimActuators::capabilities() const {
   std::vector<JointCapabilities> caps;

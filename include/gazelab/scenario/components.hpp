@@ -59,7 +59,9 @@ struct ControllerContext {
   std::map<JointName, double> initial;  // rad, the pose the loop starts from
   std::vector<Intrinsics> cameras;      // as rendered, in the head's camera order
   const ComponentChoice* tracker = nullptr;
+  std::vector<JointName> needed = {};  // the controller's needs, resolved on the head, in their order
 };
+// Resolves the controller's needs into ctx.needed and builds it; throws std::invalid_argument for one unmet.
 std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, const ControllerContext& ctx);
 // The joints a controller asks for, by part and axis; `check` refuses a head that cannot answer one.
 std::vector<JointNeed> controller_needs(const ComponentChoice& choice);

@@ -147,6 +147,7 @@ class SimActuators : public Actuators {
   double update_period() const { return update_period_; }  // the shortest command period of any drive
 
  private:
+  const HobbyServo& hobby_servo(const JointName& joint) const;
   struct Slot {
     std::unique_ptr<JointDrive> drive;
     int joint_id;
