@@ -11,13 +11,15 @@
 namespace gazelab {
 
 std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers) {
-  const auto names = component_names(ComponentKind::tracker);
-  for (const auto& name : trackers)
-    if (std::find(names.begin(), names.end(), name) == names.end()) {
-      std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-      throw ConfigError("--tracker", 0, name, "unknown tracker (" + list + ")");
+  // Every name is checked (against the registry, whose message lists the known ones) before any work.
+  std::vector<ComponentChoice> defaults;
+  for (const auto& name : trackers) {
+    try {
+      defaults.push_back(default_component(ComponentKind::tracker, name));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("--tracker", 0, name, e.what());
     }
+  }
   if (!std::filesystem::exists(run_dir / "scenario.yaml"))
     throw ConfigError(run_dir.string(), 0, "", "not a run folder (no scenario.yaml)");
   const Scenario s = load_scenario(run_dir / "scenario.yaml");
@@ -28,9 +30,10 @@ std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std
     truth.push_back(f.truth && f.truth->in_view ? std::optional(f.truth->pixel) : std::nullopt);
 
   std::vector<ReplayResult> results;
-  for (const auto& name : trackers) {
+  for (const auto& fresh : defaults) {
+    const std::string& name = fresh.type;
     // The run's own tracker keeps the run's settings; any other starts from its defaults.
-    const ComponentChoice choice = name == s.tracker.type ? s.tracker : default_component(ComponentKind::tracker, name);
+    const ComponentChoice& choice = name == s.tracker.type ? s.tracker : fresh;
     const TrackerContext ctx{.camera = 0, .width = s.cameras.width, .height = s.cameras.height, .seed = 1};
     std::unique_ptr<Tracker> tracker = make_tracker(choice, ctx);
     std::vector<std::optional<Eigen::Vector2d>> estimate;
