@@ -163,7 +163,6 @@ Rig load_rig(const std::filesystem::path& file) {
       if (!n.IsMap()) r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
       for (const char* key : {"port", "joints"})
         if (!n[key]) r.fail(n, std::string("actuators.") + key, "missing");
-      a.baud = b.bauds.empty() ? a.baud : b.bauds.back();
       serial_schema(b).read(ctx, n, "actuators", a, {"type"});
     } else if (n.IsMap()) {
       Schema<ActuatorRig>().read(ctx, n, "actuators", a, {"type"});
