@@ -357,31 +357,30 @@ StimulusRegistry build_stimuli() {
       "type", [](auto& f) -> PathType& { return f.path; },
       std::vector<std::pair<std::string, PathType>>{
           {"line", PathType::line}, {"circle", PathType::circle}, {"random_walk", PathType::random_walk}});
-  r.add<FaceSpec>(
-      "face", "a textured face on a head-sized body following a path", {},
-      Schema<FaceSpec>()
-          .number(
-              "distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
-          .custom(
-              "path",
-              [path_type](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
-                // The type first (its keys decide the rest), then the keys of that path alone.
-                path_type.read(c, mapping(c, n, k), k, f, {"from", "to", "centre", "radius", "speed", "period"});
-                face_path_schema(f.path).read(c, n, k, f, {"type"});
-              },
-              [path_type](YAML::Emitter& out, const FaceSpec& f) {
-                out << YAML::BeginMap;
-                path_type.write_keys(out, f);
-                face_path_schema(f.path).write_keys(out, f);
-                out << YAML::EndMap;
-              }),
-      [](const FaceSpec& o, const DistractorSpec& d) {
-        StimulusSpec s;
-        s.type = StimulusType::face;
-        s.face = o;
-        s.distractor = d;
-        return s;
-      });
+  r.add<FaceSpec>("face", "a textured face on a head-sized body following a path", {},
+                  Schema<FaceSpec>()
+                      .number(
+                          "distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
+                      .custom(
+                          "path",
+                          [path_type](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
+                            // The type first (its keys decide the rest), then the keys of that path alone.
+                            path_type.read(c, n, k, f, {"from", "to", "centre", "radius", "speed", "period"});
+                            face_path_schema(f.path).read(c, n, k, f, {"type"});
+                          },
+                          [path_type](YAML::Emitter& out, const FaceSpec& f) {
+                            out << YAML::BeginMap;
+                            path_type.write_keys(out, f);
+                            face_path_schema(f.path).write_keys(out, f);
+                            out << YAML::EndMap;
+                          }),
+                  [](const FaceSpec& o, const DistractorSpec& d) {
+                    StimulusSpec s;
+                    s.type = StimulusType::face;
+                    s.face = o;
+                    s.distractor = d;
+                    return s;
+                  });
   r.add<NoOptions>("none", "nothing to look at", {}, Schema<NoOptions>(),
                    [](const NoOptions&, const DistractorSpec& d) {
                      StimulusSpec s;
