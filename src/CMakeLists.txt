@@ -6,7 +6,8 @@ target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
 
 add_library(gazelab_sim
-  sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp)
+  sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp
+  sim/disturbance.cpp)
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
 add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp

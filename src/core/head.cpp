@@ -83,17 +83,30 @@ const CameraSpec* HeadSpec::camera(const std::string& n) const {
   return nullptr;
 }
 
+const SensorSpec* HeadSpec::sensor(const std::string& kind) const {
+  for (const auto& s : sensors)
+    if (s.kind == kind) return &s;
+  return nullptr;
+}
+
 std::optional<JointName> HeadSpec::find(const JointNeed& need) const {
   if (need.part == Part::camera && cameras.empty()) return std::nullopt;
-  for (const auto& j : joints) {
-    if (j.part != need.part || j.axis != need.axis || (need.stepped && j.resolution <= 0)) continue;
-    if (need.part != Part::camera) return j.name;
-    const bool is_dominant = j.camera == dominant().name;
-    if ((need.which == JointNeed::Which::dominant && is_dominant) ||
-        (need.which == JointNeed::Which::other && !is_dominant) ||
-        (need.which == JointNeed::Which::named && j.camera == need.camera))
-      return j.name;
+  if (need.part == Part::camera) {
+    for (const auto& j : joints)
+      if (j.part == Part::camera && j.axis == need.axis && (!need.stepped || j.resolution > 0)) {
+        const bool is_dominant = j.camera == dominant().name;
+        if ((need.which == JointNeed::Which::dominant && is_dominant) ||
+            (need.which == JointNeed::Which::other && !is_dominant) ||
+            (need.which == JointNeed::Which::named && j.camera == need.camera))
+          return j.name;
+      }
+    // No camera joint of its own on this axis: the joint that moves both eyes moves this camera too.
+    JointNeed eyes = need;
+    eyes.part = Part::eyes;
+    return find(eyes);
   }
+  for (const auto& j : joints)
+    if (j.part == need.part && j.axis == need.axis && (!need.stepped || j.resolution > 0)) return j.name;
   return std::nullopt;
 }
 

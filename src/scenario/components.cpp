@@ -26,11 +26,6 @@ struct DemocraticChoice {
 
 struct NoOptions {};
 
-const YAML::Node& mapping(const ReadContext& c, const YAML::Node& n, const std::string& k) {
-  if (!n.IsMap()) c.r.fail(n, k, "expected a mapping");
-  return n;
-}
-
 TrackerRegistry build_trackers() {
   TrackerRegistry r("tracker");
   r.add<TruthTrackerOptions>("truth", "the simulator's ground truth, optionally noisy and delayed", {},
@@ -144,36 +139,6 @@ Schema<ScriptSine> sine_schema() {
           [](YAML::Emitter& out, const ScriptSine& s) { out << s.stop; });
 }
 
-// A list of mappings, each read by its schema; `required` keys must be present in each.
-template <class T>
-typename Schema<ScriptOptions>::Reader list_reader(std::vector<T> ScriptOptions::*member, Schema<T> schema,
-                                                   std::vector<std::string> required) {
-  return [=](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptOptions& o) {
-    if (!n.IsSequence()) c.r.fail(n, k, "expected a list");
-    for (size_t i = 0; i < n.size(); ++i) {
-      const std::string ik = k + "[" + std::to_string(i) + "]";
-      mapping(c, n[i], ik);
-      for (const auto& key : required)
-        if (!n[i][key]) c.r.fail(n[i], ik, "needs " + key);
-      T item;
-      schema.read(c, n[i], ik, item);
-      (o.*member).push_back(item);
-    }
-  };
-}
-
-template <class T>
-typename Schema<ScriptOptions>::Writer list_writer(std::vector<T> ScriptOptions::*member, Schema<T> schema) {
-  return [=](YAML::Emitter& out, const ScriptOptions& o) {
-    out << YAML::BeginSeq;
-    for (const auto& item : o.*member) {
-      out << YAML::Flow;
-      schema.write(out, item);
-    }
-    out << YAML::EndSeq;
-  };
-}
-
 ControllerRegistry build_controllers() {
   ControllerRegistry r("controller");
   r.add<NoOptions>("none", "commands nothing: the head holds its initial pose", {}, Schema<NoOptions>(),
@@ -183,10 +148,9 @@ ControllerRegistry build_controllers() {
   r.add<ScriptOptions>(
       "script", "open-loop joint steps and sines, for actuator characterisation", {},
       Schema<ScriptOptions>()
-          .custom("steps", list_reader(&ScriptOptions::steps, step_schema(), {"joint", "deg"}),
-                  list_writer(&ScriptOptions::steps, step_schema()))
-          .custom("sines", list_reader(&ScriptOptions::sines, sine_schema(), {"joint", "amplitude_deg", "freq_hz"}),
-                  list_writer(&ScriptOptions::sines, sine_schema())),
+          .list("steps", [](auto& o) -> std::vector<ScriptStep>& { return o.steps; }, step_schema(), {"joint", "deg"})
+          .list("sines", [](auto& o) -> std::vector<ScriptSine>& { return o.sines; }, sine_schema(),
+                {"joint", "amplitude_deg", "freq_hz"}),
       [](const ScriptOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
         return std::make_unique<ScriptController>(o.steps, o.sines, ctx.initial);
       });

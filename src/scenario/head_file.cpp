@@ -205,13 +205,18 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
       SensorSpec s;
       s.name = r.key(it->first, "sensors");
       const std::string p = "sensors." + s.name;
-      r.allow(it->second, p, {"kind", "site"});
+      r.allow(it->second, p, {"kind", "site", "rate", "noise_deg_s"});
       s.kind = r.text(it->second, p, "kind", "");
       if (s.kind != "gyro") r.fail(it->second["kind"] ? it->second["kind"] : it->second, p + ".kind", "expected gyro");
       s.site = r.text(it->second, p, "site", "");
       if (std::find(mjcf.sites.begin(), mjcf.sites.end(), s.site) == mjcf.sites.end())
         r.fail(it->second["site"] ? it->second["site"] : it->second, p + ".site",
                "the MJCF has no site '" + s.site + "'");
+      s.rate = r.number(it->second, p, "rate", s.rate, 0.0, 10000.0, true);
+      s.noise_deg_s = r.number(it->second, p, "noise_deg_s", s.noise_deg_s, 0.0, 1000.0);
+      for (const auto& j : h.joints)
+        if (const auto a = mjcf.axis_in_site.find({j.name, s.site}); a != mjcf.axis_in_site.end())
+          s.joint_axes[j.name] = {a->second.x(), a->second.y(), a->second.z()};
       h.sensors.push_back(s);
     }
   }

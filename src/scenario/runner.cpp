@@ -1,5 +1,6 @@
 #include "gazelab/scenario/runner.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "gazelab/core/delay_line.hpp"
 #include "gazelab/core/error.hpp"
+#include "gazelab/core/rng.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
@@ -186,12 +188,39 @@ struct Simulation {
     const size_t dom = s.head.dominant_index();
     stimuli.place(world, world.camera_pose(world.camera_id(s.head.cameras[dom].name)), cameras->intrinsics(dom));
     drives = std::make_unique<SimActuators>(world, make_drives(s.head, world));
+    for (const auto& c : s.head.cameras) camera_ids.push_back(world.camera_id(c.name));
   }
+  std::vector<int> camera_ids;  // the head's cameras' MuJoCo ids, in its order
   World world;
   Stimuli stimuli;
   std::unique_ptr<SimCameras> cameras;
   std::unique_ptr<SimActuators> drives;
 };
+
+// The target's angular speed in a camera (deg/s), from its direction now and at the previous frame.
+double retinal_slip(const Simulation& sim, size_t camera, std::optional<Eigen::Vector3d>& last, double dt) {
+  if (!sim.stimuli.has_target()) return std::nan("");
+  const int id = sim.camera_ids[camera];
+  const CameraPose pose = sim.world.camera_pose(id);
+  const Eigen::Vector3d d =
+      (pose.rotation.transpose() * (sim.stimuli.target_position(sim.world) - pose.position)).normalized();
+  const std::optional<Eigen::Vector3d> before = last;
+  last = d;
+  if (!before || dt <= 0) return std::nan("");
+  return rad2deg(std::acos(std::clamp(d.dot(*before), -1.0, 1.0)) / dt);
+}
+
+// How far a controller's learned inverse image Jacobian is from the true one at this pose, for the target where it
+// is now: ||C - J^+||_F / ||J^+||_F; nan without one.
+double jacobian_error(const Simulation& sim, const GazeController& controller, const std::vector<Intrinsics>& K) {
+  const auto learned = controller.learned_jacobian();
+  if (!learned || !sim.stimuli.has_target() || learned->camera >= K.size()) return std::nan("");
+  const Eigen::MatrixXd J = sim.world.image_jacobian(sim.camera_ids[learned->camera], K[learned->camera],
+                                                     sim.stimuli.target_position(sim.world), learned->joints);
+  const Eigen::MatrixXd truth = J.completeOrthogonalDecomposition().pseudoInverse();
+  if (truth.rows() != learned->C.rows() || truth.cols() != learned->C.cols() || truth.norm() == 0) return std::nan("");
+  return (learned->C - truth).norm() / truth.norm();
+}
 
 RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -272,6 +301,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     sim->drives->write(pose);
   };
 
+  // Commands reach the actuators one processing latency after the frame that caused them.
+  DelayLine<std::vector<JointCommand>> delay;
   Perception perception(s, head.cameras.size(), s.cameras.width, s.cameras.height);
   std::vector<FrameArchiveWriter> archives;
   if (s.record_frames)
@@ -279,10 +310,35 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   std::vector<std::string> extra = perception.columns();
   if (sim)
     for (const auto& prefix : log_prefixes(head)) extra.push_back(prefix + "_gaze_err_deg");
+  const std::vector<std::string> controller_columns = controller->diagnostic_names();
+  extra.insert(extra.end(), controller_columns.begin(), controller_columns.end());
+  // The gyro, read in simulation at its own rate, faults and all; its samples go to the controller between frames.
+  const SensorSpec* gyro_spec = sim ? head.sensor("gyro") : nullptr;
+  if (gyro_spec) extra.insert(extra.end(), {"gyro_x", "gyro_y", "gyro_z"});
+  if (sim) extra.insert(extra.end(), {"retinal_slip_deg_s", "jacobian_error"});
+  const double gyro_noise =
+      gyro_spec ? deg2rad(s.gyro.noise_deg_s >= 0 ? s.gyro.noise_deg_s : gyro_spec->noise_deg_s) : 0.0;
+  Rng gyro_rng(s.seed, "gyro noise");
+  std::optional<Eigen::Vector3d> gyro_sample;
+  double next_gyro = 0.0;
+  auto sample_gyro = [&](double t) {
+    if (!gyro_spec || t < next_gyro - 1e-9) return;
+    next_gyro += 1.0 / gyro_spec->rate;
+    const bool stalled = s.gyro.stall_at >= 0 && t >= s.gyro.stall_at;
+    if (stalled && s.gyro.stall == GyroSettings::Stall::drop) return;  // silent: no sample at all
+    if (!stalled || !gyro_sample) {
+      Eigen::Vector3d w = sim->world.gyro(gyro_spec->site).value_or(Eigen::Vector3d::Zero());
+      if (gyro_noise > 0)
+        for (int i = 0; i < 3; ++i) w[i] += gyro_rng.normal(0.0, gyro_noise);
+      gyro_sample = w;
+    }
+    auto commands = controller->on_gyro(t, *gyro_sample);
+    if (!commands.empty()) delay.push(t, std::move(commands));
+  };
+  // The target's direction in the dominant camera at the previous frame, for the retinal slip.
+  std::optional<Eigen::Vector3d> last_direction;
   Recorder recorder(dir, joints, log_prefixes(head), s.cameras.fps, s.record_video, extra);
 
-  // Commands reach the actuators one processing latency after the frame that caused them.
-  DelayLine<std::vector<JointCommand>> delay;
   std::map<JointName, double> commanded = assumed;  // the pose it starts from, until commanded
   auto deliver = [&](double t) {
     for (auto& commands : delay.pop_due(t)) {
@@ -299,6 +355,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   const auto loop_start = std::chrono::steady_clock::now();
   double next_tick = now();
   double last_t = -1.0 / s.cameras.fps;
+  double row_t_before = last_t;
   std::vector<Frame> images(head.cameras.size());
   std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;
@@ -322,9 +379,13 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
           }
           follow_board();
           sim->stimuli.update(sim->world, sim->world.time());
+          if (s.disturbance.enabled())
+            sim->world.drive_kinematic(s.disturbance.joint, s.disturbance.angle(sim->world.time()),
+                                       s.disturbance.rate(sim->world.time()));
           sim->drives->advance();
           sim->world.step();
           ++steps;
+          sample_gyro(sim->world.time());
         }
         sim->world.forward();  // camera poses and sites at this instant
         clock.lap("physics");
@@ -364,7 +425,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                             .joints = states,
                                             .disparity = perception.disparity(),
                                             .point3d = std::nullopt,
-                                            .gyro = std::nullopt});
+                                            .gyro = gyro_sample});
         // In simulation the scenario's processing latency delays them; on hardware the processing itself is the
         // latency, so they are due at once (on the wall clock: a recorded video's frame times run at its own pace).
         if (!commands.empty()) delay.push(sim ? t + s.latency : now(), std::move(commands));
@@ -397,6 +458,16 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       if (sim)
         for (const Frame& f : images)
           row.extra.push_back(f.truth && sim->stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
+      const auto diagnostics = controller->diagnostics();
+      for (size_t i = 0; i < controller_columns.size(); ++i)
+        row.extra.push_back(i < diagnostics.size() ? diagnostics[i] : std::nan(""));
+      if (gyro_spec)
+        for (int i = 0; i < 3; ++i) row.extra.push_back(gyro_sample ? (*gyro_sample)[i] : std::nan(""));
+      if (sim) {
+        row.extra.push_back(retinal_slip(*sim, perception.dominant_index(), last_direction, t - row_t_before));
+        row.extra.push_back(jacobian_error(*sim, *controller, intrinsics));
+      }
+      row_t_before = t;
       recorder.write(row);
       for (size_t c = 0; c < archives.size() && c < images.size(); ++c)
         if (fresh[c]) archives[c].add(images[c]);
@@ -427,6 +498,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   if (options.progress) std::fprintf(stderr, "\n");
   recorder.finish();
   for (auto& a : archives) a.finish();
+  if (const std::string learned = controller->learned_state(); !learned.empty())
+    write_text(dir / "learned.json", learned);
 
   RunSummary summary;
   const auto end = std::chrono::steady_clock::now();

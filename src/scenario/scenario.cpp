@@ -5,6 +5,7 @@
 
 #include "gazelab/core/units.hpp"
 #include "gazelab/scenario/head_file.hpp"
+#include "gazelab/sim/world.hpp"
 #include "registry.hpp"
 
 namespace gazelab {
@@ -102,6 +103,46 @@ Schema<Scenario> scenario_schema() {
       .number("from_u", [](auto& d) -> double& { return d.from_u; })
       .number("to_u", [](auto& d) -> double& { return d.to_u; })
       .number("v", [](auto& d) -> double& { return d.v; });
+  Schema<DisturbanceSine> sine;
+  sine.degrees("amplitude_deg", [](auto& d) -> double& { return d.amplitude; })
+      .number(
+          "freq_hz", [](auto& d) -> double& { return d.frequency; }, 0.0, 50.0, true)
+      .number(
+          "start", [](auto& d) -> double& { return d.start; }, 0.0)
+      .number(
+          "stop", [](auto& d) -> double& { return d.stop; }, 0.0);
+  Schema<DisturbanceStep> step;
+  step.number(
+          "t", [](auto& d) -> double& { return d.t; }, 0.0)
+      .degrees("deg", [](auto& d) -> double& { return d.angle; });
+  Schema<DisturbanceSpec> disturbance;
+  disturbance
+      .custom(
+          "joint",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, DisturbanceSpec& d) {
+            d.joint = c.r.scalar<std::string>(n, k, "a joint name");
+            // A joint of the world that the head does not drive: in the MJCF, but not one of head.yaml's joints.
+            if (c.head.joint(d.joint))
+              c.r.fail(n, k,
+                       "joint " + d.joint + " is driven by head " + c.head.name + "; a disturbance moves another");
+            if (!World::describe_head(c.head.mjcf).ranges.count(d.joint))
+              c.r.fail(n, k, "the MJCF " + c.head.mjcf.string() + " has no limited hinge named '" + d.joint + "'");
+          },
+          [](YAML::Emitter& out, const DisturbanceSpec& d) { out << d.joint; })
+      .list("sines", [](auto& d) -> std::vector<DisturbanceSine>& { return d.sines; }, sine,
+            {"amplitude_deg", "freq_hz"})
+      .list("steps", [](auto& d) -> std::vector<DisturbanceStep>& { return d.steps; }, step, {"t", "deg"})
+      .number(
+          "step_time", [](auto& d) -> double& { return d.step_time; }, 0.0, 60.0, true);
+  Schema<GyroSettings> gyro;
+  gyro.number(
+          "noise_deg_s", [](auto& g) -> double& { return g.noise_deg_s; }, -1.0, 1000.0)
+      .number(
+          "stall_at", [](auto& g) -> double& { return g.stall_at; }, -1.0)
+      .choice(
+          "stall", [](auto& g) -> GyroSettings::Stall& { return g.stall; },
+          std::vector<std::pair<std::string, GyroSettings::Stall>>{{"freeze", GyroSettings::Stall::freeze},
+                                                                   {"drop", GyroSettings::Stall::drop}});
   Schema<Scenario> physics;
   physics.number(
       "timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true);
@@ -152,6 +193,26 @@ Schema<Scenario> scenario_schema() {
             distractor.read(c, n, k, s.distractor);
           },
           [distractor](YAML::Emitter& out, const Scenario& s) { distractor.write(out, s.distractor); })
+      .custom(
+          "disturbance",
+          [disturbance](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
+            disturbance.read(c, n, k, s.disturbance);
+            if (n.size() > 0 && !s.disturbance.enabled()) c.r.fail(n, k, "needs joint: the world joint it moves");
+          },
+          [disturbance](YAML::Emitter& out, const Scenario& s) {
+            if (s.disturbance.enabled())
+              disturbance.write(out, s.disturbance);
+            else
+              out << YAML::Flow << YAML::BeginMap << YAML::EndMap;  // none
+          })
+      .custom(
+          "gyro",
+          [gyro](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
+            gyro.read(c, n, k, s.gyro);
+            if (!s.head.sensor("gyro") && (s.gyro.stall_at >= 0 || s.gyro.noise_deg_s >= 0))
+              c.r.fail(n, k, "head " + s.head.name + " has no gyro (head.yaml: sensors)");
+          },
+          [gyro](YAML::Emitter& out, const Scenario& s) { gyro.write(out, s.gyro); })
       .nested(
           "cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
       .nested(
@@ -229,6 +290,10 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
                " is larger than the off-screen buffer " + std::to_string(ow) + "x" + std::to_string(oh) + " of " +
                s.head.mjcf.string() + " (<visual><global offwidth offheight>)");
   }
+  for (size_t i = 1; i < s.disturbance.steps.size(); ++i)
+    if (s.disturbance.steps[i].t < s.disturbance.steps[i - 1].t)
+      r.fail(root["disturbance"]["steps"][i]["t"], "disturbance.steps[" + std::to_string(i) + "].t",
+             "steps go in time order");
   if (s.controller_start > s.duration)
     r.fail(root["controller_start"], "controller_start", "must be at most the duration");
   // What the controller asks of the head, asked now: a head that cannot answer is refused before anything runs.

@@ -141,6 +141,35 @@ class Schema {
         [=](YAML::Emitter& out, const T& o) { shared->write(out, get(const_cast<T&>(o))); });
   }
 
+  // A list of mappings, each read by its own schema; `required` keys must be present in each.
+  template <class Get, class U>
+  Schema& list(std::string key, Get get, Schema<U> item, std::vector<std::string> required = {}) {
+    auto shared = std::make_shared<Schema<U>>(std::move(item));
+    return custom(
+        key,
+        [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
+          if (!n.IsSequence()) c.r.fail(n, k, "expected a list");
+          get(o).clear();
+          for (size_t i = 0; i < n.size(); ++i) {
+            const std::string ik = k + "[" + std::to_string(i) + "]";
+            if (!n[i].IsMap()) c.r.fail(n[i], ik, "expected a mapping");
+            for (const auto& r : required)
+              if (!n[i][r]) c.r.fail(n[i], ik, "needs " + r);
+            U u{};
+            shared->read(c, n[i], ik, u);
+            get(o).push_back(u);
+          }
+        },
+        [=](YAML::Emitter& out, const T& o) {
+          out << YAML::BeginSeq;
+          for (const auto& u : get(const_cast<T&>(o))) {
+            out << YAML::Flow;
+            shared->write(out, u);
+          }
+          out << YAML::EndSeq;
+        });
+  }
+
   // Reads the keys of map (refusing any other, except those in also_allowed) into out; keys absent keep out's value.
   void read(const ReadContext& c, const YAML::Node& map, const std::string& path, T& out,
             const std::vector<std::string>& also_allowed = {}) const {

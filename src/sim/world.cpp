@@ -69,6 +69,21 @@ MjcfFacts World::describe_head(const std::filesystem::path& head_file) {
       if (turn.norm() > 1e-6) d.view_turn[{name, mj_id2name(m, mjOBJ_CAMERA, c)}] = {-turn.dot(right), turn.dot(up)};
     }
   }
+  mj_resetData(m, data);
+  mj_forward(m, data);
+  for (int j = 0; j < m->njnt; ++j) {
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    if (!name || m->jnt_type[j] != mjJNT_HINGE) continue;
+    const Eigen::Vector3d axis(data->xaxis[3 * j], data->xaxis[3 * j + 1], data->xaxis[3 * j + 2]);
+    for (int s = 0; s < m->nsite; ++s) {
+      const char* site = mj_id2name(m, mjOBJ_SITE, s);
+      if (!site) continue;
+      const mjtNum* r = data->site_xmat + 9 * s;  // row-major: column k is site axis k in world
+      d.axis_in_site[{name, site}] = {r[0] * axis[0] + r[3] * axis[1] + r[6] * axis[2],
+                                      r[1] * axis[0] + r[4] * axis[1] + r[7] * axis[2],
+                                      r[2] * axis[0] + r[5] * axis[1] + r[8] * axis[2]};
+    }
+  }
   mj_deleteData(data);
   mj_deleteModel(m);
   return d;
@@ -103,6 +118,7 @@ World::World(const SceneSpec& spec) {
   }
   model_->opt.timestep = spec.timestep;
   data_ = mj_makeData(model_);
+  scratch_ = mj_makeData(model_);
 
   for (const auto& joint : spec.joints) {
     const int j = mj_name2id(model_, mjOBJ_JOINT, joint.c_str());
@@ -114,6 +130,7 @@ World::World(const SceneSpec& spec) {
 }
 
 World::~World() {
+  if (scratch_) mj_deleteData(scratch_);
   if (data_) mj_deleteData(data_);
   if (model_) mj_deleteModel(model_);
 }
@@ -161,6 +178,52 @@ int World::body_id(const std::string& name) const { return mj_name2id(model_, mj
 Eigen::Vector3d World::body_position(int body) const {
   const mjtNum* p = data_->xpos + 3 * body;
   return {p[0], p[1], p[2]};
+}
+
+std::optional<Eigen::Vector3d> World::gyro(const std::string& site) const {
+  const int s = mj_name2id(model_, mjOBJ_SITE, site.c_str());
+  for (int i = 0; i < model_->nsensor; ++i)
+    if (model_->sensor_type[i] == mjSENS_GYRO && model_->sensor_objid[i] == s) {
+      const mjtNum* v = data_->sensordata + model_->sensor_adr[i];
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+  return std::nullopt;
+}
+
+void World::drive_kinematic(const JointName& joint, double q, double qdot) {
+  const int j = joint_id(joint);
+  if (j < 0) throw std::invalid_argument("the model has no joint " + joint);
+  data_->qpos[model_->jnt_qposadr[j]] = q;
+  data_->qvel[model_->jnt_dofadr[j]] = qdot;
+}
+
+Eigen::MatrixXd World::image_jacobian(int camera, const Intrinsics& K, const Eigen::Vector3d& point,
+                                      const std::vector<JointName>& joints) const {
+  const double h = 1e-4;  // rad
+  auto pixel = [&](const mjData* d) {
+    const mjtNum* p = d->cam_xpos + 3 * camera;
+    const mjtNum* r = d->cam_xmat + 9 * camera;
+    const Eigen::Vector3d rel = point - Eigen::Vector3d(p[0], p[1], p[2]);
+    // OpenCV camera axes: x right (MuJoCo x), y down (-MuJoCo y), z forward (-MuJoCo z).
+    const Eigen::Vector3d c(r[0] * rel[0] + r[3] * rel[1] + r[6] * rel[2],
+                            -(r[1] * rel[0] + r[4] * rel[1] + r[7] * rel[2]),
+                            -(r[2] * rel[0] + r[5] * rel[1] + r[8] * rel[2]));
+    return K.project(c);
+  };
+  Eigen::MatrixXd J(2, joints.size());
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const int adr = model_->jnt_qposadr[joint_id(joints[i])];
+    Eigen::Vector2d side[2];
+    for (int k = 0; k < 2; ++k) {
+      mju_copy(scratch_->qpos, data_->qpos, model_->nq);
+      scratch_->qpos[adr] += k == 0 ? h : -h;
+      mj_kinematics(model_, scratch_);
+      mj_camlight(model_, scratch_);
+      side[k] = pixel(scratch_);
+    }
+    J.col(i) = (side[0] - side[1]) / (2 * h);
+  }
+  return J;
 }
 
 }  // namespace gazelab

@@ -25,6 +25,13 @@ struct Percept {
   std::optional<Eigen::Vector3d> gyro;     // rad/s, head frame
 };
 
+// A learned inverse image Jacobian, for scoring against the simulator's: joint rates per pixel rate of a camera.
+struct LearnedJacobian {
+  size_t camera = 0;
+  std::vector<JointName> joints;
+  Eigen::MatrixXd C;  // joints x 2 (rad per pixel)
+};
+
 class GazeController {
  public:
   virtual ~GazeController() = default;
@@ -32,6 +39,14 @@ class GazeController {
   // The joints its commands name; the safety layer refuses a rig that does not map them.
   virtual std::vector<JointName> required_joints() const = 0;
   virtual std::vector<JointCommand> update(const Percept& input) = 0;
+  // A gyro sample (rad/s, the gyro's frame), at the gyro's own rate between frames; commands are sent at once.
+  virtual std::vector<JointCommand> on_gyro(double /*t*/, const Eigen::Vector3d& /*omega*/) { return {}; }
+  // Named per-frame values for the log, fixed names, values after each update().
+  virtual std::vector<std::string> diagnostic_names() const { return {}; }
+  virtual std::vector<double> diagnostics() const { return {}; }
+  virtual std::optional<LearnedJacobian> learned_jacobian() const { return std::nullopt; }
+  // What it learned, as JSON text for the run folder's learned.json; empty when it learns nothing.
+  virtual std::string learned_state() const { return {}; }
 };
 
 // Commands nothing: the head holds its initial pose.

@@ -2,6 +2,7 @@
 // A head described as data (models/heads/<name>/head.yaml): what each joint moves, its cameras, sensors, rest pose.
 
 #include <any>
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -48,8 +49,12 @@ struct CameraSpec {
 
 struct SensorSpec {
   std::string name;
-  std::string kind;  // gyro, ...
-  std::string site;  // the MJCF site it sits on
+  std::string kind;          // gyro, ...
+  std::string site;          // the MJCF site it sits on
+  double rate = 100.0;       // Hz, samples per second
+  double noise_deg_s = 0.0;  // gyro: white noise per axis, std, deg/s
+  // Each head joint's rotation axis in the sensor's frame at the model's rest pose (a gyro's VOR projects on it).
+  std::map<JointName, std::array<double, 3>> joint_axes;
 };
 
 // Which joint a component asks for: the joint of `part` on `axis`; for Part::camera, of the dominant camera, of
@@ -88,7 +93,9 @@ struct HeadSpec {
   const CameraSpec& dominant() const;  // the camera marked dominant, else the first
   size_t dominant_index() const;
   const CameraSpec* camera(const std::string& name) const;
-  // The joint that answers a need, or none.
+  const SensorSpec* sensor(const std::string& kind) const;  // the first of a kind, or none
+  // The joint that answers a need, or none. A camera's joint may be a joint of both eyes (Part::eyes) on the same
+  // axis where the camera has none of its own: a common eye tilt tilts every camera.
   std::optional<JointName> find(const JointNeed& need) const;
 };
 

@@ -9,6 +9,7 @@
 
 #include "gazelab/core/head.hpp"
 #include "gazelab/scenario/components.hpp"
+#include "gazelab/sim/disturbance.hpp"
 #include "gazelab/sim/stimuli.hpp"
 
 namespace gazelab {
@@ -28,6 +29,13 @@ struct CameraSettings {
   }
 };
 
+// Faults and settings of the head's gyro in a run (simulation only).
+struct GyroSettings {
+  double noise_deg_s = -1.0;                                // white noise std per axis; < 0: the head's own (head.yaml)
+  double stall_at = -1.0;                                   // s, when the gyro fails; < 0: never
+  enum class Stall { freeze, drop } stall = Stall::freeze;  // freeze: repeats its last reading; drop: goes silent
+};
+
 struct Scenario {
   std::filesystem::path file;
   std::string name;
@@ -35,6 +43,8 @@ struct Scenario {
   std::map<JointName, double> initial_pose;  // rad
   ComponentChoice stimulus;
   DistractorSpec distractor;
+  DisturbanceSpec disturbance;  // a world joint moved along a set path (the torso under the head)
+  GyroSettings gyro;
   CameraSettings cameras;
   double timestep = 0.001;
   double latency = 0.0;

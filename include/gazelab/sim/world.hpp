@@ -6,9 +6,11 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "gazelab/core/camera.hpp"
 #include "gazelab/core/joint.hpp"
 
 namespace gazelab {
@@ -34,6 +36,8 @@ struct MjcfFacts {
   std::map<std::string, double> camera_fovy;  // rad, by camera name
   // Per (hinge, camera) it moves: how a positive move turns that camera's view, (left, up) per radian.
   std::map<std::pair<JointName, std::string>, Eigen::Vector2d> view_turn;
+  // Per (hinge, site): the hinge's axis in the site's frame at the rest pose (what a gyro on the site sees it turn).
+  std::map<std::pair<JointName, std::string>, Eigen::Vector3d> axis_in_site;
   int offscreen_width = 0;  // <visual><global offwidth offheight>
   int offscreen_height = 0;
 };
@@ -72,9 +76,18 @@ class World {
   int body_id(const std::string& name) const;    // -1 if absent
   Eigen::Vector3d body_position(int body) const;
 
+  // The gyro sensor on a site: its reading (rad/s, in the site's frame) at the last step; none if the model has none.
+  std::optional<Eigen::Vector3d> gyro(const std::string& site) const;
+  // Moves a joint that no actuator drives along a set path: position and rate, before a step.
+  void drive_kinematic(const JointName& joint, double q, double qdot);
+  // d(pixel)/d(q) of a world point in a camera (2 x joints), by finite differences of the joints at this pose.
+  Eigen::MatrixXd image_jacobian(int camera, const Intrinsics& K, const Eigen::Vector3d& point,
+                                 const std::vector<JointName>& joints) const;
+
  private:
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  mjData* scratch_ = nullptr;  // for image_jacobian's perturbed poses
   std::vector<JointName> joints_;
   std::map<JointName, std::pair<int, int>> ids_;  // joint -> (joint id, actuator id)
 };
