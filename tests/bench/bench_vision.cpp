@@ -2,8 +2,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/logpolar.hpp"
 
 namespace gazelab {
@@ -37,6 +40,37 @@ void BM_LogPolarToCorticalAllocating(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LogPolarToCorticalAllocating)->Unit(benchmark::kMicrosecond);
+
+// An orange disk sweeping over a blurred noise background, 50 frames (one period).
+std::vector<Frame> sweep_frames(int width, int height) {
+  cv::Mat coarse(16, 16, CV_8UC3);
+  cv::randu(coarse, cv::Scalar(80, 40, 20), cv::Scalar(220, 180, 90));  // BGR: blues and greens
+  cv::Mat background;
+  cv::resize(coarse, background, cv::Size(width, height), 0, 0, cv::INTER_LINEAR);
+  std::vector<Frame> frames(50);
+  for (int k = 0; k < 50; ++k) {
+    frames[k].image = background.clone();
+    const double x = width / 2.0 + 0.2 * width * std::sin(2.0 * CV_PI * k / 50.0);
+    cv::circle(frames[k].image, cv::Point(cvRound(x), height / 2 + 12), 16, cv::Scalar(0, 150, 255), cv::FILLED);
+  }
+  return frames;
+}
+
+// One frame of the colour tracker while tracking (bootstrapped first, outside the timing).
+void BM_ColourTrackerFrame(benchmark::State& state) {
+  ColourTrackerOptions options;
+  options.logpolar = state.range(0) != 0;
+  ColourTracker tracker(options);
+  const auto frames = sweep_frames(256, 256);
+  for (int k = 0; k < 50 && tracker.state() != ColourTracker::tracking; ++k) tracker.track(frames[k]);
+  if (tracker.state() != ColourTracker::tracking) state.SkipWithError("the tracker did not start");
+  size_t k = 0;
+  for (auto _ : state) {
+    const Target t = tracker.track(frames[k++ % frames.size()]);
+    benchmark::DoNotOptimize(t.pixel.data());
+  }
+}
+BENCHMARK(BM_ColourTrackerFrame)->Arg(1)->Arg(0)->ArgName("logpolar")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gazelab

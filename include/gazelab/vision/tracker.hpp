@@ -16,6 +16,9 @@ class Tracker {
   // Named per-frame values for the log (cue reliabilities, ...): fixed names, values after each track().
   virtual std::vector<std::string> diagnostic_names() const { return {}; }
   virtual std::vector<double> diagnostics() const { return {}; }
+  // The loop tells trackers whether the head is still (no joint moving): motion cues such as temporal differencing
+  // hold only then. Trackers that need no such cue ignore it.
+  virtual void set_head_still(bool /*still*/) {}
 };
 
 }  // namespace gazelab
