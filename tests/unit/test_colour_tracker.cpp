@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "gazelab/vision/colour_tracker.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 constexpr int kSize = 256;
 constexpr double kCentre = (kSize - 1) / 2.0;
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 // The test's own reading of eqs. 3 and HSI saturation, for the bins the scene's colours fall in.
 struct Bin {

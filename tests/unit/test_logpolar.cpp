@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "gazelab/vision/logpolar.hpp"
@@ -67,7 +68,7 @@ TEST(LogPolar, BrightSquareLightsTheCellThatCellOfNames) {
 TEST(LogPolar, SectorsRunFromPlusXTowardsPlusY) {
   const LogPolarSampler lp(kSize, kSize);
   const Eigen::Vector2d c = lp.centre();
-  const double rho = 80.0, step = 2.0 * M_PI / lp.sectors();
+  const double rho = 80.0, step = 2.0 * std::numbers::pi / lp.sectors();
   for (int s = 0; s < lp.sectors(); ++s) {
     const double theta = (s + 0.5) * step;
     const auto cell = lp.cell_of(c + rho * Eigen::Vector2d(std::cos(theta), std::sin(theta)));
@@ -141,6 +142,21 @@ TEST(LogPolar, RingsGrowGeometricallyOutsideTheFovea) {
     EXPECT_EQ(lp.cell_of(c + Eigen::Vector2d(b + 1e-6, 0.0))->ring, i);
     EXPECT_EQ(lp.cell_of(c + Eigen::Vector2d(b - 1e-6, 0.0))->ring, i - 1);
   }
+}
+
+TEST(LogPolar, WithoutAFoveaRingsAreSquareAndTheCentreIsBlind) {
+  LogPolarOptions o;
+  o.fovea_rings = 0;
+  const LogPolarSampler lp(kSize, kSize, o);
+  const double s = std::sin(std::numbers::pi / lp.sectors());
+  EXPECT_NEAR(lp.growth(), (1 + s) / (1 - s), 1e-12);
+  EXPECT_NEAR(lp.rho0() * std::pow(lp.growth(), lp.rings()), lp.rho_max(), 1e-9);
+  EXPECT_FALSE(lp.cell_of(lp.centre()).has_value());
+  EXPECT_EQ(lp.cell_of(lp.centre() + Eigen::Vector2d(lp.rho0() + 1e-6, 0.0))->ring, 0);
+  const cv::Scalar colour(10, 20, 30);
+  const cv::Mat cortical = lp.to_cortical(cv::Mat(kSize, kSize, CV_8UC3, colour));
+  EXPECT_EQ(cortical.at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
+  EXPECT_EQ(cortical.at<cv::Vec3b>(lp.rings() - 1, lp.sectors() - 1), cv::Vec3b(10, 20, 30));
 }
 
 TEST(LogPolar, RoundTripIsCloseInTheFovea) {
