@@ -48,7 +48,7 @@ Plant tangent_plant() {
             const Eigen::Vector2d u = M * (q - target);
             return f * Eigen::Vector2d(std::tan(u.x()), std::tan(u.y()));
           },
-          f * M};
+          f* M};
 }
 
 struct LoopResult {
@@ -207,7 +207,9 @@ Eigen::VectorXd foveating_motion(const Eigen::VectorXd& s) {
   return Eigen::Vector2d(std::atan2(s.x(), f), std::atan2(s.y(), std::hypot(s.x(), f)));
 }
 
-Eigen::VectorXd random_retinal_error(Rng& rng) { return Eigen::Vector2d(rng.uniform(-240, 240), rng.uniform(-180, 180)); }
+Eigen::VectorXd random_retinal_error(Rng& rng) {
+  return Eigen::Vector2d(rng.uniform(-240, 240), rng.uniform(-180, 180));
+}
 
 NeuralGas trained_gas(NeuralGasOptions options, int samples) {
   NeuralGas gas(2, 2, options);
@@ -301,7 +303,7 @@ double head_velocity(double t) { return kAmplitude * std::sin(2.0 * std::numbers
 struct GyroScript {
   double stall_from = std::numeric_limits<double>::infinity();  // s
   double stall_until = std::numeric_limits<double>::infinity();
-  enum class Fault { frozen, silent } fault = Fault::frozen;
+  enum class Fault { frozen, silent, nan } fault = Fault::frozen;
 };
 
 struct VorRun {
@@ -332,6 +334,8 @@ VorRun run_vor(Vor* vor, double duration, GyroScript script = {}, double slip_pe
       } else if (script.fault == GyroScript::Fault::frozen) {
         if (!have_frozen) frozen = head_velocity(t), have_frozen = true;
         vor->on_gyro(t, frozen);
+      } else if (script.fault == GyroScript::Fault::nan) {
+        vor->on_gyro(t, std::numeric_limits<double>::quiet_NaN());
       }
       next_gyro += kGyroPeriod;
     }
@@ -385,10 +389,12 @@ TEST(SensorimotorVor, FrozenGyroFadesOut) {
 
 TEST(SensorimotorVor, SilentGyroFadesOut) {
   const double stall = 2.25;
-  Vor vor;
-  const VorRun r = run_vor(&vor, 3.5, {.stall_from = stall, .fault = GyroScript::Fault::silent});
-  expect_fades(r, stall, stall + vor.options().timeout + 5 * vor.options().fade);
-  EXPECT_TRUE(vor.stalled());
+  for (const auto fault : {GyroScript::Fault::silent, GyroScript::Fault::nan}) {
+    Vor vor;
+    const VorRun r = run_vor(&vor, 3.5, {.stall_from = stall, .fault = fault});
+    expect_fades(r, stall, stall + vor.options().timeout + 5 * vor.options().fade);
+    EXPECT_TRUE(vor.stalled());
+  }
 }
 
 TEST(SensorimotorVor, WithoutStallDetectionTheFrozenValueIsHeld) {
