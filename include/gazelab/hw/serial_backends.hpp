@@ -1,8 +1,10 @@
 #pragma once
-// Serial servo backends behind Actuators: Mini SSC II and Pololu Maestro, each over a ByteTransport, with a
-// per-joint calibration from the rig file; and threads that run the device emulators on a pseudo-terminal.
+// Serial servo backends behind Actuators: Mini SSC II, Pololu Maestro and Dynamixel X series (velocity mode), each
+// over a ByteTransport, with a per-joint calibration from the rig file; and threads that run the device emulators on
+// a pseudo-terminal.
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -12,12 +14,15 @@
 
 #include "gazelab/core/actuators.hpp"
 #include "gazelab/hw/byte_transport.hpp"
+#include "gazelab/hw/dynamixel.hpp"
 #include "gazelab/hw/servo_protocols.hpp"
 
 namespace gazelab {
 
 // How one joint maps onto its channel: device value = neutral + direction * per_degree * angle_deg, or through a
-// table of (angle_deg, value) pairs (the linkage's non-linearity), linear between entries.
+// table of (angle_deg, value) pairs (the linkage's non-linearity), linear between entries. For a Dynamixel the
+// channel is the servo's ID, neutral the Present Position (ticks) at 0 deg and per_degree ticks per joint degree
+// (4096/360 when the servo drives the joint directly; times the ratio of a gear between them).
 struct JointCalibration {
   JointName joint;
   int channel = 0;
@@ -29,6 +34,9 @@ struct JointCalibration {
 
   double to_device(double angle_rad) const;
   double to_joint(double value) const;  // rad
+  // Rates through the linear calibration (a table has none): device values per second for rad/s, and back.
+  double to_device_rate(double rad_per_s) const;
+  double to_joint_rate(double per_s) const;  // rad/s
 };
 
 class SerialServoBackend : public Actuators {
@@ -46,7 +54,7 @@ class SerialServoBackend : public Actuators {
   struct Joint {
     JointCalibration cal;
     JointCapabilities caps;
-    double commanded = 0.0;  // rad, last value sent
+    double commanded = 0.0;  // rad, last value sent (velocity backends: rad/s)
     bool sent = false;
   };
   // The device value for a joint angle: clamped to the joint's limits first, then to the device's range.
@@ -82,16 +90,68 @@ class MaestroBackend : public SerialServoBackend {
   std::optional<int> device_;
 };
 
+// Dynamixel Protocol 2.0, X series in velocity mode (Operating Mode 1). The constructor sets every mapped ID up
+// (Torque Enable off, Operating Mode velocity, Goal Velocity 0, Torque Enable on, each Write's status checked) and
+// reads its Velocity Limit. Joints take velocity commands only and report position and velocity. write() sends one
+// Sync Write of Goal Velocity for every mapped joint (the ones not named keep their last rate); read() one Sync
+// Read of Present Velocity and Present Position (128..135). A missing or bad answer is a TransportError naming the
+// port (and the ID). stop() and the destructor send Goal Velocity 0: the servos' velocity loops hold them still
+// under torque; velocity mode has no position hold.
+class DynamixelBackend : public SerialServoBackend {
+ public:
+  // reply_timeout 0: 20 ms plus twice the longest reply's time on the wire at baud.
+  DynamixelBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
+                   std::vector<JointCapabilities> limits, int baud = 57600,
+                   std::chrono::milliseconds reply_timeout = std::chrono::milliseconds(0));
+  ~DynamixelBackend() override;
+  void write(const std::vector<JointCommand>& commands) override;
+  std::vector<JointState> read() override;
+  void stop() override;
+  std::chrono::milliseconds reply_timeout() const { return reply_timeout_; }
+  std::int32_t velocity_limit(const JointName& joint);  // raw units, as the servo reported it
+  long crc_errors() const { return crc_errors_; }       // bad status packets seen (each one fails its request)
+
+ private:
+  void send_goals();
+  // Sends a request and collects one status packet from each of ids, in that order; throws TransportError.
+  std::vector<dynamixel::Packet> transact(const dynamixel::Bytes& request, const std::vector<std::uint8_t>& ids,
+                                          std::size_t data_bytes, const char* what);
+  std::vector<std::int32_t> limit_;  // per joint, raw
+  std::vector<std::int32_t> goal_;   // per joint, raw, last sent
+  std::chrono::milliseconds reply_timeout_;
+  long crc_errors_ = 0;
+};
+
 // Runs a device emulator on the device end of a pty until stopped or until the host end closes.
 class EmulatorThread {
  public:
-  enum class Kind { mini_ssc, maestro };
+  enum class Kind { mini_ssc, maestro, dynamixel };
   EmulatorThread(Kind kind, std::unique_ptr<PtyTransport> device, int maestro_device = 12);
+  EmulatorThread(std::unique_ptr<PtyTransport> device, dynamixel::Bus bus);  // Kind::dynamixel
   ~EmulatorThread();
+  Kind kind() const { return kind_; }
+
+  // Protocol-neutral, in joint units through the joint's calibration (hardware in the loop): what the board was
+  // last told for the joint's channel (a position on a Mini SSC or Maestro, a rate on a Dynamixel with its torque
+  // on), none before that; and what the joint's sensors read (rad, rad/s), fed to a board that reports it (a
+  // Dynamixel's Present Position and Velocity; the others measure nothing of their own and ignore it).
+  std::optional<JointCommand> decoded_command(const JointCalibration& joint) const;
+  void report_state(const JointCalibration& joint, double position, double velocity);
+
   std::optional<int> mini_ssc_position(int servo) const;
   int maestro_target(int channel) const;
   int maestro_position(int channel) const;
-  long packets() const;
+  // Dynamixel, raw units (0.229 rpm, ticks): Goal Velocity as written (none while the torque is off or for an ID
+  // not on the bus); and the encoder readings Sync Read returns from now on (set_present of dynamixel::Bus).
+  std::optional<std::int32_t> dynamixel_goal_velocity(int id) const;
+  void dynamixel_set_present(int id, std::int32_t position, std::int32_t velocity);
+  // Runs f on the emulated bus under the emulator's lock.
+  template <class F>
+  auto with_dynamixel(F&& f) {
+    std::lock_guard lock(mutex_);
+    return f(dynamixel_);
+  }
+  long packets() const;  // command packets decoded: Mini SSC packets, Dynamixel Sync Writes
 
  private:
   void loop();
@@ -100,6 +160,7 @@ class EmulatorThread {
   mutable std::mutex mutex_;
   MiniSscDecoder mini_ssc_;
   MaestroEmulator maestro_;
+  dynamixel::Bus dynamixel_{{}};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
