@@ -11,7 +11,13 @@ namespace {
 std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, EmulatorThread::Kind kind) {
   if (!rig.actuators.emulated()) return open_serial_port(rig.actuators.port, rig.actuators.baud);
   auto pty = PtyPair::open();
-  c.board = std::make_unique<EmulatorThread>(kind, std::move(pty.device), rig.actuators.device.value_or(12));
+  if (kind == EmulatorThread::Kind::dynamixel) {
+    std::vector<int> ids;  // a bus of exactly the servos the rig maps
+    for (const auto& j : rig.actuators.joints) ids.push_back(j.channel);
+    c.board = std::make_unique<EmulatorThread>(std::move(pty.device), dynamixel::Bus(ids));
+  } else {
+    c.board = std::make_unique<EmulatorThread>(kind, std::move(pty.device), rig.actuators.device.value_or(12));
+  }
   return std::move(pty.host);
 }
 
@@ -51,6 +57,22 @@ std::vector<ActuatorBackend> build_backends() {
                .connect = on_line(EmulatorThread::Kind::maestro, [](auto line, const Rig& rig, const auto& limits) {
                  return std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
                                                          rig.actuators.device);
+               })});
+  b.push_back({.name = "dynamixel",
+               .summary = "Dynamixel Protocol 2.0, X series in velocity mode: Sync Write rates, Sync Read encoders",
+               .max_channel = dynamixel::kMaxId,
+               .min_value = -1048575,  // offset: Present Position (ticks, multi-turn) at 0 deg
+               .max_value = 1048575,
+               .neutral = 2048,  // the middle of a turn
+               .per_degree = dynamixel::kTicksPerRev / 360.0,
+               .channel_key = "id",
+               .neutral_key = "offset",
+               .tables = false,
+               .bauds = {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000},  // Baud Rate (8) 0..7
+               .drives_simulation = true,
+               .connect = on_line(EmulatorThread::Kind::dynamixel, [](auto line, const Rig& rig, const auto& limits) {
+                 return std::make_unique<DynamixelBackend>(std::move(line), rig.actuators.joints, limits,
+                                                           rig.actuators.baud);
                })});
   return b;
 }

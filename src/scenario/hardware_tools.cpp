@@ -27,6 +27,11 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
     out << "errors: 0x" << std::hex << errors << std::dec << (errors ? " (see the Maestro's error bits)" : " (none)")
         << "\n";
     for (const auto& s : maestro->read()) out << "  " << s.joint << ": " << rad2deg(s.position) << " deg\n";
+  } else if (auto* dxl = dynamic_cast<DynamixelBackend*>(c.backend.get())) {
+    out << "every servo answered (velocity mode, torque on, goal velocity 0)\n";
+    for (const auto& s : dxl->read())
+      out << "  " << s.joint << ": " << rad2deg(s.position) << " deg, " << rad2deg(s.velocity)
+          << " deg/s (velocity limit " << dxl->velocity_limit(s.joint) << " x 0.229 rpm)\n";
   } else {
     out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
   }

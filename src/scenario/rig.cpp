@@ -16,9 +16,9 @@ using detail::YamlReader;
 Schema<JointCalibration> calibration_schema(const detail::ActuatorBackend& b) {
   return Schema<JointCalibration>()
       .number(
-          "channel", [](auto& c) -> int& { return c.channel; }, 0.0, b.max_channel)
+          b.channel_key, [](auto& c) -> int& { return c.channel; }, 0.0, b.max_channel)
       .number(
-          "neutral", [](auto& c) -> double& { return c.neutral; }, b.min_value, b.max_value)
+          b.neutral_key, [](auto& c) -> double& { return c.neutral; }, b.min_value, b.max_value)
       .custom(
           "direction",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, JointCalibration& j) {
@@ -30,9 +30,10 @@ Schema<JointCalibration> calibration_schema(const detail::ActuatorBackend& b) {
           "per_degree", [](auto& c) -> double& { return c.per_degree; }, 0.0, 1000.0, true)
       .custom(
           "table",
-          [](const ReadContext& c, const YAML::Node& t, const std::string& k, JointCalibration& j) {
+          [b](const ReadContext& c, const YAML::Node& t, const std::string& k, JointCalibration& j) {
             // [] is no table: the linear calibration.
             if (!t.IsSequence() || t.size() == 1) c.r.fail(t, k, "expected [[deg, value], ...] with two or more rows");
+            if (!b.tables && t.size() > 0) c.r.fail(t, k, "the " + b.name + " backend takes a linear calibration only");
             for (const auto& row : t) {
               const Eigen::Vector2d v = c.r.pair(row, k);
               j.table.emplace_back(v.x(), v.y());
@@ -58,7 +59,7 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
       .custom(
           "baud",
           [b](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
-            a.baud = static_cast<int>(c.r.checked(n, k, 300, 4000000));
+            a.baud = static_cast<int>(c.r.checked(n, k, 300, 4500000));
             if (!b.bauds.empty() && std::find(b.bauds.begin(), b.bauds.end(), a.baud) == b.bauds.end()) {
               std::string rates;
               for (int baud : b.bauds) rates += (rates.empty() ? "" : " or ") + std::to_string(baud);
@@ -83,19 +84,24 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
        "update_period", [](auto& a) -> double& { return a.update_period; }, 0.0, 1.0, true)
       .custom(
           "joints",
-          [calibration](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
-            if (!n.IsMap() || n.size() == 0) c.r.fail(n, k, "a serial backend needs joints: {joint: {channel, ...}}");
+          [calibration, b](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
+            if (!n.IsMap() || n.size() == 0)
+              c.r.fail(n, k, "a serial backend needs joints: {joint: {" + b.channel_key + ", ...}}");
             a.joints_line = YamlReader::line(n);
             for (auto it = n.begin(); it != n.end(); ++it) {
+              // The backend's neutral and scale unless the joint says otherwise.
               JointCalibration j;
+              j.neutral = b.neutral;
+              j.per_degree = b.per_degree;
               j.joint = c.r.key(it->first, k);
               j.line = YamlReader::line(it->first);
               const std::string jk = k + "." + j.joint;
-              if (!it->second.IsMap() || !it->second["channel"]) c.r.fail(it->second, jk + ".channel", "missing");
+              const std::string& ch = b.channel_key;
+              if (!it->second.IsMap() || !it->second[ch]) c.r.fail(it->second, jk + "." + ch, "missing");
               calibration->read(c, it->second, jk, j);
               for (const auto& other : a.joints)
                 if (other.channel == j.channel)
-                  c.r.fail(it->second["channel"], jk + ".channel", "channel already used by " + other.joint);
+                  c.r.fail(it->second[ch], jk + "." + ch, ch + " already used by " + other.joint);
               a.joints.push_back(j);
             }
           },

@@ -256,6 +256,10 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   long packets_seen = 0;
   auto follow_board = [&] {
     if (!board || !sim) return;
+    // The simulated head's encoders, for a board that reports them (what its next read answers).
+    for (const auto& st : sim->drives->read())
+      for (const auto& c : rig.actuators.joints)
+        if (c.joint == st.joint) board->report_state(c, st.position, st.velocity);
     const long sent = serial->packets_sent();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (board->packets() < sent) {
@@ -265,11 +269,10 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     }
     if (sent == packets_seen) return;
     packets_seen = sent;
-    std::vector<JointCommand> pose;
+    std::vector<JointCommand> decoded;  // positions or rates, as the board's protocol carries them
     for (const auto& c : rig.actuators.joints)
-      if (auto v = board->mini_ssc_position(c.channel))
-        pose.push_back({c.joint, CommandMode::position, c.to_joint(*v)});
-    sim->drives->write(pose);
+      if (auto command = board->decoded_command(c)) decoded.push_back(*command);
+    sim->drives->write(decoded);
   };
 
   Perception perception(s, head.cameras.size(), s.cameras.width, s.cameras.height);
