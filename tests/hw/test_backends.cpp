@@ -9,6 +9,9 @@
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
 #include "gazelab/hw/serial_backends.hpp"
+#include "gazelab/hw/urdf_limits.hpp"
+#include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/scenario/rig.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "test_support.hpp"
 
@@ -149,6 +152,161 @@ TEST(Conformance, MaestroOverPty) {
     EXPECT_TRUE(eventually([&] { return std::abs(got() - expected_deg(role, deg)) <= tolerance; }))
         << role << ": " << got() << " deg";
   }
+}
+
+// Dynamixel (velocity mode) on the test dc head: its turntable (yaw, 90 deg/s) on ID 1, its tilt (pitch, 300 deg/s) on
+// ID 7 turning the other way, 100 ticks off centre, behind a 2:1 gear.
+std::filesystem::path dc_urdf() { return std::string(GAZELAB_TEST_DATA) + "/dc_head/dc_head.urdf"; }
+std::vector<JointCapabilities> dc_caps() { return capabilities_of(read_urdf_limits(dc_urdf())); }
+std::vector<JointCalibration> dynamixel_calibration() {
+  return {{.joint = "yaw", .channel = 1, .neutral = 2048, .direction = 1, .per_degree = 4096.0 / 360},
+          {.joint = "pitch", .channel = 7, .neutral = 1948, .direction = -1, .per_degree = 2 * 4096.0 / 360}};
+}
+const JointCalibration& calibration_of(const std::vector<JointCalibration>& cal, const JointName& joint) {
+  return *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == joint; });
+}
+
+TEST(DynamixelBackend, SetsTheBusUpInVelocityModeOverAPty) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  for (int id : {1, 7})
+    board.with_dynamixel([&](dynamixel::Bus& bus) {
+      EXPECT_TRUE(bus.torque(id));
+      EXPECT_EQ(bus.operating_mode(id), dynamixel::kVelocityMode);
+      EXPECT_EQ(bus.goal_velocity(id), 0);
+    });
+  EXPECT_EQ(board.packets(), 0);  // setup is Writes, not command rounds
+}
+
+// Velocity commands: what the emulator decodes is the rate sent, within half a unit of 0.229 rpm (through the
+// joint's gear); beyond the URDF's velocity limit they are clamped. Reading back: the encoder values the emulator
+// is given come back in joint units.
+const std::vector<std::pair<JointName, double>> kRates{
+    {"yaw", 12.3}, {"pitch", -47.9}, {"yaw", -250.0 /* beyond 90 deg/s: clamped */}, {"pitch", 0.4}, {"yaw", 0.0}};
+
+double expected_rate_deg(const JointName& joint, double deg_s) {
+  for (const auto& c : dc_caps())
+    if (c.joint == joint) return std::clamp(deg_s, -rad2deg(c.max_velocity), rad2deg(c.max_velocity));
+  return deg_s;
+}
+
+TEST(Conformance, DynamixelOverPty) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  const auto cal = dynamixel_calibration();
+  DynamixelBackend backend(std::move(pty.host), cal, dc_caps(), 1000000);
+  long sent = 0;
+  for (const auto& [joint, deg_s] : kRates) {
+    backend.write({{joint, CommandMode::velocity, deg2rad(deg_s)}});
+    ++sent;
+    ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
+    const auto& c = calibration_of(cal, joint);
+    const auto decoded = board.decoded_command(c);
+    ASSERT_TRUE(decoded.has_value()) << joint;
+    EXPECT_EQ(decoded->mode, CommandMode::velocity);
+    const double unit_deg_s = dynamixel::kTicksPerSecondPerUnit / c.per_degree;
+    EXPECT_NEAR(rad2deg(decoded->value), expected_rate_deg(joint, deg_s), 0.5 * unit_deg_s + 1e-9) << joint;
+  }
+  // Readback through the same calibration, to one encoder tick and one velocity unit.
+  board.report_state(calibration_of(cal, "yaw"), deg2rad(-33.3), deg2rad(17.0));
+  board.report_state(calibration_of(cal, "pitch"), deg2rad(12.34), deg2rad(-5.5));
+  const auto states = backend.read();
+  ASSERT_EQ(states.size(), 2u);
+  for (const auto& [joint, q, qd] : {std::tuple{"yaw", -33.3, 17.0}, std::tuple{"pitch", 12.34, -5.5}}) {
+    const auto it = std::find_if(states.begin(), states.end(), [&](const auto& s) { return s.joint == joint; });
+    ASSERT_NE(it, states.end());
+    const auto& c = calibration_of(cal, joint);
+    EXPECT_NEAR(rad2deg(it->position), q, 0.5 / c.per_degree + 1e-9) << joint;
+    EXPECT_NEAR(rad2deg(it->velocity), qd, 0.5 * dynamixel::kTicksPerSecondPerUnit / c.per_degree + 1e-9) << joint;
+  }
+}
+
+TEST(Conformance, DynamixelEmulatorTurnsAtTheRateWhereNothingReportsItsEncoders) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  const double start = rad2deg(backend.read()[0].position);
+  backend.write({{"yaw", CommandMode::velocity, deg2rad(60.0)}});
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(200ms);
+  const auto s = backend.read();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NEAR(rad2deg(s[0].velocity), 60.0, 0.7);
+  EXPECT_GT(rad2deg(s[0].position) - start, 60.0 * 0.15);
+  EXPECT_LT(rad2deg(s[0].position) - start, 60.0 * (elapsed + 0.05));
+  backend.stop();
+  ASSERT_TRUE(eventually([&] { return board.dynamixel_goal_velocity(1) == 0; }));
+}
+
+TEST(SerialBackends, DynamixelSilenceAndAPulledLineNameThePort) {
+  {
+    // A line that nobody answers: the first setup Write times out.
+    auto pty = PtyPair::open();
+    try {
+      DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000, 30ms);
+      FAIL() << "expected a TransportError";
+    } catch (const TransportError& e) {
+      EXPECT_NE(std::string(e.what()).find(pty.host_name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("no answer from ID 1 within 30 ms"), std::string::npos) << e.what();
+    }
+  }
+  auto pty = PtyPair::open();
+  auto board = std::make_unique<EmulatorThread>(std::move(pty.device), dynamixel::Bus({1, 7}));
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  board.reset();  // the bus is unplugged
+  try {
+    backend.read();
+    FAIL() << "expected a TransportError";
+  } catch (const TransportError& e) {
+    EXPECT_NE(std::string(e.what()).find(pty.host_name), std::string::npos) << e.what();
+  }
+}
+
+TEST(SafeActuators, RatesOnADynamixelBusGoToZeroWhenCommandsGoStale) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  double now = 0.0;
+  const auto head = load_head(std::string(GAZELAB_TEST_DATA) + "/dc_head");
+  SafeActuators safe(backend, read_urdf_limits(dc_urdf()), head.joint_names(), {"yaw"}, [&] { return now; });
+  safe.write({{"yaw", CommandMode::velocity, deg2rad(40.0)}});
+  ASSERT_TRUE(eventually([&] { return board.dynamixel_goal_velocity(1) == 29; }));         // 40 / 1.374 = 29.1
+  EXPECT_THROW(safe.write({{"yaw", CommandMode::position, 0.2}}), std::invalid_argument);  // velocity mode only
+  now = 0.2;                                                                               // no command for 200 ms
+  safe.tick();
+  EXPECT_TRUE(safe.stopped());
+  ASSERT_TRUE(eventually([&] { return board.dynamixel_goal_velocity(1) == 0; }));
+  safe.write({{"pitch", CommandMode::velocity, deg2rad(-30.0)}});
+  safe.rest();  // velocity joints rest at zero rate
+  ASSERT_TRUE(eventually([&] { return board.packets() == backend.packets_sent(); }));
+  EXPECT_EQ(board.dynamixel_goal_velocity(7), 0);
+}
+
+TEST(DynamixelRig, AnEmulatedRigConnectsAndTheShippedRigsMapFiveIds) {
+  const Rig rig = load_rig(std::string(GAZELAB_TEST_DATA) + "/dynamixel_dc_head.yaml");
+  EXPECT_EQ(rig.actuators.type, "dynamixel");
+  EXPECT_TRUE(rig.actuators.drives_simulation());
+  SerialConnection c = connect_rig(rig, dc_urdf());
+  ASSERT_TRUE(c.board);
+  EXPECT_EQ(c.board->kind(), EmulatorThread::Kind::dynamixel);
+  c.backend->write({{"yaw", CommandMode::velocity, deg2rad(-20.0)}});
+  ASSERT_TRUE(eventually([&] { return c.board->packets() == 1; }));
+  const auto decoded = c.board->decoded_command(rig.actuators.joints[0]);
+  ASSERT_TRUE(decoded.has_value());
+  EXPECT_NEAR(rad2deg(decoded->value), -20.0, 0.7);
+  for (const char* file : {"rigs/babybot_emulated.yaml", "rigs/babybot_dynamixel.yaml"}) {
+    SCOPED_TRACE(file);
+    const Rig r = load_rig(data_dir() / file);
+    EXPECT_EQ(r.actuators.type, "dynamixel");
+    EXPECT_EQ(r.actuators.baud, 1000000);
+    ASSERT_EQ(r.actuators.joints.size(), 5u);
+    for (size_t i = 0; i < 5; ++i) {
+      EXPECT_EQ(r.actuators.joints[i].channel, static_cast<int>(i) + 1);
+      EXPECT_EQ(r.actuators.joints[i].neutral, 2048);
+    }
+  }
+  EXPECT_TRUE(load_rig(data_dir() / "rigs/babybot_emulated.yaml").actuators.emulated());
 }
 
 TEST(SerialBackends, ClosedPtyGivesAClearError) {
