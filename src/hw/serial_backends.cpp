@@ -290,8 +290,9 @@ std::vector<JointState> DynamixelBackend::read() {
   for (size_t i = 0; i < joints_.size(); ++i) {
     const auto& cal = joints_[i].cal;
     const auto data = replies[i].data();
-    out.push_back(
-        {cal.joint, cal.to_joint(int32_at(data, 4)), cal.to_joint_rate(int32_at(data, 0) * kTicksPerSecondPerUnit)});
+    // (+ 0.0: a standing servo reads 0 rad/s, not -0 through a direction of -1)
+    const double rate = cal.to_joint_rate(int32_at(data, 0) * kTicksPerSecondPerUnit) + 0.0;
+    out.push_back({cal.joint, cal.to_joint(int32_at(data, 4)), rate});
   }
   return out;
 }

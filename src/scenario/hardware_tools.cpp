@@ -1,5 +1,6 @@
 #include "gazelab/scenario/hardware_tools.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ostream>
@@ -37,6 +38,43 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
   }
 }
 
+namespace {
+
+// A velocity-mode joint (a Dynamixel bus) is steered onto the angle by its encoder: a rate proportional to the error
+// (4 /s, at least 2 deg/s so that it never rounds to no motion, at most the URDF's speed), zero once within
+// a tenth of a degree (or one encoder tick).
+template <class Clock>
+bool jog_by_rate(SafeActuators& safe, const JointName& joint, double target, double reachable, double vmax, double tick,
+                 double period, const Clock& clock, std::ostream& out, const std::atomic<bool>* interrupt) {
+  auto measured = [&] {
+    for (const auto& s : safe.read())
+      if (s.joint == joint) return s.position;
+    throw std::invalid_argument("the backend reads no position for " + joint);
+  };
+  double q = measured();
+  const double deadline = clock() + std::abs(reachable - q) / vmax + 3.0;
+  const double tolerance = std::max(tick, deg2rad(0.1));
+  while (std::abs(reachable - q) > tolerance) {
+    if ((interrupt && interrupt->load()) || clock() > deadline) {
+      safe.stop();
+      out << joint << ": stopped at " << rad2deg(q) << " deg ("
+          << (clock() > deadline ? "the move overran its time" : "interrupted") << ")\n";
+      return false;
+    }
+    const double e = reachable - q;
+    const double rate = std::copysign(std::clamp(4.0 * std::abs(e), deg2rad(2.0), vmax), e);
+    safe.write({{joint, CommandMode::velocity, rate}});
+    std::this_thread::sleep_for(std::chrono::duration<double>(period));
+    q = measured();
+  }
+  safe.write({{joint, CommandMode::velocity, 0.0}});
+  out << joint << ": " << rad2deg(q) << " deg" << (reachable != target ? " (clamped to the URDF's limit)" : "")
+      << " after " << clock() << " s (velocity mode, held at zero rate)\n";
+  return true;
+}
+
+}  // namespace
+
 bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out,
                const std::atomic<bool>* interrupt) {
   // A target that is no angle (inf, nan, 1e308) would never be reached: refused before the line opens.
@@ -54,6 +92,11 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);
   const double target = deg2rad(deg);
   const double reachable = std::clamp(target, limits.at(joint).lower, limits.at(joint).upper);
+  const auto caps = c.backend->capabilities();
+  const auto cap = std::find_if(caps.begin(), caps.end(), [&](const auto& k) { return k.joint == joint; });
+  if (cap != caps.end() && !cap->position_mode && cap->velocity_mode)
+    return jog_by_rate(safe, joint, target, reachable, limits.at(joint).velocity, std::max(cap->resolution, 0.0),
+                       rig.actuators.update_period, clock, out, interrupt);
   // The ramp takes distance / speed; past that and a margin something is wrong, and the joint is stopped.
   const double deadline = std::abs(reachable - safe.sent(joint)) / limits.at(joint).velocity + 2.0;
   while (std::abs(safe.sent(joint) - reachable) > 1e-9) {

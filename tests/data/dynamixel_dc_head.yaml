@@ -1,5 +1,5 @@
 # The test dc head's turntable on an emulated Dynamixel bus (velocity mode), for the backend's tests.
-head: dc_head
+head: ./dc_head
 actuators:
   type: dynamixel
   port: emulated

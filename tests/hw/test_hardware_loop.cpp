@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "gazelab/core/error.hpp"
@@ -128,6 +129,42 @@ TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
   EXPECT_GE(lo, -0.3735 - 1e-6);
   EXPECT_LE(hi, 0.3735 + 1e-6);
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "hw/log.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+// A velocity-mode Dynamixel bus, emulated, in the loop: the pan-tilt camera on DC velocity drives, the centring
+// controller's rates sent as Sync Writes through the safety layer and decoded by the emulator to drive the simulated
+// drives, the simulated encoders read back by Sync Read. It centres the step target as in simulation, and repeats
+// byte for byte.
+TEST(HardwareLoop, EmulatedDynamixelBusCentresAStepTargetAndRepeats) {
+  const auto dir = test::scratch_dir("hil-dxl");
+  std::filesystem::copy(data_dir() / "models/heads/pantilt", dir / "head", std::filesystem::copy_options::recursive);
+  std::ofstream(dir / "head/head.yaml")
+      << "mjcf: pantilt.xml\nurdf: pantilt.urdf\njoints:\n"
+         "  pan: {part: camera, camera: cam, axis: pan, commands: [velocity, position],\n"
+         "        actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "  tilt: {part: camera, camera: cam, axis: tilt, commands: [velocity, position],\n"
+         "         actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "cameras:\n  cam: {dominant: true, width: 320, height: 240, fps: 30}\n";
+  std::ofstream(dir / "rig.yaml") << "actuators:\n  type: dynamixel\n  port: emulated\n  baud: 1000000\n"
+                                     "  update_period: 0.01\n  joints:\n    pan: {id: 1}\n"
+                                     "    tilt: {id: 2, direction: -1, offset: 1000}\ncameras: sim\n";
+  Scenario s = load_scenario(data_dir() / "scenarios/pantilt_step.yaml",
+                             {"head=" + (dir / "head").string(), "controller.mode=velocity", "record.video=false"});
+  s.rig = dir / "rig.yaml";
+  std::vector<double> error_px;
+  RunOptions options{.out_dir = dir / "a"};
+  options.on_frame = [&](const FrameRecord& r) {
+    error_px.push_back(r.row.truth[0] ? (*r.row.truth[0] - Eigen::Vector2d(159.5, 119.5)).norm() : 1e9);
+  };
+  run_scenario(s, load_rig(s.rig), options);
+  ASSERT_GE(error_px.size(), 60u);
+  EXPECT_GT(error_px[6], 70.0);  // 72 px off centre until the controller starts at 0.2 s
+  double settled = 0;
+  for (size_t k = error_px.size() - 8; k < error_px.size(); ++k) settled = std::max(settled, error_px[k]);
+  EXPECT_LE(settled, 3.0);
+  run_scenario(s, load_rig(s.rig), {.out_dir = dir / "b"});
+  EXPECT_EQ(test::read_file(dir / "a/log.csv"), test::read_file(dir / "b/log.csv"));
   std::filesystem::remove_all(dir);
 }
 

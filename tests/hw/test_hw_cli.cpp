@@ -51,6 +51,20 @@ TEST(HwCli, ErrorsNameThePortTheFileOrTheJoint) {
   EXPECT_NE(p.output.find((dir / "bad.yaml").string() + ":5: actuators.baud:"), std::string::npos) << p.output;
 }
 
+TEST(HwCli, ProbeAndJogADynamixelBusInVelocityMode) {
+  const std::string rig = std::string(GAZELAB_TEST_DATA) + "/dynamixel_dc_head.yaml";
+  auto p = test::run_gazelab("hw probe --rig " + rig);
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_NE(p.output.find("dynamixel on /dev/pts/"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("velocity mode, torque on, goal velocity 0"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("yaw: -92.1094 deg, 0 deg/s"), std::string::npos) << p.output;  // ID 3 at 2048, offset 1000
+  // A velocity-mode joint is steered onto the angle by its encoder (the emulator integrates its rate).
+  p = test::run_gazelab("hw jog --rig " + rig + " --joint yaw --deg -85");
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_TRUE(std::regex_search(p.output, std::regex(R"(yaw: -8[45](\.[0-9]+)? deg after [0-9.]+ s \(velocity mode)")))
+      << p.output;
+}
+
 TEST(HwCli, AJogToNoAngleIsRefusedAtOnce) {
   // inf was clamped to the limit the layer then never reached (it drops non-finite targets): the jog never ended.
   for (const char* deg : {"inf", "nan", "1e308", "-inf"}) {
