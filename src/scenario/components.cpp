@@ -7,6 +7,7 @@
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
+#include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/opencv_tracker.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
@@ -22,6 +23,12 @@ struct DemocraticChoice {
   std::string target = "ball";  // ball | face: blur sizes and the colour prior
   bool both_eyes = false;       // a tracker per camera (the second shares the dominant one's models)
   std::vector<std::string> disabled_cues;
+};
+
+// The colour tracker's options and on which cameras it runs (each camera bootstraps its own object model).
+struct ColourChoice {
+  ColourTrackerOptions c;
+  bool both_eyes = false;
 };
 
 struct NoOptions {};
@@ -98,6 +105,59 @@ TrackerRegistry build_trackers() {
           d.height = std::max(1, static_cast<int>(std::lround(1.0 * d.width * ctx.height / ctx.width)));
         return std::make_unique<DemocraticTracker>(d);
       });
+  using Sat = ColourTrackerOptions::Saturation;
+  r.add<ColourChoice>(
+      "colour", "Babybot's colour segmentation: HS histograms on log-polar images, bootstrapped by motion", {},
+      Schema<ColourChoice>()
+          .choice(
+              "eyes", [](auto& o) -> bool& { return o.both_eyes; },
+              std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
+          .flag("logpolar", [](auto& o) -> bool& { return o.c.logpolar; })
+          .number(
+              "width", [](auto& o) -> int& { return o.c.width; }, 8.0, 4096.0)
+          .number(
+              "rings", [](auto& o) -> int& { return o.c.sampler.rings; }, 2.0, 1024.0)
+          .number(
+              "sectors", [](auto& o) -> int& { return o.c.sampler.sectors; }, 4.0, 4096.0)
+          .number(
+              "fovea_rings", [](auto& o) -> int& { return o.c.sampler.fovea_rings; }, -1.0, 1000.0)
+          .number(
+              "hue_bins", [](auto& o) -> int& { return o.c.hue_bins; }, 2.0, 360.0)
+          .number(
+              "sat_bins", [](auto& o) -> int& { return o.c.sat_bins; }, 2.0, 100.0)
+          .choice(
+              "saturation", [](auto& o) -> Sat& { return o.c.saturation; },
+              std::vector<std::pair<std::string, Sat>>{{"hsi", Sat::hsi}, {"printed", Sat::printed}})
+          .number(
+              "min_saturation", [](auto& o) -> double& { return o.c.min_saturation; }, 0.0, 1.0)
+          .number(
+              "min_intensity", [](auto& o) -> double& { return o.c.min_intensity; }, 0.0, 255.0)
+          .number(
+              "motion_threshold", [](auto& o) -> double& { return o.c.motion_threshold; }, 0.0, 255.0)
+          .number(
+              "region_fraction", [](auto& o) -> double& { return o.c.region_fraction; }, 0.0, 1.0)
+          .number(
+              "background_rate", [](auto& o) -> double& { return o.c.background_rate; }, 0.0, 1.0)
+          .number(
+              "start_distance", [](auto& o) -> double& { return o.c.start_distance; }, 0.0, 1.0)
+          .number(
+              "min_still_frames", [](auto& o) -> int& { return o.c.min_still_frames; }, 0.0, 1e6)
+          .number(
+              "min_moving_pixels", [](auto& o) -> int& { return o.c.min_moving_pixels; }, 0.0, 1e7)
+          .number(
+              "min_contrast", [](auto& o) -> double& { return o.c.min_contrast; }, 0.0, 1e6)
+          .number(
+              "backproject_threshold", [](auto& o) -> double& { return o.c.backproject_threshold; }, 0.0, 1.0)
+          .number(
+              "min_pixels", [](auto& o) -> int& { return o.c.min_pixels; }, 1.0, 1e7)
+          .number(
+              "lost_frames", [](auto& o) -> int& { return o.c.lost_frames; }, 0.0, 1e6),
+      [](const ColourChoice& o, const TrackerContext&) -> std::unique_ptr<Tracker> {
+        return std::make_unique<ColourTracker>(o.c);
+      });
+  r.at("colour").traits.every_camera = [](const std::any& o) {
+    return std::any_cast<const ColourChoice&>(o).both_eyes;
+  };
   r.at("truth").traits.needs_truth = true;
   r.at("democratic").traits.every_camera = [](const std::any& o) {
     return std::any_cast<const DemocraticChoice&>(o).both_eyes;
@@ -345,6 +405,50 @@ StimulusRegistry build_stimuli() {
                     s.distractor = d;
                     return s;
                   });
+  using TM = ToySpec::Motion;
+  r.add<ToySpec>("toy", "a coloured ball that holds still, sweeps, jumps to random places or wanders in 3-D", {},
+                 Schema<ToySpec>()
+                     .choice(
+                         "motion", [](auto& o) -> TM& { return o.motion; },
+                         std::vector<std::pair<std::string, TM>>{
+                             {"still", TM::still}, {"sweep", TM::sweep}, {"jumps", TM::jumps}, {"wander", TM::wander}})
+                     .custom(
+                         "rgb",
+                         [](const ReadContext& c, const YAML::Node& n, const std::string& k, ToySpec& o) {
+                           if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [r, g, b] in 0..1");
+                           for (int i = 0; i < 3; ++i) o.rgb[i] = c.r.checked(n[i], k, 0.0, 1.0);
+                         },
+                         [](YAML::Emitter& out, const ToySpec& o) {
+                           out << YAML::Flow << YAML::BeginSeq << o.rgb[0] << o.rgb[1] << o.rgb[2] << YAML::EndSeq;
+                         })
+                     .number(
+                         "radius", [](auto& o) -> double& { return o.radius; }, 0.005, 0.5)
+                     .number(
+                         "distance", [](auto& o) -> double& { return o.distance; }, 0.2, 5.0)
+                     .pair("at_deg", [](auto& o) -> Eigen::Vector2d& { return o.at_deg; })
+                     .number(
+                         "amplitude_deg", [](auto& o) -> double& { return o.amplitude_deg; }, 0.0, 80.0)
+                     .number(
+                         "period", [](auto& o) -> double& { return o.period; }, 0.0, 3600.0, true)
+                     .number(
+                         "field_deg", [](auto& o) -> double& { return o.field_deg; }, 0.0, 80.0)
+                     .number(
+                         "interval", [](auto& o) -> double& { return o.interval; }, 0.0, 3600.0, true)
+                     .number(
+                         "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0)
+                     .number(
+                         "speed_deg_s", [](auto& o) -> double& { return o.speed_deg_s; }, 0.0, 500.0)
+                     .number(
+                         "depth_range", [](auto& o) -> double& { return o.depth_range; }, 0.0, 3.0)
+                     .number(
+                         "depth_period", [](auto& o) -> double& { return o.depth_period; }, 0.0, 3600.0, true),
+                 [](const ToySpec& o, const DistractorSpec& d) {
+                   StimulusSpec s;
+                   s.type = StimulusType::toy;
+                   s.toy = o;
+                   s.distractor = d;
+                   return s;
+                 });
   r.add<NoOptions>("none", "nothing to look at", {}, Schema<NoOptions>(),
                    [](const NoOptions&, const DistractorSpec& d) {
                      StimulusSpec s;

@@ -131,6 +131,11 @@ class Perception {
       disparity_ = vergence_->disparity(images[dominant_].image, images[*second_].image);
     clock.lap("vergence");
   }
+  // Whether the head is still, for trackers whose motion cues assume it.
+  void head_still(bool still) {
+    for (auto& t : trackers_)
+      if (t) t->set_head_still(still);
+  }
   const std::vector<Target>& targets() const { return targets_; }
   const std::optional<Eigen::Vector2d>& disparity() const { return disparity_; }
 
@@ -359,6 +364,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   double next_tick = now();
   double last_t = -1.0 / s.cameras.fps;
   double row_t_before = last_t;
+  bool head_still = true;
+  constexpr double kStillRate = 0.005;  // rad/s (0.3 deg/s): slower counts as still
   std::vector<Frame> images(head.cameras.size());
   std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;
@@ -414,12 +421,16 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         }
       }
       clock.lap("render");
+      perception.head_still(head_still);
       perception.see(images, fresh, clock);
       const auto& targets = perception.targets();
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
       // What the joints measure: the simulated head's sensors in simulation (an emulated one-way board only echoes).
       const auto states = sim ? sim->drives->read() : backend->read();
+      // Still: no joint turning and, with a gyro, the head not turned by anything else (the torso) either.
+      head_still = !gyro_sample || gyro_sample->norm() < kStillRate;
+      for (const auto& st : states) head_still = head_still && std::abs(st.velocity) < kStillRate;
       if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update({.t = t,
                                             .dt = t - last_t,

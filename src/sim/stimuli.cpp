@@ -38,6 +38,9 @@ std::string Stimuli::mjcf(const StimulusSpec& spec) {
        "  <material name=\"tennis_ball\" rgba=\"0.80 0.92 0.26 1\" emission=\"0.35\" specular=\"0.1\"/>\n"
        "  <material name=\"skin\" rgba=\"0.87 0.67 0.55 1\" emission=\"0.15\" specular=\"0.05\"/>\n"
        "  <material name=\"string\" rgba=\"0.9 0.9 0.9 1\"/>\n";
+  if (spec.type == StimulusType::toy)
+    x << "  <material name=\"toy\" rgba=\"" << spec.toy.rgb.x() << " " << spec.toy.rgb.y() << " " << spec.toy.rgb.z()
+      << " 1\" emission=\"0.3\" specular=\"0.1\"/>\n";
   if (spec.type == StimulusType::face) {
     // A thin slab whose front (-x, facing the head) carries the face texture unmirrored, upright.
     const double h = kFaceHalf;
@@ -87,6 +90,13 @@ std::string Stimuli::mjcf(const StimulusSpec& spec) {
            "contype=\"0\" conaffinity=\"0\"/>\n"
            "    <site name=\"target\" size=\"0.001\"/>\n  </body>\n";
       break;
+    case StimulusType::toy:
+      x << "  <body name=\"toy\" mocap=\"true\">\n"
+           "    <geom name=\"toy\" type=\"sphere\" size=\""
+        << spec.toy.radius
+        << "\" material=\"toy\" contype=\"0\" conaffinity=\"0\"/>\n"
+           "    <site name=\"target\" size=\"0.001\"/>\n  </body>\n";
+      break;
     case StimulusType::none:
       break;
   }
@@ -133,6 +143,12 @@ void Stimuli::place(World& world, const CameraPose& reference, const Intrinsics&
       walk_vel_ = Eigen::Vector2d::Zero();
       walk_t_ = 0.0;
       break;
+    case StimulusType::toy:
+      toy_mocap_ = mocap_of(world, "toy");
+      walk_pos_ = walk_vel_ = Eigen::Vector2d::Zero();
+      walk_t_ = 0.0;
+      jump_index_ = -1;
+      break;
     case StimulusType::none:
       break;
   }
@@ -154,30 +170,74 @@ Eigen::Vector2d Stimuli::face_path(double t) {
       const double a = 2.0 * std::numbers::pi * t / f.period;
       return f.centre + f.radius * Eigen::Vector2d(std::cos(a), std::sin(a));
     }
-    case PathType::random_walk: {
-      // Ornstein-Uhlenbeck velocity (1 s correlation time) with the position held inside a disc by reflection.
-      const double dt = t - walk_t_;
-      walk_t_ = t;
-      if (dt > 0.0) {
-        const double tau = 1.0;
-        const double sigma = f.speed * std::sqrt(2.0 / tau);
-        for (int i = 0; i < 2; ++i)
-          walk_vel_[i] += -walk_vel_[i] / tau * dt + sigma * std::sqrt(dt) * rng_.normal(0.0, 1.0);
-        walk_pos_ += walk_vel_ * dt;
-        const double r = walk_pos_.norm();
-        if (r > f.radius) {
-          const Eigen::Vector2d n = walk_pos_ / r;
-          walk_pos_ = n * f.radius;
-          walk_vel_ -= 2.0 * walk_vel_.dot(n) * n;
-        }
-      }
-      return f.centre + walk_pos_;
-    }
+    case PathType::random_walk:
+      return f.centre + walk(t, f.speed, f.radius);
   }
   return f.centre;
 }
 
+Eigen::Vector2d Stimuli::walk(double t, double speed, double radius) {
+  // Ornstein-Uhlenbeck velocity (1 s correlation time) with the position held inside a disc by reflection.
+  const double dt = t - walk_t_;
+  walk_t_ = t;
+  if (dt > 0.0) {
+    const double tau = 1.0;
+    const double sigma = speed * std::sqrt(2.0 / tau);
+    for (int i = 0; i < 2; ++i)
+      walk_vel_[i] += -walk_vel_[i] / tau * dt + sigma * std::sqrt(dt) * rng_.normal(0.0, 1.0);
+    walk_pos_ += walk_vel_ * dt;
+    const double r = walk_pos_.norm();
+    if (r > radius) {
+      const Eigen::Vector2d n = walk_pos_ / r;
+      walk_pos_ = n * radius;
+      walk_vel_ -= 2.0 * walk_vel_.dot(n) * n;
+    }
+  }
+  return walk_pos_;
+}
+
+Eigen::Vector3d Stimuli::direction_point(const Eigen::Vector2d& deg, double distance) const {
+  const double k = std::numbers::pi / 180.0;
+  const Eigen::Vector3d ray(std::tan(deg.x() * k), -std::tan(deg.y() * k), 1.0);
+  return reference_.position + reference_.rotation * (ray.normalized() * distance);
+}
+
+Eigen::Vector3d Stimuli::toy_position(double t) {
+  const ToySpec& y = spec_.toy;
+  switch (y.motion) {
+    case ToySpec::Motion::still:
+      return direction_point(y.at_deg, y.distance);
+    case ToySpec::Motion::sweep: {
+      const double phase = std::fmod(t / y.period, 1.0);
+      const double s = phase < 0.5 ? 4.0 * phase - 1.0 : 3.0 - 4.0 * phase;  // -1 .. 1 .. -1
+      return direction_point(y.at_deg + Eigen::Vector2d(s * y.amplitude_deg, 0.0), y.distance);
+    }
+    case ToySpec::Motion::jumps: {
+      // A new place, uniform in the disc, every interval; the first one is slid into from the disc's edge.
+      const long index = static_cast<long>(std::floor(t / y.interval));
+      while (jump_index_ < index) {
+        ++jump_index_;
+        jump_from_ = jump_index_ == 0 ? Eigen::Vector2d(-y.field_deg, 0.0) : jump_to_;
+        const double r = y.field_deg * std::sqrt(rng_.uniform(0.0, 1.0));
+        const double a = rng_.uniform(0.0, 2.0 * std::numbers::pi);
+        jump_to_ = r * Eigen::Vector2d(std::cos(a), std::sin(a));
+      }
+      double u = 1.0;
+      if (index == 0 && y.approach_time > 0) u = std::clamp(t / y.approach_time, 0.0, 1.0);
+      u = u * u * (3.0 - 2.0 * u);
+      return direction_point(y.at_deg + jump_from_ + u * (jump_to_ - jump_from_), y.distance);
+    }
+    case ToySpec::Motion::wander: {
+      const Eigen::Vector2d w = walk(t, y.speed_deg_s, y.field_deg);
+      const double d = y.distance + y.depth_range * std::sin(2.0 * std::numbers::pi * t / y.depth_period);
+      return direction_point(y.at_deg + w, d);
+    }
+  }
+  return direction_point(y.at_deg, y.distance);
+}
+
 void Stimuli::update(World& world, double t) {
+  if (toy_mocap_ >= 0) set_mocap(world, toy_mocap_, toy_position(t));
   if (step_mocap_ >= 0) {
     // Smoothstep from the approach point to the place, then still.
     const double T = spec_.step.approach_time;
@@ -200,7 +260,10 @@ Eigen::Vector3d Stimuli::target_position(const World& world) const {
   return {p[0], p[1], p[2]};
 }
 
-double Stimuli::target_radius() const { return spec_.type == StimulusType::face ? kFaceHalf : kBallRadius; }
+double Stimuli::target_radius() const {
+  if (spec_.type == StimulusType::toy) return spec_.toy.radius;
+  return spec_.type == StimulusType::face ? kFaceHalf : kBallRadius;
+}
 
 double Stimuli::pendulum_period_theory(const World& world) const {
   const mjtNum* g = world.model()->opt.gravity;

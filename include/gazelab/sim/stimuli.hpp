@@ -12,7 +12,7 @@
 
 namespace gazelab {
 
-enum class StimulusType { none, pendulum, step, face };
+enum class StimulusType { none, pendulum, step, face, toy };
 enum class PathType { line, circle, random_walk };
 
 // Positions are given where a person can check them: in pixels of the dominant (left) eye at the head's
@@ -45,6 +45,25 @@ struct FaceSpec {
   double speed = 0.15;                               // random walk: rms speed (m/s)
 };
 
+// A coloured ball (the Babybot's toys), placed by its direction from the reference camera at the initial pose, in
+// degrees (x to the image right, y up) at a distance. It holds still, sweeps back and forth, jumps to a random place
+// every interval (targets appearing for saccades), or wanders in 3-D (a random walk across and a sine in depth).
+struct ToySpec {
+  enum class Motion { still, sweep, jumps, wander } motion = Motion::still;
+  Eigen::Vector3d rgb = Eigen::Vector3d(0.90, 0.12, 0.10);  // 0..1, a saturated red
+  double radius = 0.04;                                     // m
+  double distance = 0.8;                                    // m
+  Eigen::Vector2d at_deg = Eigen::Vector2d::Zero();         // still: where; sweep, jumps, wander: the centre
+  double amplitude_deg = 20.0;                              // sweep: from -amplitude to +amplitude along x
+  double period = 4.0;                                      // s, sweep: one there-and-back
+  double field_deg = 20.0;                                  // jumps: radius of the disc it lands in; wander: bound
+  double interval = 1.5;                                    // s, jumps: between landings
+  double approach_time = 0.5;  // s, jumps: the first place is reached by sliding in (motion starts the tracker)
+  double speed_deg_s = 12.0;   // wander: rms angular speed
+  double depth_range = 0.2;    // m, wander: the distance swings by this much either way
+  double depth_period = 7.0;   // s
+};
+
 struct DistractorSpec {
   bool enabled = false;
   double distance = 0.8;
@@ -60,6 +79,7 @@ struct StimulusSpec {
   PendulumSpec pendulum;
   StepSpec step;
   FaceSpec face;
+  ToySpec toy;
   DistractorSpec distractor;
 };
 
@@ -83,6 +103,9 @@ class Stimuli {
  private:
   Eigen::Vector3d plane_point(double distance, const Eigen::Vector2d& uv) const;
   Eigen::Vector2d face_path(double t);
+  Eigen::Vector2d walk(double t, double speed, double radius);  // a bounded random walk (the face's, the toy's)
+  Eigen::Vector3d direction_point(const Eigen::Vector2d& deg, double distance) const;
+  Eigen::Vector3d toy_position(double t);
 
   StimulusSpec spec_;
   Rng rng_;
@@ -91,6 +114,9 @@ class Stimuli {
   int face_mocap_ = -1;
   int distractor_mocap_ = -1;
   int step_mocap_ = -1;
+  int toy_mocap_ = -1;
+  Eigen::Vector2d jump_from_ = Eigen::Vector2d::Zero(), jump_to_ = Eigen::Vector2d::Zero();
+  long jump_index_ = -1;
   Eigen::Vector3d step_from_ = Eigen::Vector3d::Zero(), step_to_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d walk_pos_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d walk_vel_ = Eigen::Vector2d::Zero();

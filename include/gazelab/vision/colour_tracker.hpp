@@ -38,8 +38,10 @@ struct ColourTrackerOptions {
   // Hue is undefined for greys and dark pixels: pixels with HSI saturation below min_saturation or intensity
   // (R+G+B)/3 below min_intensity (grey levels) enter no histogram and are never segmented (not in the paper). The
   // saturation test uses the HSI form whichever `saturation` bins the pixels, so both readings drop the same pixels.
-  double min_saturation = 0.15;
-  double min_intensity = 25.0;
+  // Default 0 (the paper's): dropping greys leaves a background histogram of the few saturated pixels in view, which
+  // in a grey room are the object's own still interior, and object and background can no longer be told apart.
+  double min_saturation = 0.0;
+  double min_intensity = 0.0;
   // A pixel moves when its grey level changes by more than this between consecutive working images (not given).
   double motion_threshold = 20.0;
   // Region growing from the object histogram's peak bin over 8-neighbour bins holding at least this fraction of the
