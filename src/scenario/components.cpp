@@ -1,11 +1,15 @@
 #include "gazelab/scenario/components.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <limits>
 
 #include "backends.hpp"
 #include "gazelab/control/centring_controller.hpp"
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
+#include "gazelab/control/sensorimotor_controller.hpp"
+#include "gazelab/scenario/scenario.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
@@ -199,6 +203,144 @@ Schema<ScriptSine> sine_schema() {
           [](YAML::Emitter& out, const ScriptSine& s) { out << s.stop; });
 }
 
+// The sensorimotor controller's options and the preset they started from.
+struct SensorimotorChoice {
+  SensorimotorOptions o = preset("paper");
+  std::string preset_name = "paper";
+
+  // paper: the method as the paper states it, with our choices where it is silent. best: its named departures.
+  static SensorimotorOptions preset(const std::string& name) {
+    SensorimotorOptions o;
+    // Exploration (the paper: "reduced to zero over a reasonable period"): 80 deg/s halving every 100 steps (4 s),
+    // so that each step's motion (3 deg, 12 px) stands well above the tracker's 1-2 px of jitter.
+    o.exploration.sigma0 = 80.0 * 3.141592653589793 / 180.0;
+    o.exploration.half_life = 100;
+    // The paper's C is a plain least-squares fit; its neural gas's units each give one output; its VOR has no
+    // notion of a failing gyro (it counter-rotates at the gyro's speed, whatever the gyro says).
+    o.rls.lambda_f = 1.0;
+    o.map.local_linear = false;
+    o.vor_options.timeout = std::numeric_limits<double>::infinity();
+    o.vor_options.freeze_samples = 0;
+    if (name == "best") {
+      o.rls.lambda_f = 0.98;                // forgetting: C follows the Jacobian as the pose and target change
+      o.map.local_linear = true;            // local linear units: the map interpolates between its units
+      o.vor_options.timeout = 0.04;         // a stalled gyro fades the VOR out (iCub's IMU timeout)
+      o.vor_options.freeze_samples = 5;
+    }
+    return o;
+  }
+};
+
+Schema<SensorimotorChoice> sensorimotor_schema() {
+  Schema<SensorimotorChoice> rls;
+  rls.number(
+         "p0", [](auto& c) -> double& { return c.o.rls.p0; }, 0.0, 1e12, true)
+      .number(
+          "forgetting", [](auto& c) -> double& { return c.o.rls.lambda_f; }, 0.0, 1.0, true);
+  Schema<SensorimotorChoice> exploration;
+  exploration.degrees("sigma0_deg_s", [](auto& c) -> double& { return c.o.exploration.sigma0; })
+      .number(
+          "half_life", [](auto& c) -> double& { return c.o.exploration.half_life; })
+      .degrees("floor_deg_s", [](auto& c) -> double& { return c.o.exploration.floor; });
+  Schema<SensorimotorChoice> map;
+  map.number(
+         "units", [](auto& c) -> int& { return c.o.map.units; }, 1.0, 10000.0)
+      .flag("local_linear", [](auto& c) -> bool& { return c.o.map.local_linear; })
+      .number(
+          "anneal_samples", [](auto& c) -> int& { return c.o.map.anneal_samples; }, 1.0, 1e9)
+      .number(
+          "epsilon_initial", [](auto& c) -> double& { return c.o.map.epsilon_initial; }, 0.0, 1.0)
+      .number(
+          "epsilon_final", [](auto& c) -> double& { return c.o.map.epsilon_final; }, 0.0, 1.0)
+      .number(
+          "lambda_initial", [](auto& c) -> double& { return c.o.map.lambda_initial; }, 0.0, 1e4)
+      .number(
+          "lambda_final", [](auto& c) -> double& { return c.o.map.lambda_final; }, 0.0, 1e4);
+  Schema<SensorimotorChoice> vor;
+  vor.number(
+         "gain", [](auto& c) -> double& { return c.o.vor_options.gain; }, 0.0, 2.0)
+      .flag("learn_gain", [](auto& c) -> bool& { return c.o.vor_options.learn_gain; })
+      .number(
+          "timeout", [](auto& c) -> double& { return c.o.vor_options.timeout; }, 0.0, std::nullopt, true)
+      .number(
+          "freeze_samples", [](auto& c) -> int& { return c.o.vor_options.freeze_samples; }, 0.0, 1e6)
+      .number(
+          "fade", [](auto& c) -> double& { return c.o.vor_options.fade; }, 0.0, 60.0, true);
+  return Schema<SensorimotorChoice>()
+      .custom(
+          "preset",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
+            o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
+            if (o.preset_name != "paper" && o.preset_name != "best")
+              c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
+            o.o = SensorimotorChoice::preset(o.preset_name);
+          },
+          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.preset_name; })
+      .number(
+          "gain", [](auto& c) -> double& { return c.o.gain; }, 0.0, 1000.0)
+      .flag("learn_jacobian", [](auto& c) -> bool& { return c.o.learn_jacobian; })
+      .nested(
+          "rls", [](auto& c) -> SensorimotorChoice& { return c; }, rls)
+      .nested(
+          "exploration", [](auto& c) -> SensorimotorChoice& { return c; }, exploration)
+      .number(
+          "min_change_px", [](auto& c) -> double& { return c.o.min_change_px; }, 0.0)
+      .flag("saccades", [](auto& c) -> bool& { return c.o.saccades; })
+      .flag("learn_saccades", [](auto& c) -> bool& { return c.o.learn_saccades; })
+      .number(
+          "saccade_threshold_px", [](auto& c) -> double& { return c.o.saccade_threshold_px; }, 0.0)
+      .number(
+          "foveated_px", [](auto& c) -> double& { return c.o.foveated_px; }, 0.0, std::nullopt, true)
+      .number(
+          "map_min_samples", [](auto& c) -> int& { return c.o.map_min_samples; }, 0.0, 1e9)
+      .number(
+          "max_trial_steps", [](auto& c) -> int& { return c.o.max_trial_steps; }, 1.0, 1e9)
+      .number(
+          "saccade_step_gain", [](auto& c) -> double& { return c.o.saccade_step_gain; }, 0.0, 2.0, true)
+      .number(
+          "saccade_steps", [](auto& c) -> int& { return c.o.saccade_steps; }, 1.0, 100.0)
+      .nested(
+          "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)
+      .flag("neck", [](auto& c) -> bool& { return c.o.neck; })
+      .custom(
+          "neck_pan_pd",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
+            const Eigen::Vector2d v = c.r.pair(n, k);
+            o.o.neck_pan_kp = v.x();
+            o.o.neck_pan_kd = v.y();
+          },
+          [](YAML::Emitter& out, const SensorimotorChoice& o) {
+            out << YAML::Flow << YAML::BeginSeq << o.o.neck_pan_kp << o.o.neck_pan_kd << YAML::EndSeq;
+          })
+      .custom(
+          "neck_tilt_pd",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
+            const Eigen::Vector2d v = c.r.pair(n, k);
+            o.o.neck_tilt_kp = v.x();
+            o.o.neck_tilt_kd = v.y();
+          },
+          [](YAML::Emitter& out, const SensorimotorChoice& o) {
+            out << YAML::Flow << YAML::BeginSeq << o.o.neck_tilt_kp << o.o.neck_tilt_kd << YAML::EndSeq;
+          })
+      .flag("vor", [](auto& c) -> bool& { return c.o.vor; })
+      .nested(
+          "vor_options", [](auto& c) -> SensorimotorChoice& { return c; }, vor)
+      .flag("second_eye", [](auto& c) -> bool& { return c.o.second_eye; })
+      .custom(
+          "load",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
+            std::filesystem::path file = c.r.scalar<std::string>(n, k, "a learned.json");
+            if (file.empty()) return;
+            if (file.is_relative()) {
+              const auto beside = c.r.file().parent_path() / file;
+              file = std::filesystem::exists(beside) ? beside : data_dir() / file;
+            }
+            if (!std::filesystem::is_regular_file(file)) c.r.fail(n, k, "learned state not found: " + file.string());
+            o.o.load = file.string();
+          },
+          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.o.load; });
+}
+
 ControllerRegistry build_controllers() {
   ControllerRegistry r("controller");
   r.add<NoOptions>("none", "commands nothing: the head holds its initial pose", {}, Schema<NoOptions>(),
@@ -286,6 +428,42 @@ ControllerRegistry build_controllers() {
       n.push_back(JointNeed::of(Part::neck, a).in_steps());
       n.push_back(JointNeed::of_camera(a, JointNeed::Which::other).in_steps());
     }
+    return n;
+  };
+
+  r.add<SensorimotorChoice>(
+      "sensorimotor",
+      "Metta, Gasteratos & Sandini: learned inverse Jacobian (RLS), saccade maps (neural gas), neck from the eyes, VOR",
+      {}, sensorimotor_schema(),
+      [](const SensorimotorChoice& choice, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
+        const SensorimotorOptions& o = choice.o;
+        SensorimotorController::Joints j;
+        size_t k = 0;
+        j.pan = ctx.needed.at(k++);
+        j.tilt = ctx.needed.at(k++);
+        if (o.second_eye) j.second_pan = ctx.needed.at(k++);
+        if (o.neck) {
+          j.neck_pan = ctx.needed.at(k++);
+          j.neck_tilt = ctx.needed.at(k++);
+        }
+        std::array<size_t, 2> cameras{ctx.head.dominant_index(), ctx.head.dominant_index()};
+        if (!j.second_pan.empty())
+          for (size_t c = 0; c < ctx.head.cameras.size(); ++c)
+            if (ctx.head.cameras[c].name == ctx.head.joint(j.second_pan)->camera) cameras[1] = c;
+        std::map<JointName, Eigen::Vector3d> axes;
+        if (const SensorSpec* gyro = ctx.head.sensor("gyro"))
+          for (const auto& [joint, a] : gyro->joint_axes) axes[joint] = {a[0], a[1], a[2]};
+        std::map<JointName, double> vmax;
+        for (const auto& c : ctx.caps) vmax[c.joint] = c.max_velocity;
+        return std::make_unique<SensorimotorController>(o, j, cameras, axes, vmax);
+      });
+  r.at("sensorimotor").traits.command_mode = [](const std::any&) { return CommandMode::velocity; };
+  r.at("sensorimotor").traits.needs = [](const std::any& a) {
+    const auto& o = std::any_cast<const SensorimotorChoice&>(a).o;
+    std::vector<JointNeed> n{JointNeed::of_camera(Axis::pan, JointNeed::Which::dominant),
+                             JointNeed::of_camera(Axis::tilt, JointNeed::Which::dominant)};
+    if (o.second_eye) n.push_back(JointNeed::of_camera(Axis::pan, JointNeed::Which::other));
+    if (o.neck) n.insert(n.end(), {JointNeed::of(Part::neck, Axis::pan), JointNeed::of(Part::neck, Axis::tilt)});
     return n;
   };
 

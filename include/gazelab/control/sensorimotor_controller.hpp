@@ -1,0 +1,126 @@
+#pragma once
+// The Babybot's head control (Metta, Gasteratos & Sandini, Sec. 4.2), on any head with the joints it asks for:
+//   - each eye's closed loop q̇ = -λ C s (eqs. 6-8), C its inverse image Jacobian learned by recursive least squares
+//     from C = 0 while exploration noise η(0, σ) drives the eyes (eq. 9);
+//   - saccades Δq = f(s) from a neural-gas map per eye (eq. 10), trained on (s at onset, the whole joint motion once
+//     the error is zeroed), fired when the error exceeds a threshold or a target appears;
+//   - the common eye tilt: the two eyes' tilt commands, averaged;
+//   - the neck: pan from the eyes' pans (eq. 11), tilt from the eye tilt (eq. 14), each through a PD;
+//   - a VOR: eye velocities counter-rotating the head's rotation as the gyro measures it, at the gyro's rate,
+//     fading out when the gyro stalls.
+// Everything it learns is written as learned.json and can be loaded by a later run.
+//
+// Sign conventions (head.yaml's): positive pan turns a camera's view left, positive tilt up, for both eyes. Eq. 11
+// zeroes q4 - q5 with each eye's pan signed inward (the right eye's left turn, the left eye's right turn): in these
+// signs that is zeroing q_right + q_left, the eyes' mean pan, so the neck pan follows where the eyes look. Eq. 14's
+// q̇2 = PD(q2 - q3) is stable only with q3 the eyes' tilt in the world (neck tilt plus eye tilt), where it reads
+// q̇2 = PD(eye tilt): the neck tilts to where the eyes look. Both are implemented in that reading.
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gazelab/control/gaze_controller.hpp"
+#include "gazelab/control/sensorimotor_learning.hpp"
+
+namespace gazelab {
+
+struct SensorimotorOptions {
+  double gain = 4.0;  // λ (1/s) of eq. 7; the paper gives none
+
+  // Eq. 9: learn C from C = 0 while exploring.
+  bool learn_jacobian = true;
+  RlsOptions rls;
+  ExplorationOptions exploration;  // sigma0 in rad/s
+  // Learn only from steps whose retinal change is at least this (pixels): below it the tracker's own jitter is the
+  // signal.
+  double min_change_px = 0.5;
+
+  // Eq. 10: saccades.
+  bool saccades = true;        // fire saccades from the map once it has been trained
+  bool learn_saccades = true;  // train the map on each foveation
+  double saccade_threshold_px = 20.0;  // catch-up saccade above this retinal error (the paper: fixed, empirical)
+  double foveated_px = 3.0;            // the error counted as zeroed for a training pair
+  int map_min_samples = 40;            // the map fires only after this many pairs
+  int max_trial_steps = 75;            // a trial not foveated in this many steps (3 s at 25 Hz) is dropped
+  double saccade_step_gain = 0.8;      // per frame, this share of the remaining saccade is commanded as a rate
+  int saccade_steps = 3;               // a saccade ends after this many frames, the closed loop then takes over
+  NeuralGasOptions map;
+
+  // Eqs. 11 and 14: the neck follows the eyes.
+  bool neck = false;
+  double neck_pan_kp = 2.0, neck_pan_kd = 0.0;  // 1/s, s (the paper gives none)
+  double neck_tilt_kp = 2.0, neck_tilt_kd = 0.0;
+
+  // The VOR from the gyro.
+  bool vor = false;
+  VorOptions vor_options;
+
+  bool second_eye = true;  // drive a second camera's pan as well (its own C and map); else only the dominant eye
+  std::string load;        // a learned.json to start from (empty: learn from nothing)
+};
+
+class SensorimotorController : public GazeController {
+ public:
+  struct Joints {
+    JointName pan, tilt;        // the dominant camera's
+    JointName second_pan;       // empty: none
+    JointName neck_pan, neck_tilt;  // empty: none
+  };
+  // cameras: the dominant's and (when second_pan) the second camera's index; gyro_axes: each joint's axis in the
+  // gyro's frame (head.yaml's sensors), for the VOR.
+  SensorimotorController(const SensorimotorOptions& options, const Joints& joints, std::array<size_t, 2> cameras,
+                         std::map<JointName, Eigen::Vector3d> gyro_axes, std::map<JointName, double> max_velocity);
+
+  std::string name() const override { return "sensorimotor"; }
+  std::vector<JointName> required_joints() const override;
+  std::vector<JointCommand> update(const Percept& p) override;
+  std::vector<JointCommand> on_gyro(double t, const Eigen::Vector3d& omega) override;
+  std::vector<std::string> diagnostic_names() const override;
+  std::vector<double> diagnostics() const override;
+  std::optional<LearnedJacobian> learned_jacobian() const override;
+  std::string learned_state() const override;
+
+ private:
+  // One eye's loop: its pan and the common tilt, its learned C and map, its current trial.
+  struct Eye {
+    size_t camera = 0;
+    JointName pan;
+    InverseJacobianRls rls{2, 2};
+    NeuralGas map{2, 2};
+    std::optional<Eigen::Vector2d> last_s, last_q;
+    bool had_target = false;
+    // A trial: from an error above threshold (or a new target) to the error zeroed.
+    bool in_trial = false;
+    int trial_steps = 0;
+    Eigen::Vector2d s0 = Eigen::Vector2d::Zero(), q0 = Eigen::Vector2d::Zero();
+    int saccade_left = 0;  // frames of saccade still to command
+    bool landing = false;  // the saccade's last frame was commanded: the next frame shows where it landed
+    Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+    Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
+    bool valid = false;
+  };
+  void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now);
+  std::vector<JointCommand> commands(double t);
+  void load(const std::string& file);
+
+  SensorimotorOptions o_;
+  Joints joints_;
+  std::vector<Eye> eyes_;
+  ExplorationNoise noise_;
+  std::map<JointName, Eigen::Vector3d> axes_;
+  std::map<JointName, double> vmax_;
+  std::map<JointName, Vor> vor_;
+  PdOnDifference neck_pan_pd_, neck_tilt_pd_;
+  double neck_pan_rate_ = 0.0, neck_tilt_rate_ = 0.0;
+  double tilt_rate_ = 0.0, pan_rate_ = 0.0, second_rate_ = 0.0;
+  // Events of this frame, for the log (nan when none).
+  double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
+  double deg_per_px_ = 0.0;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,221 @@
+#include "gazelab/control/sensorimotor_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace gazelab {
+
+SensorimotorController::SensorimotorController(const SensorimotorOptions& options, const Joints& joints,
+                                               std::array<size_t, 2> cameras,
+                                               std::map<JointName, Eigen::Vector3d> gyro_axes,
+                                               std::map<JointName, double> max_velocity)
+    : o_(options),
+      joints_(joints),
+      noise_(3, options.exploration),
+      axes_(std::move(gyro_axes)),
+      vmax_(std::move(max_velocity)),
+      neck_pan_pd_(options.neck_pan_kp, options.neck_pan_kd),
+      neck_tilt_pd_(options.neck_tilt_kp, options.neck_tilt_kd) {
+  Eye first;
+  first.camera = cameras[0];
+  first.pan = joints.pan;
+  eyes_.push_back(first);
+  if (!joints.second_pan.empty()) {
+    Eye second;
+    second.camera = cameras[1];
+    second.pan = joints.second_pan;
+    eyes_.push_back(second);
+  }
+  for (auto& e : eyes_) {
+    e.rls = InverseJacobianRls(2, 2, o_.rls);
+    e.map = NeuralGas(2, 2, o_.map);
+  }
+  if (o_.vor)
+    for (const auto& j : {joints.pan, joints.tilt, joints.second_pan})
+      if (!j.empty()) {
+        if (!axes_.count(j)) throw std::invalid_argument("the VOR needs joint " + j + "'s axis in the gyro's frame");
+        vor_.emplace(j, Vor(o_.vor_options));
+      }
+  if (!o_.load.empty()) load(o_.load);
+}
+
+std::vector<JointName> SensorimotorController::required_joints() const {
+  std::vector<JointName> out{joints_.pan, joints_.tilt};
+  if (!joints_.second_pan.empty()) out.push_back(joints_.second_pan);
+  if (o_.neck) out.insert(out.end(), {joints_.neck_pan, joints_.neck_tilt});
+  return out;
+}
+
+void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now) {
+  const bool dominant = &eye == &eyes_.front();
+  eye.valid = eye.camera < p.targets.size() && p.targets[eye.camera].valid && eye.camera < p.cameras.size();
+  if (!eye.valid) {
+    eye.last_s.reset();
+    eye.had_target = false;
+    eye.in_trial = false;
+    eye.saccade_left = 0;
+    eye.landing = false;
+    eye.rate.setZero();
+    return;
+  }
+  const Intrinsics& K = p.cameras[eye.camera];
+  const Eigen::Vector2d s = p.targets[eye.camera].pixel - K.centre();
+  const double error_deg = std::atan(s.norm() / K.fx) * 180.0 / 3.141592653589793;
+  // Eq. 9's learning: the step just made, as (Δs, Δq).
+  if (learn_now && eye.last_s && eye.last_q && (s - *eye.last_s).norm() >= o_.min_change_px)
+    eye.rls.update(s - *eye.last_s, q - *eye.last_q);
+  eye.last_s = s;
+  eye.last_q = q;
+
+  // A saccade just ended: where it landed.
+  if (eye.landing && dominant) landing_deg_ = error_deg;
+  eye.landing = false;
+  // The trial: a training pair once the error is zeroed (eq. 10).
+  if (eye.in_trial) {
+    ++eye.trial_steps;
+    if (s.norm() < o_.foveated_px) {
+      if (o_.learn_saccades) eye.map.train(eye.s0, q - eye.q0);
+      if (dominant) foveate_steps_ = eye.trial_steps;
+      eye.in_trial = false;
+    } else if (eye.trial_steps > o_.max_trial_steps) {
+      eye.in_trial = false;
+    }
+  }
+  if (!eye.in_trial && (s.norm() > o_.saccade_threshold_px || !eye.had_target)) {
+    eye.in_trial = true;
+    eye.trial_steps = 0;
+    eye.s0 = s;
+    eye.q0 = q;
+    if (dominant) onset_ = 1.0;
+    if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
+      eye.goal = q + eye.map.predict(s);
+      eye.saccade_left = o_.saccade_steps;
+    }
+  }
+  eye.had_target = true;
+
+  if (eye.saccade_left > 0) {
+    // The map's motion, commanded as rates over the next frames (the joints take velocities).
+    const double dt = p.dt > 0 ? p.dt : 0.04;
+    eye.rate = o_.saccade_step_gain * (eye.goal - q) / dt;
+    eye.landing = --eye.saccade_left == 0;
+  } else {
+    eye.rate = -o_.gain * eye.rls.C() * s;  // eqs. 6-7
+  }
+}
+
+std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
+  landing_deg_ = foveate_steps_ = std::nan("");
+  onset_ = 0.0;
+  auto at = [&](const JointName& j) {
+    for (const auto& st : p.joints)
+      if (st.joint == j) return st.position;
+    return 0.0;
+  };
+  const double tilt = at(joints_.tilt);
+  // C is learned while nothing but the eyes turns the view (the paper's first stage: the neck still).
+  const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.01);
+  const bool learn_now = o_.learn_jacobian && head_still;
+  for (auto& e : eyes_) run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now);
+
+  const Eye& first = eyes_.front();
+  pan_rate_ = first.rate[0];
+  tilt_rate_ = first.rate[1];
+  second_rate_ = first.rate[0];  // a second eye without a target of its own turns with the first
+  if (eyes_.size() > 1 && eyes_[1].valid) {
+    second_rate_ = eyes_[1].rate[0];
+    tilt_rate_ = first.valid ? 0.5 * (first.rate[1] + eyes_[1].rate[1]) : eyes_[1].rate[1];  // averaged (Sec. 4.2)
+  }
+  sigma_ = 0.0;
+  if (o_.learn_jacobian) {
+    sigma_ = noise_.sigma();
+    const Eigen::VectorXd eta = noise_.next();
+    pan_rate_ += eta[0];
+    tilt_rate_ += eta[1];
+    second_rate_ += eta[2];
+  }
+  if (o_.neck) {
+    const double mean_pan = eyes_.size() > 1 ? 0.5 * (at(joints_.pan) + at(joints_.second_pan)) : at(joints_.pan);
+    neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);  // eq. 11
+    neck_tilt_rate_ = neck_tilt_pd_.update(tilt, 0.0, p.dt);    // eq. 14
+  }
+  return commands(p.t);
+}
+
+std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen::Vector3d& omega) {
+  if (vor_.empty()) return {};
+  for (auto& [joint, vor] : vor_) vor.on_gyro(t, Vor::project(omega, axes_.at(joint)));
+  return commands(t);
+}
+
+std::vector<JointCommand> SensorimotorController::commands(double t) {
+  std::vector<JointCommand> out;
+  auto add = [&](const JointName& j, double rate) {
+    if (j.empty()) return;
+    if (auto v = vor_.find(j); v != vor_.end()) rate += v->second.command(t);
+    if (auto m = vmax_.find(j); m != vmax_.end() && m->second > 0) rate = std::clamp(rate, -m->second, m->second);
+    out.push_back({j, CommandMode::velocity, rate});
+  };
+  add(joints_.pan, pan_rate_);
+  add(joints_.tilt, tilt_rate_);
+  add(joints_.second_pan, second_rate_);
+  if (o_.neck) {
+    add(joints_.neck_pan, neck_pan_rate_);
+    add(joints_.neck_tilt, neck_tilt_rate_);
+  }
+  return out;
+}
+
+std::vector<std::string> SensorimotorController::diagnostic_names() const {
+  return {"exploration_sigma",   "jacobian_samples", "map_samples", "saccade_onset",
+          "saccade_landing_deg", "foveate_steps",    "vor_weight",  "vor_gain"};
+}
+
+std::vector<double> SensorimotorController::diagnostics() const {
+  const Eye& e = eyes_.front();
+  const Vor* vor = vor_.empty() ? nullptr : &vor_.at(joints_.pan);
+  return {sigma_,
+          static_cast<double>(e.rls.samples()),
+          static_cast<double>(e.map.samples()),
+          onset_,
+          landing_deg_,
+          foveate_steps_,
+          vor ? vor->weight() : std::nan(""),
+          vor ? vor->gain() : std::nan("")};
+}
+
+std::optional<LearnedJacobian> SensorimotorController::learned_jacobian() const {
+  const Eye& e = eyes_.front();
+  return LearnedJacobian{e.camera, {joints_.pan, joints_.tilt}, e.rls.C()};
+}
+
+std::string SensorimotorController::learned_state() const {
+  nlohmann::ordered_json j;
+  j["controller"] = "sensorimotor";
+  j["eyes"] = nlohmann::json::array();
+  for (const auto& e : eyes_)
+    j["eyes"].push_back({{"pan", e.pan}, {"tilt", joints_.tilt}, {"jacobian", e.rls.to_json()}, {"map", e.map.to_json()}});
+  if (!vor_.empty()) j["vor_gain"] = vor_.at(joints_.pan).gain();
+  return j.dump(1) + "\n";
+}
+
+void SensorimotorController::load(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument("cannot read " + file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+    const auto& eyes = j.at("eyes");
+    for (size_t i = 0; i < eyes_.size() && i < eyes.size(); ++i) {
+      eyes_[i].rls = InverseJacobianRls::from_json(eyes[i].at("jacobian"));
+      eyes_[i].map = NeuralGas::from_json(eyes[i].at("map"));
+    }
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(file + ": not a sensorimotor controller's learned.json (" + e.what() + ")");
+  }
+}
+
+}  // namespace gazelab
