@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import learning  # noqa: E402
 import metrics  # noqa: E402
 from head import Head  # noqa: E402
 
@@ -122,6 +123,21 @@ def compute_metrics(run):
         m["oscillation"]["signal"] = f"gaze ({_gaze_label(gaze_joints)}) against target direction, deg"
     if run.has(run.cam("est_x"), run.cam("truth_x")):
         m["tracking"] = metrics.tracking(*(run[run.cam(c)] for c in ("est_x", "est_y", "truth_x", "truth_y")))
+    ctrl = run.scenario.get("controller", {}) or {}
+    if run.has("jacobian_error", "jacobian_samples"):
+        m["learning"] = {"jacobian_error_at_steps": learning.jacobian_errors(run["jacobian_samples"],
+                                                                             run["jacobian_error"])}
+    if run.has("saccade_onset", "map_samples", run.cam("gaze_err_deg")):
+        trials = learning.saccade_trials(run["saccade_onset"], run["map_samples"], run[run.cam("gaze_err_deg")],
+                                         int(ctrl.get("map_min_samples", 40)))
+        m["saccades_learned"] = learning.saccade_summary(trials)
+    pan = run.head.camera_joint("pan")
+    if run.has("gyro_z", "retinal_slip_deg_s") and ctrl.get("vor") and run.logs(pan):
+        eye_rate = np.gradient(run[f"{pan}_pos"], t)
+        sines = (run.scenario.get("disturbance") or {}).get("sines") or [{}]
+        window = (float(sines[0].get("start", 0.0)), float(sines[0].get("stop", t[-1])))
+        m["vor"] = learning.vor(t, np.degrees(run["gyro_z"]), eye_rate, run["retinal_slip_deg_s"],
+                                on_from=float(ctrl.get("vor_from", 0.0)) or None, window=window)
     found = []
     for joint in run.head.gaze_joints():
         if run.logs(joint):

@@ -117,8 +117,9 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   };
   const double tilt = at(joints_.tilt);
   // C is learned while nothing but the eyes turns the view (the paper's first stage: the neck still).
-  const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.01);
-  const bool learn_now = o_.learn_jacobian && head_still;
+  const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, well above the gyro's noise
+  if (o_.learn_jacobian && noise_.sigma() < o_.learn_until_sigma) jacobian_done_ = true;
+  const bool learn_now = o_.learn_jacobian && !jacobian_done_ && head_still;
   for (auto& e : eyes_) run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now);
 
   const Eye& first = eyes_.front();
@@ -130,7 +131,8 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     tilt_rate_ = first.valid ? 0.5 * (first.rate[1] + eyes_[1].rate[1]) : eyes_[1].rate[1];  // averaged (Sec. 4.2)
   }
   sigma_ = 0.0;
-  if (o_.learn_jacobian) {
+  // Exploration while there is something to learn from: a target in view.
+  if (o_.learn_jacobian && !jacobian_done_ && first.valid) {
     sigma_ = noise_.sigma();
     const Eigen::VectorXd eta = noise_.next();
     pan_rate_ += eta[0];
@@ -155,7 +157,10 @@ std::vector<JointCommand> SensorimotorController::commands(double t) {
   std::vector<JointCommand> out;
   auto add = [&](const JointName& j, double rate) {
     if (j.empty()) return;
-    if (auto v = vor_.find(j); v != vor_.end()) rate += v->second.command(t);
+    if (auto v = vor_.find(j); v != vor_.end()) {
+      const double vor = v->second.command(t);
+      if (t >= o_.vor_from) rate += vor;
+    }
     if (auto m = vmax_.find(j); m != vmax_.end() && m->second > 0) rate = std::clamp(rate, -m->second, m->second);
     out.push_back({j, CommandMode::velocity, rate});
   };
@@ -177,14 +182,9 @@ std::vector<std::string> SensorimotorController::diagnostic_names() const {
 std::vector<double> SensorimotorController::diagnostics() const {
   const Eye& e = eyes_.front();
   const Vor* vor = vor_.empty() ? nullptr : &vor_.at(joints_.pan);
-  return {sigma_,
-          static_cast<double>(e.rls.samples()),
-          static_cast<double>(e.map.samples()),
-          onset_,
-          landing_deg_,
-          foveate_steps_,
-          vor ? vor->weight() : std::nan(""),
-          vor ? vor->gain() : std::nan("")};
+  return {
+      sigma_,         static_cast<double>(e.rls.samples()), static_cast<double>(e.map.samples()), onset_, landing_deg_,
+      foveate_steps_, vor ? vor->weight() : std::nan(""),   vor ? vor->gain() : std::nan("")};
 }
 
 std::optional<LearnedJacobian> SensorimotorController::learned_jacobian() const {
@@ -197,7 +197,8 @@ std::string SensorimotorController::learned_state() const {
   j["controller"] = "sensorimotor";
   j["eyes"] = nlohmann::json::array();
   for (const auto& e : eyes_)
-    j["eyes"].push_back({{"pan", e.pan}, {"tilt", joints_.tilt}, {"jacobian", e.rls.to_json()}, {"map", e.map.to_json()}});
+    j["eyes"].push_back(
+        {{"pan", e.pan}, {"tilt", joints_.tilt}, {"jacobian", e.rls.to_json()}, {"map", e.map.to_json()}});
   if (!vor_.empty()) j["vor_gain"] = vor_.at(joints_.pan).gain();
   return j.dump(1) + "\n";
 }

@@ -9,8 +9,8 @@
 #include "gazelab/control/partitioned_controller.hpp"
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/control/sensorimotor_controller.hpp"
-#include "gazelab/scenario/scenario.hpp"
 #include "gazelab/core/units.hpp"
+#include "gazelab/scenario/scenario.hpp"
 #include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/opencv_tracker.hpp"
@@ -222,9 +222,8 @@ struct SensorimotorChoice {
     o.vor_options.timeout = std::numeric_limits<double>::infinity();
     o.vor_options.freeze_samples = 0;
     if (name == "best") {
-      o.rls.lambda_f = 0.98;                // forgetting: C follows the Jacobian as the pose and target change
-      o.map.local_linear = true;            // local linear units: the map interpolates between its units
-      o.vor_options.timeout = 0.04;         // a stalled gyro fades the VOR out (iCub's IMU timeout)
+      o.map.local_linear = true;     // local linear units: the map interpolates between its units
+      o.vor_options.timeout = 0.04;  // a stalled gyro fades the VOR out (iCub's IMU timeout)
       o.vor_options.freeze_samples = 5;
     }
     return o;
@@ -239,8 +238,7 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           "forgetting", [](auto& c) -> double& { return c.o.rls.lambda_f; }, 0.0, 1.0, true);
   Schema<SensorimotorChoice> exploration;
   exploration.degrees("sigma0_deg_s", [](auto& c) -> double& { return c.o.exploration.sigma0; })
-      .number(
-          "half_life", [](auto& c) -> double& { return c.o.exploration.half_life; })
+      .number("half_life", [](auto& c) -> double& { return c.o.exploration.half_life; })
       .degrees("floor_deg_s", [](auto& c) -> double& { return c.o.exploration.floor; });
   Schema<SensorimotorChoice> map;
   map.number(
@@ -285,6 +283,7 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           "exploration", [](auto& c) -> SensorimotorChoice& { return c; }, exploration)
       .number(
           "min_change_px", [](auto& c) -> double& { return c.o.min_change_px; }, 0.0)
+      .degrees("learn_until_sigma_deg_s", [](auto& c) -> double& { return c.o.learn_until_sigma; })
       .flag("saccades", [](auto& c) -> bool& { return c.o.saccades; })
       .flag("learn_saccades", [](auto& c) -> bool& { return c.o.learn_saccades; })
       .number(
@@ -323,6 +322,8 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
             out << YAML::Flow << YAML::BeginSeq << o.o.neck_tilt_kp << o.o.neck_tilt_kd << YAML::EndSeq;
           })
       .flag("vor", [](auto& c) -> bool& { return c.o.vor; })
+      .number(
+          "vor_from", [](auto& c) -> double& { return c.o.vor_from; }, 0.0)
       .nested(
           "vor_options", [](auto& c) -> SensorimotorChoice& { return c; }, vor)
       .flag("second_eye", [](auto& c) -> bool& { return c.o.second_eye; })
@@ -614,6 +615,8 @@ StimulusRegistry build_stimuli() {
                          "interval", [](auto& o) -> double& { return o.interval; }, 0.0, 3600.0, true)
                      .number(
                          "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0)
+                     .number(
+                         "first_hold", [](auto& o) -> double& { return o.first_hold; }, 0.0, 3600.0)
                      .number(
                          "speed_deg_s", [](auto& o) -> double& { return o.speed_deg_s; }, 0.0, 500.0)
                      .number(

@@ -429,7 +429,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       // What the joints measure: the simulated head's sensors in simulation (an emulated one-way board only echoes).
       const auto states = sim ? sim->drives->read() : backend->read();
       // Still: no joint turning and, with a gyro, the head not turned by anything else (the torso) either.
-      head_still = !gyro_sample || gyro_sample->norm() < kStillRate;
+      head_still = !gyro_sample || gyro_sample->norm() < std::max(kStillRate, 4.0 * std::sqrt(3.0) * gyro_noise);
       for (const auto& st : states) head_still = head_still && std::abs(st.velocity) < kStillRate;
       if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update({.t = t,

@@ -214,7 +214,7 @@ Eigen::Vector3d Stimuli::toy_position(double t) {
     }
     case ToySpec::Motion::jumps: {
       // A new place, uniform in the disc, every interval; the first one is slid into from the disc's edge.
-      const long index = static_cast<long>(std::floor(t / y.interval));
+      const long index = t < y.first_hold ? 0 : static_cast<long>(std::floor((t - y.first_hold) / y.interval));
       while (jump_index_ < index) {
         ++jump_index_;
         jump_from_ = jump_index_ == 0 ? Eigen::Vector2d(-y.field_deg, 0.0) : jump_to_;

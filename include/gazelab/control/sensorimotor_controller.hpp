@@ -39,10 +39,13 @@ struct SensorimotorOptions {
   // Learn only from steps whose retinal change is at least this (pixels): below it the tracker's own jitter is the
   // signal.
   double min_change_px = 0.5;
+  // The first stage ends with its exploration: once σ falls below this (rad/s), C is no longer learned. Pairs taken
+  // later are dominated by the closed loop and by targets that move on their own, which bias C towards 0.
+  double learn_until_sigma = 0.035;
 
   // Eq. 10: saccades.
-  bool saccades = true;        // fire saccades from the map once it has been trained
-  bool learn_saccades = true;  // train the map on each foveation
+  bool saccades = true;                // fire saccades from the map once it has been trained
+  bool learn_saccades = true;          // train the map on each foveation
   double saccade_threshold_px = 20.0;  // catch-up saccade above this retinal error (the paper: fixed, empirical)
   double foveated_px = 3.0;            // the error counted as zeroed for a training pair
   int map_min_samples = 40;            // the map fires only after this many pairs
@@ -58,6 +61,7 @@ struct SensorimotorOptions {
 
   // The VOR from the gyro.
   bool vor = false;
+  double vor_from = 0.0;  // s: the VOR acts from then on (a run can show the eyes without it first)
   VorOptions vor_options;
 
   bool second_eye = true;  // drive a second camera's pan as well (its own C and map); else only the dominant eye
@@ -67,8 +71,8 @@ struct SensorimotorOptions {
 class SensorimotorController : public GazeController {
  public:
   struct Joints {
-    JointName pan, tilt;        // the dominant camera's
-    JointName second_pan;       // empty: none
+    JointName pan, tilt;            // the dominant camera's
+    JointName second_pan;           // empty: none
     JointName neck_pan, neck_tilt;  // empty: none
   };
   // cameras: the dominant's and (when second_pan) the second camera's index; gyro_axes: each joint's axis in the
@@ -120,7 +124,7 @@ class SensorimotorController : public GazeController {
   double tilt_rate_ = 0.0, pan_rate_ = 0.0, second_rate_ = 0.0;
   // Events of this frame, for the log (nan when none).
   double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
-  double deg_per_px_ = 0.0;
+  bool jacobian_done_ = false;
 };
 
 }  // namespace gazelab

@@ -36,5 +36,5 @@ cameras:
   left_eye: {dominant: true, width: 256, height: 256, fps: 25, projection: pinhole, log_prefix: left}
   right_eye: {width: 256, height: 256, fps: 25, projection: pinhole, log_prefix: right}
 sensors:
-  gyro: {kind: gyro, site: imu}
+  gyro: {kind: gyro, site: imu, rate: 200, noise_deg_s: 0.2}
 rest: {}

@@ -1,0 +1,10 @@
+# Babybot, Fig. 6: the head still, a red toy passing back and forth in front of it (20 deg either way, 4 s there and
+# back). The colour tracker bootstraps from the motion (temporal differencing while the head is still), builds the
+# object and background HS histograms (14 x 10, HSI saturation) and then segments by back-projection; the estimate
+# is the segmented region's centroid, computed in Cartesian coordinates of the log-polar cells.
+name: babybot_segmentation
+head: babybot
+duration: 12.0
+stimulus: {type: toy, motion: sweep, amplitude_deg: 20, period: 4, distance: 0.8}
+tracker: {type: colour}
+controller: {type: none}
