@@ -1,0 +1,161 @@
+// The Babybot head (models/heads/babybot/) and its parts, run through the shipped scenarios, judged on the
+// simulator's ground truth: colour segmentation with the head still, the inverse image Jacobian learned from C = 0,
+// the VOR against a turning torso and a stalled gyro, the same learning through an emulated Dynamixel bus, and the
+// parts crossing heads (DI on the Babybot, the colour tracker on uc9). Each behaviour has its switched-off twin.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scenario_trace.hpp"
+
+namespace gazelab {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// Share of the frames with the target in view whose estimate lies within max_deg of it (the dominant camera).
+double share_within(const test::ScenarioTrace& tr, const std::string& prefix, double max_deg) {
+  const auto& c = tr.scenario.cameras;
+  const double f = 0.5 * c.height / std::tan(0.5 * tr.scenario.head.dominant().fovy);
+  int in_view = 0, close = 0;
+  for (size_t k = 0; k < tr.size(); ++k) {
+    const double tx = tr[prefix + "_truth_x"][k], ty = tr[prefix + "_truth_y"][k];
+    if (std::isnan(tx)) continue;
+    ++in_view;
+    const double ex = tr[prefix + "_est_x"][k], ey = tr[prefix + "_est_y"][k];
+    if (!std::isnan(ex) && std::atan(std::hypot(ex - tx, ey - ty) / f) * kDeg <= max_deg) ++close;
+  }
+  return in_view ? static_cast<double>(close) / in_view : 0.0;
+}
+
+TEST(Babybot, TheColourTrackerHoldsThePassingToyWithTheHeadStill) {
+  const auto tr = test::run_trace("babybot_segmentation.yaml");
+  EXPECT_GE(share_within(tr, "left", 2.0), 0.9);
+  // The object's histogram and the background's are told apart: the start condition's distance, at the end.
+  EXPECT_GE(tr["colour_distance"].back(), 0.5);
+  EXPECT_EQ(tr["colour_state"].back(), 1.0);
+}
+
+TEST(Babybot, WithTheHeadNeverStillTheColourTrackerNeverStarts) {
+  // The twin: the torso turns from the start, so motion never bootstraps the object's histogram.
+  const auto tr = test::run_trace(
+      "babybot_segmentation.yaml",
+      {"disturbance={joint: torso_yaw, sines: [{amplitude_deg: 5, freq_hz: 0.3, start: 0, stop: 100}]}"});
+  EXPECT_LT(share_within(tr, "left", 2.0), 0.9);
+  EXPECT_EQ(tr["colour_state"].back(), 0.0);
+}
+
+// The learned C's error against the simulator's inverse Jacobian once `steps` learning steps are done.
+double error_after(const test::ScenarioTrace& tr, double steps) {
+  for (size_t k = 0; k < tr.size(); ++k)
+    if (tr["jacobian_samples"][k] >= steps && !std::isnan(tr["jacobian_error"][k])) return tr["jacobian_error"][k];
+  return std::nan("");
+}
+
+TEST(Babybot, TheInverseJacobianIsLearnedFromZero) {
+  // Past the paper (Cartesian centroid): Fig. 8's "stable after about ten steps, precise after about 200".
+  const auto best = test::run_trace("babybot_jacobian_best.yaml");
+  EXPECT_LT(error_after(best, 10), 0.3);
+  EXPECT_LT(error_after(best, 200), 0.1);
+  // The paper's own preset, on the log-polar centroid: stable after ten steps too; its 200-step figure (about
+  // 0.15 here) is bounded by the log-polar centroid's bias, not by the learning.
+  const auto paper = test::run_trace("babybot_jacobian.yaml");
+  EXPECT_LT(error_after(paper, 10), 0.3);
+  EXPECT_LT(error_after(paper, 200), 0.25);
+}
+
+TEST(Babybot, WithoutExplorationNothingIsLearned) {
+  // The twin: from C = 0 and no exploration the eyes never move, so no pair is ever taken and C stays 0.
+  const auto tr = test::run_trace("babybot_jacobian_best.yaml", {"controller.exploration.sigma0_deg_s=0"});
+  EXPECT_TRUE(std::isnan(error_after(tr, 200)));
+  EXPECT_GE(tr["jacobian_error"].back(), 0.99);
+}
+
+TEST(Babybot, TheInverseJacobianIsLearnedThroughAnEmulatedDynamixelBus) {
+  const auto tr = test::run_trace("babybot_jacobian_best.yaml", {}, "babybot_emulated.yaml");
+  EXPECT_LT(error_after(tr, 10), 0.3);
+  EXPECT_LT(error_after(tr, 200), 0.1);
+}
+
+// RMS of a column over [from, to), skipping nan.
+double rms(const test::ScenarioTrace& tr, const std::string& column, double from, double to) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t k = tr.at(from); k < tr.at(to); ++k)
+    if (const double v = tr[column][k]; !std::isnan(v)) {
+      sum += v * v;
+      ++n;
+    }
+  return n ? std::sqrt(sum / n) : std::nan("");
+}
+
+// The VOR's gain over [from, to): minus the eye pan's rate against the head's yaw rate (gyro z), least squares.
+double vor_gain(const test::ScenarioTrace& tr, double from, double to) {
+  double num = 0.0, den = 0.0;
+  for (size_t k = tr.at(from) + 1; k < tr.at(to); ++k) {
+    const double eye = (tr["left_eye_pan_pos"][k] - tr["left_eye_pan_pos"][k - 1]) / (tr["t"][k] - tr["t"][k - 1]);
+    const double head = tr["gyro_z"][k] * kDeg;
+    num += -eye * head;
+    den += head * head;
+  }
+  return num / den;
+}
+
+TEST(Babybot, TheVorCancelsTheTurningTorso) {
+  // babybot_vor: the torso turns +-20 deg at 0.5 Hz from 12 s, the VOR acts from 22 s.
+  const auto tr = test::run_trace("babybot_vor.yaml");
+  const double off = rms(tr, "retinal_slip_deg_s", 13.0, 22.0), on = rms(tr, "retinal_slip_deg_s", 23.0, 32.0);
+  EXPECT_GT(off, 20.0);  // the torso's peak rate is 63 deg/s: without the VOR the eyes lag far behind it
+  EXPECT_LE(on, 0.2 * off);
+  const double gain = vor_gain(tr, 23.0, 32.0);
+  EXPECT_GE(gain, 0.9);
+  EXPECT_LE(gain, 1.1);
+}
+
+TEST(Babybot, WithoutTheVorTheSlipStays) {
+  const auto tr = test::run_trace("babybot_vor.yaml", {"controller.vor=false"});
+  const double off = rms(tr, "retinal_slip_deg_s", 13.0, 22.0), on = rms(tr, "retinal_slip_deg_s", 23.0, 32.0);
+  EXPECT_GT(on, 0.2 * off);
+  EXPECT_LT(vor_gain(tr, 23.0, 32.0), 0.9);
+}
+
+// The largest gaze error (deg) over [from, to).
+double worst_gaze(const test::ScenarioTrace& tr, double from, double to) {
+  double worst = 0.0;
+  for (size_t k = tr.at(from); k < tr.at(to); ++k)
+    if (const double e = tr["left_gaze_err_deg"][k]; !std::isnan(e)) worst = std::max(worst, e);
+  return worst;
+}
+
+TEST(Babybot, AStalledGyroLeavesTheEyesSteady) {
+  // The gyro freezes at 26 s while the torso still turns: the best preset's VOR fades out, and the eyes go back to
+  // the visual loop alone, no worse than without a VOR (12-22 s).
+  const auto tr = test::run_trace("babybot_vor.yaml", {"gyro={stall_at: 26}"});
+  const double without_vor = worst_gaze(tr, 13.0, 22.0);
+  EXPECT_LE(worst_gaze(tr, 27.0, 32.0), 1.2 * without_vor);
+  EXPECT_LT(tr["vor_weight"][tr.at(27.0)], 0.05);
+}
+
+TEST(Babybot, AVorThatTrustsAFrozenGyroDrivesTheEyesOff) {
+  // The twin: the paper's VOR, with no stall detection, keeps counter-rotating at the frozen rate.
+  const auto tr = test::run_trace("babybot_vor.yaml", {"gyro={stall_at: 26}", "controller.preset=paper"});
+  EXPECT_GT(worst_gaze(tr, 27.0, 32.0), 1.2 * worst_gaze(tr, 13.0, 22.0));
+}
+
+TEST(Babybot, DemocraticIntegrationTracksOnTheBabybot) {
+  // DI (uc9's tracker) on the Babybot's cameras, the toy passing by: a tracker any head can use.
+  const auto tr = test::run_trace("babybot_segmentation.yaml", {"tracker={type: democratic, width: 128, color: [230, 31, 26]}"});
+  EXPECT_GE(share_within(tr, "left", 3.0), 0.8);
+}
+
+TEST(Babybot, TheColourTrackerTracksOnUc9) {
+  // The Babybot's colour tracker on uc9's dominant eye, a red toy sweeping in front of the still head.
+  const auto tr = test::run_trace("uc9_step.yaml", {"stimulus={type: toy, motion: sweep, amplitude_deg: 15, period: 4}",
+                                                    "tracker={type: colour}", "controller={type: none}", "duration=8"});
+  EXPECT_GE(share_within(tr, "left", 2.0), 0.9);
+}
+
+}  // namespace
+}  // namespace gazelab
