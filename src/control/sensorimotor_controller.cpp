@@ -49,7 +49,8 @@ std::vector<JointName> SensorimotorController::required_joints() const {
   return out;
 }
 
-void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now) {
+void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now,
+                                     const Eigen::Vector2d& head_rate) {
   const bool dominant = &eye == &eyes_.front();
   eye.valid = eye.camera < p.targets.size() && p.targets[eye.camera].valid && eye.camera < p.cameras.size();
   if (!eye.valid) {
@@ -59,6 +60,8 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     eye.saccade_left = 0;
     eye.landing = false;
     eye.rate.setZero();
+    eye.last_direction.reset();
+    eye.target_rate.setZero();
     return;
   }
   const Intrinsics& K = p.cameras[eye.camera];
@@ -105,6 +108,14 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   } else {
     eye.rate = -o_.gain * eye.rls.C() * s;  // eqs. 6-7
   }
+  // Pursuit (past the paper): the target's rate in the world, as the eye joints would have to turn to follow it.
+  const Eigen::Vector2d direction = q - eye.rls.C() * s;  // where the eye would point to foveate it
+  if (o_.pursuit > 0 && eye.last_direction && p.dt > 0) {
+    const Eigen::Vector2d rate = (direction - *eye.last_direction) / p.dt + head_rate;
+    eye.target_rate += o_.pursuit * (rate - eye.target_rate);
+    if (eye.saccade_left == 0) eye.rate += eye.target_rate;  // the VOR, when on, adds the head's part
+  }
+  eye.last_direction = direction;
 }
 
 std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
@@ -120,7 +131,16 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, well above the gyro's noise
   if (o_.learn_jacobian && noise_.sigma() < o_.learn_until_sigma) jacobian_done_ = true;
   const bool learn_now = o_.learn_jacobian && !jacobian_done_ && head_still;
-  for (auto& e : eyes_) run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now);
+  for (auto& e : eyes_) {
+    // The head's rotation about this eye's pan and tilt axes (rad/s), so that pursuit follows the target in the
+    // world while the VOR takes care of the head.
+    Eigen::Vector2d head_rate = Eigen::Vector2d::Zero();
+    if (p.gyro && o_.vor && p.t >= o_.vor_from)
+      for (int i = 0; i < 2; ++i)
+        if (auto a = axes_.find(i == 0 ? e.pan : joints_.tilt); a != axes_.end())
+          head_rate[i] = Vor::project(*p.gyro, a->second);
+    run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now, head_rate);
+  }
 
   const Eye& first = eyes_.front();
   pan_rate_ = first.rate[0];

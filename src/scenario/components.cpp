@@ -223,6 +223,8 @@ struct SensorimotorChoice {
     o.vor_options.freeze_samples = 0;
     if (name == "best") {
       o.map.local_linear = true;     // local linear units: the map interpolates between its units
+      o.pursuit = 1.0;               // feed the target's own rate forward: pursuit without the 1/λ lag
+      o.gain = 10.0;                 // a stiffer closed loop (40% of the error per 40 ms step)
       o.vor_options.timeout = 0.04;  // a stalled gyro fades the VOR out (iCub's IMU timeout)
       o.vor_options.freeze_samples = 5;
     }
@@ -276,6 +278,8 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.preset_name; })
       .number(
           "gain", [](auto& c) -> double& { return c.o.gain; }, 0.0, 1000.0)
+      .number(
+          "pursuit", [](auto& c) -> double& { return c.o.pursuit; }, 0.0, 1.0)
       .flag("learn_jacobian", [](auto& c) -> bool& { return c.o.learn_jacobian; })
       .nested(
           "rls", [](auto& c) -> SensorimotorChoice& { return c; }, rls)

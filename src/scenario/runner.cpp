@@ -365,7 +365,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   double last_t = -1.0 / s.cameras.fps;
   double row_t_before = last_t;
   bool head_still = true;
-  constexpr double kStillRate = 0.005;  // rad/s (0.3 deg/s): slower counts as still
+  constexpr double kStillRate = 0.02;  // rad/s (1.1 deg/s, 0.2 px a frame on the Babybot): slower counts as still
   std::vector<Frame> images(head.cameras.size());
   std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;

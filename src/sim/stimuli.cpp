@@ -228,7 +228,13 @@ Eigen::Vector3d Stimuli::toy_position(double t) {
       return direction_point(y.at_deg + jump_from_ + u * (jump_to_ - jump_from_), y.distance);
     }
     case ToySpec::Motion::wander: {
-      const Eigen::Vector2d w = walk(t, y.speed_deg_s, y.field_deg);
+      // It slides in from the field's edge first (motion starts a colour tracker), then walks.
+      if (t < y.approach_time) {
+        double u = std::clamp(t / y.approach_time, 0.0, 1.0);
+        u = u * u * (3.0 - 2.0 * u);
+        return direction_point(y.at_deg + (1.0 - u) * Eigen::Vector2d(-y.field_deg, 0.0), y.distance);
+      }
+      const Eigen::Vector2d w = walk(t - y.approach_time, y.speed_deg_s, y.field_deg);
       const double d = y.distance + y.depth_range * std::sin(2.0 * std::numbers::pi * t / y.depth_period);
       return direction_point(y.at_deg + w, d);
     }

@@ -144,9 +144,41 @@ TEST(Babybot, AVorThatTrustsAFrozenGyroDrivesTheEyesOff) {
   EXPECT_GT(worst_gaze(tr, 27.0, 32.0), 1.2 * worst_gaze(tr, 13.0, 22.0));
 }
 
+// Share of the frames from t0 on whose gaze error (deg, the dominant eye, ground truth) is below max_deg.
+double gaze_within(const test::ScenarioTrace& tr, double t0, double max_deg) {
+  int n = 0, close = 0;
+  for (size_t k = tr.at(t0); k < tr.size(); ++k) {
+    ++n;
+    close += tr["left_gaze_err_deg"][k] < max_deg;
+  }
+  return n ? static_cast<double>(close) / n : 0.0;
+}
+
+TEST(Babybot, FromALearnedStateTheHeadFollowsAToyMovingIn3D) {
+  // Everything on (best preset): the learned C and maps, saccades, neck, VOR, pursuit.
+  const auto tr = test::run_trace("babybot_track.yaml");
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0), 0.9);
+  // The neck took part: it followed the eyes (eq. 11) by several degrees.
+  double neck = 0.0;
+  for (double q : tr["neck_pan_pos"]) neck = std::max(neck, std::abs(q));
+  EXPECT_GT(neck, 3.0);
+}
+
+TEST(Babybot, FromALearnedStateThroughAnEmulatedDynamixelBus) {
+  const auto tr = test::run_trace("babybot_track.yaml", {"duration=15"}, "babybot_emulated.yaml");
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0), 0.9);
+}
+
+TEST(Babybot, WithoutALearnedStateTheHeadDoesNotFollow) {
+  // The twin: the same run with C = 0 and no maps (nothing loaded, nothing learned).
+  const auto tr = test::run_trace("babybot_track.yaml", {"controller.load=''"});
+  EXPECT_LT(gaze_within(tr, 2.0, 2.0), 0.9);
+}
+
 TEST(Babybot, DemocraticIntegrationTracksOnTheBabybot) {
   // DI (uc9's tracker) on the Babybot's cameras, the toy passing by: a tracker any head can use.
-  const auto tr = test::run_trace("babybot_segmentation.yaml", {"tracker={type: democratic, width: 128, color: [230, 31, 26]}"});
+  const auto tr =
+      test::run_trace("babybot_segmentation.yaml", {"tracker={type: democratic, width: 128, color: [230, 31, 26]}"});
   EXPECT_GE(share_within(tr, "left", 3.0), 0.8);
 }
 

@@ -31,6 +31,10 @@ namespace gazelab {
 
 struct SensorimotorOptions {
   double gain = 4.0;  // λ (1/s) of eq. 7; the paper gives none
+  // Past the paper: add the target's own angular rate (estimated from q + C s, the target's direction in joint
+  // space, frame to frame, plus the head's rotation from the gyro) to the closed loop, so pursuit does not lag by
+  // (target rate) / λ. 0 switches it off; otherwise the estimate's smoothing per frame (0..1, 1 = no smoothing).
+  double pursuit = 0.0;
 
   // Eq. 9: learn C from C = 0 while exploring.
   bool learn_jacobian = true;
@@ -106,9 +110,11 @@ class SensorimotorController : public GazeController {
     bool landing = false;  // the saccade's last frame was commanded: the next frame shows where it landed
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();
     Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
+    std::optional<Eigen::Vector2d> last_direction;   // q + C s at the previous frame (pursuit)
+    Eigen::Vector2d target_rate = Eigen::Vector2d::Zero();
     bool valid = false;
   };
-  void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now);
+  void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now, const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
   void load(const std::string& file);
 

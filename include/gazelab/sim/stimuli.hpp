@@ -58,7 +58,7 @@ struct ToySpec {
   double period = 4.0;                                      // s, sweep: one there-and-back
   double field_deg = 20.0;                                  // jumps: radius of the disc it lands in; wander: bound
   double interval = 1.5;                                    // s, jumps: between landings
-  double approach_time = 0.5;  // s, jumps: the first place is reached by sliding in (motion starts the tracker)
+  double approach_time = 0.5;  // s, jumps, wander: the first place is reached by sliding in (motion starts a tracker)
   double first_hold = 0.0;     // s, jumps: the first place is held this long more (a still target to learn C on)
   double speed_deg_s = 12.0;   // wander: rms angular speed
   double depth_range = 0.2;    // m, wander: the distance swings by this much either way
