@@ -152,14 +152,16 @@ namespace gazelab {
 namespace {
 
 // `gazelab list` names every registered component with its defaults, and what it prints is input the scenario
-// reader takes back: each listed tracker, controller and stimulus, set with exactly those options, checks.
+// reader takes back: each listed tracker, controller and stimulus, set with exactly those options, checks on a head
+// it suits (uc9's position servos, or the Babybot's velocity drives).
 TEST(List, EveryComponentsDefaultsAreValidInput) {
   const auto p = test::run_gazelab("list");
   ASSERT_EQ(p.exit_code, 0) << p.output;
   std::istringstream lines(p.output);
   std::string line, kind, name;
   int checked = 0;
-  const std::string scenario = (data_dir() / "scenarios/uc9_step.yaml").string();
+  const std::vector<std::string> scenarios = {(data_dir() / "scenarios/uc9_step.yaml").string(),
+                                              (data_dir() / "scenarios/babybot_jacobian.yaml").string()};
   while (std::getline(lines, line)) {
     if (!line.empty() && line[0] != ' ') kind = line.substr(0, line.find(' '));
     if (line.rfind("  ", 0) == 0 && line.rfind("    ", 0) != 0) name = line.substr(2, line.find(':') - 2);
@@ -168,11 +170,17 @@ TEST(List, EveryComponentsDefaultsAreValidInput) {
     const std::string key = kind == "trackers" ? "tracker" : kind == "controllers" ? "controller" : "stimulus";
     if (kind != "trackers" && kind != "controllers" && kind != "stimuli") continue;
     const std::string value = "{type: " + name + (options.empty() ? "" : ", " + options) + "}";
-    const auto c = test::run_gazelab("check " + scenario + " --set '" + key + "=" + value + "'");
-    EXPECT_EQ(c.exit_code, 0) << key << "=" << value << "\n" << c.output;
+    std::string outputs;
+    bool ok = false;
+    for (const auto& scenario : scenarios) {
+      const auto c = test::run_gazelab("check " + scenario + " --set '" + key + "=" + value + "'");
+      ok = ok || c.exit_code == 0;
+      outputs += c.output;
+    }
+    EXPECT_TRUE(ok) << key << "=" << value << "\n" << outputs;
     ++checked;
   }
-  EXPECT_EQ(checked, 13);  // 5 trackers, 4 controllers, 4 stimuli
+  EXPECT_EQ(checked, 16);  // 6 trackers, 5 controllers, 5 stimuli
   for (const char* name : {"hobby_servo", "dc_velocity", "minissc", "maestro", "v4l2"})
     EXPECT_NE(p.output.find(std::string("  ") + name + ": "), std::string::npos) << name;
 }
