@@ -260,6 +260,94 @@ def plot_main_sequence(runs, all_metrics, path):
     _save(fig, path)
 
 
+def plot_logpolar(run, path):
+    """Fig. 2 and Fig. 4: the image, its cortical (rings x sectors) counterpart and that mapped back, the segmented
+    region, and the object and background HS histograms."""
+    folder = os.path.join(run.path, "colour")
+    info = json.load(open(os.path.join(folder, "info.json")))
+    names = [n for n in ("frame", "cortical", "retina", "segmented") if os.path.exists(os.path.join(folder, n + ".png"))]
+    fig, axes = plt.subplots(1, len(names) + 2, figsize=(3 * (len(names) + 2), 3.2))
+    titles = {"frame": "image", "cortical": "cortical (rings x sectors)", "retina": "log-polar, mapped back",
+              "segmented": "segmented"}
+    for ax, name in zip(axes, names):
+        img = plt.imread(os.path.join(folder, name + ".png"))
+        ax.imshow(img, cmap="gray", interpolation="nearest",
+                  aspect="auto" if name == "cortical" else "equal")
+        ax.set_title(titles[name], fontsize=9)
+        ax.axis("off")
+    for ax, key in zip(axes[len(names):], ("object", "background")):
+        h = np.array(info[key])
+        ax.imshow(h, cmap="viridis", aspect="auto", origin="lower", extent=(0, 1, 0, 360))
+        ax.set_title(f"{key} histogram", fontsize=9)
+        ax.set_xlabel("saturation")
+        ax.set_ylabel("hue (deg)")
+    fig.suptitle(f"t = {info['t']:.2f} s, {info['state']}, Bhattacharyya distance {info['distance']:.2f}", fontsize=9)
+    _save(fig, path)
+
+
+def plot_jacobian(runs, path):
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for run in runs:
+        ax.plot(run["jacobian_samples"], run["jacobian_error"], label=run.name)
+    ax.axhline(0.1, color="0.6", lw=0.8, ls="--")
+    ax.axhline(0.3, color="0.6", lw=0.8, ls=":")
+    ax.set_xlabel("learning steps (40 ms)")
+    ax.set_ylabel("relative error of C")
+    ax.set_ylim(0, 1.05)
+    ax.set_title("The inverse image Jacobian learned from C = 0 (as Fig. 8)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    _save(fig, path)
+
+
+def plot_saccade_learning(run, path):
+    """Saccade landing error against the trial number, and the dominant eye's map (Fig. 9): its recent training
+    samples and its units' centres, coloured by the pan it asks for."""
+    trials = learning.saccade_trials(run["saccade_onset"], run["map_samples"], run[run.cam("gaze_err_deg")],
+                                     int((run.scenario.get("controller") or {}).get("map_min_samples", 40)))
+    both = trials["before"] + trials["after"]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    a.plot(range(len(both)), [x["landing_deg"] for x in both], ".", ms=3)
+    a.axvline(len(trials["before"]), color="0.5", lw=0.8, ls="--", label="the map fires")
+    a.set_xlabel("trial")
+    a.set_ylabel("gaze error 3 steps after onset (deg)")
+    a.set_title("Saccade landing error as the map learns")
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    learned = os.path.join(run.path, "learned.json")
+    if os.path.exists(learned):
+        gas = json.load(open(learned))["eyes"][0]["map"]
+        recent = gas.get("recent", [])
+        if recent:
+            xs = np.array([r["x"] for r in recent])
+            ys = np.degrees([r["y"][0] for r in recent])
+            sc = b.scatter(xs[:, 0], -xs[:, 1], c=ys, s=12, marker="+", cmap="coolwarm")
+            fig.colorbar(sc, ax=b, label="pan to foveate (deg)")
+        units = np.array([u["centre"] for u in gas.get("units", [])])
+        if len(units):
+            b.plot(units[:, 0], -units[:, 1], "o", mfc="none", mec="k", ms=6, label="unit centres")
+        b.set_xlabel("retinal error x (px)")
+        b.set_ylabel("retinal error y (px, up)")
+        b.set_title("The saccade map (as Fig. 9)")
+        b.legend(fontsize=8)
+    _save(fig, path)
+
+
+def plot_slip(runs, path):
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for run in runs:
+        ax.plot(run.t, run["retinal_slip_deg_s"], lw=0.8, label=run.name)
+        start = (run.scenario.get("controller") or {}).get("vor_from")
+        if start:
+            ax.axvline(float(start), color="0.4", ls="--", lw=0.8)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("retinal slip (deg/s)")
+    ax.set_title("Retinal slip: the VOR off, then on (dashed line)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    _save(fig, path)
+
+
 def pictures(runs, all_metrics, folder):
     """Draws every picture the runs have data for; returns [(file, caption)] relative to the report."""
     os.makedirs(folder, exist_ok=True)
@@ -279,6 +367,17 @@ def pictures(runs, all_metrics, folder):
             lambda p: plot_saliency(runs[0], p))
     if all(r.has(r.cam("truth_x")) for r in runs) and any(r.has(r.cam("est_x")) for r in runs):
         add("truth_estimate.png", "Ground truth and estimate over time", lambda p: plot_truth_estimate(runs, p))
+    if len(runs) == 1 and os.path.exists(os.path.join(runs[0].path, "colour", "info.json")):
+        add("logpolar.png", "The log-polar picture and the colour model: an image, its cortical counterpart, the "
+            "segmented region, object and background histograms (Figs. 2 and 4)", lambda p: plot_logpolar(runs[0], p))
+    if all(r.has("jacobian_error", "jacobian_samples") for r in runs):
+        add("jacobian.png", "Relative error of the learned inverse Jacobian against the simulator's (Fig. 8)",
+            lambda p: plot_jacobian(runs, p))
+    if len(runs) == 1 and runs[0].has("saccade_onset", "map_samples") and any(runs[0]["saccade_onset"] > 0.5):
+        add("saccade_map.png", "Saccade landing error as the map learns; the map itself (Fig. 9)",
+            lambda p: plot_saccade_learning(runs[0], p))
+    if all(r.has("retinal_slip_deg_s") and (r.scenario.get("controller") or {}).get("vor") for r in runs):
+        add("slip.png", "Retinal slip with the VOR off and on", lambda p: plot_slip(runs, p))
     if any(m["saccades"] for m in all_metrics):
         add("main_sequence.png", "Saccade durations and peak velocities against amplitude, with the human main "
             "sequence", lambda p: plot_main_sequence(runs, all_metrics, p))
@@ -296,7 +395,7 @@ def metric_rows(all_metrics):
     rows = {}
     for i, m in enumerate(all_metrics):
         flat = []
-        for section in ("step_response", "oscillation", "tracking"):
+        for section in ("step_response", "oscillation", "tracking", "learning", "vor"):
             block = m.get(section, {})
             for key, value in block.items():
                 if isinstance(value, dict):

@@ -96,6 +96,9 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
       eye.goal = q + eye.map.predict(s);
       eye.saccade_left = o_.saccade_steps;
+      eye.qhat = q;
+      eye.vhat.setZero();
+      eye.tick_t = p.t;
     }
   }
   eye.had_target = true;
@@ -103,7 +106,8 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   if (eye.saccade_left > 0) {
     // The map's motion, commanded as rates over the next frames (the joints take velocities).
     const double dt = p.dt > 0 ? p.dt : 0.04;
-    eye.rate = o_.saccade_step_gain * (eye.goal - q) / dt;
+    eye.rate =
+        o_.ballistic_saccades ? ballistic(eye, p.t) : Eigen::Vector2d(o_.saccade_step_gain * (eye.goal - q) / dt);
     eye.landing = --eye.saccade_left == 0;
   } else {
     eye.rate = -o_.gain * eye.rls.C() * s;  // eqs. 6-7
@@ -142,23 +146,14 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now, head_rate);
   }
 
-  const Eye& first = eyes_.front();
-  pan_rate_ = first.rate[0];
-  tilt_rate_ = first.rate[1];
-  second_rate_ = first.rate[0];  // a second eye without a target of its own turns with the first
-  if (eyes_.size() > 1 && eyes_[1].valid) {
-    second_rate_ = eyes_[1].rate[0];
-    tilt_rate_ = first.valid ? 0.5 * (first.rate[1] + eyes_[1].rate[1]) : eyes_[1].rate[1];  // averaged (Sec. 4.2)
-  }
   sigma_ = 0.0;
+  eta_.setZero();
   // Exploration while there is something to learn from: a target in view.
-  if (o_.learn_jacobian && !jacobian_done_ && first.valid) {
+  if (o_.learn_jacobian && !jacobian_done_ && eyes_.front().valid) {
     sigma_ = noise_.sigma();
-    const Eigen::VectorXd eta = noise_.next();
-    pan_rate_ += eta[0];
-    tilt_rate_ += eta[1];
-    second_rate_ += eta[2];
+    eta_ = noise_.next();
   }
+  combine();
   if (o_.neck) {
     const double mean_pan = eyes_.size() > 1 ? 0.5 * (at(joints_.pan) + at(joints_.second_pan)) : at(joints_.pan);
     neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);  // eq. 11
@@ -167,8 +162,49 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   return commands(p.t);
 }
 
+void SensorimotorController::combine() {
+  const Eye& first = eyes_.front();
+  pan_rate_ = first.rate[0];
+  tilt_rate_ = first.rate[1];
+  second_rate_ = first.rate[0];  // a second eye without a target of its own turns with the first
+  if (eyes_.size() > 1 && eyes_[1].valid) {
+    second_rate_ = eyes_[1].rate[0];
+    tilt_rate_ = first.valid ? 0.5 * (first.rate[1] + eyes_[1].rate[1]) : eyes_[1].rate[1];  // averaged (Sec. 4.2)
+  }
+  pan_rate_ += eta_[0];
+  tilt_rate_ += eta_[1];
+  second_rate_ += eta_[2];
+}
+
+Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t) {
+  // Each axis on the eye's braking curve towards the goal: the fastest rate from which it still stops there, at
+  // the assumed acceleration, capped at the joint's speed. The internal model (efference copy) follows the rate
+  // as the drive would, so the rate is renewed between frames without waiting for the encoders.
+  const double dt = std::max(0.0, t - eye.tick_t);
+  eye.tick_t = t;
+  Eigen::Vector2d rate;
+  const JointName* joint[2] = {&eye.pan, &joints_.tilt};
+  for (int i = 0; i < 2; ++i) {
+    eye.qhat[i] += eye.vhat[i] * dt;
+    const double e = eye.goal[i] - eye.qhat[i];
+    const auto m = vmax_.find(*joint[i]);
+    const double vmax = m != vmax_.end() && m->second > 0 ? m->second : 1e9;
+    const double want = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
+    eye.vhat[i] += std::clamp(want - eye.vhat[i], -o_.saccade_accel * dt, o_.saccade_accel * dt);
+    rate[i] = want;
+  }
+  return rate;
+}
+
 std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen::Vector3d& omega) {
-  if (vor_.empty()) return {};
+  bool moving = false;
+  for (auto& e : eyes_)
+    if (e.saccade_left > 0 && o_.ballistic_saccades) {
+      e.rate = ballistic(e, t);
+      moving = true;
+    }
+  if (moving) combine();
+  if (vor_.empty() && !moving) return {};
   for (auto& [joint, vor] : vor_) vor.on_gyro(t, Vor::project(omega, axes_.at(joint)));
   return commands(t);
 }

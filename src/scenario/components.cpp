@@ -225,6 +225,9 @@ struct SensorimotorChoice {
       o.map.local_linear = true;     // local linear units: the map interpolates between its units
       o.pursuit = 1.0;               // feed the target's own rate forward: pursuit without the 1/λ lag
       o.gain = 10.0;                 // a stiffer closed loop (40% of the error per 40 ms step)
+      o.ballistic_saccades = true;   // saccades on a braking curve at the gyro's rate, not one rate per frame
+      o.map.units = 12;              // fewer units: each learns from more of the few hundred pairs an hour gives
+      o.map.anneal_samples = 300;    // and they settle within those pairs (the gas's default anneals over 2000)
       o.vor_options.timeout = 0.04;  // a stalled gyro fades the VOR out (iCub's IMU timeout)
       o.vor_options.freeze_samples = 5;
     }
@@ -302,6 +305,8 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           "saccade_step_gain", [](auto& c) -> double& { return c.o.saccade_step_gain; }, 0.0, 2.0, true)
       .number(
           "saccade_steps", [](auto& c) -> int& { return c.o.saccade_steps; }, 1.0, 100.0)
+      .flag("ballistic_saccades", [](auto& c) -> bool& { return c.o.ballistic_saccades; })
+      .degrees("saccade_accel_deg_s2", [](auto& c) -> double& { return c.o.saccade_accel; })
       .nested(
           "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)
       .flag("neck", [](auto& c) -> bool& { return c.o.neck; })

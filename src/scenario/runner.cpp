@@ -29,6 +29,7 @@
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
 #include "gazelab/sim/world.hpp"
+#include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/gabor_vergence.hpp"
 
@@ -72,6 +73,42 @@ void save_saliency(const DemocraticTracker& di, const Frame& frame, const fs::pa
   write("result", r8);
   info["result_max"] = di.result_max();
   write_text(folder / "info.json", info.dump(2) + "\n");
+}
+
+// One frame of the colour tracker, for the report's Fig. 2 and Fig. 4 pictures: the image, its log-polar
+// (cortical) counterpart and that mapped back, the segmented region, and the object and background histograms.
+void save_colour(const ColourTracker& ct, const Frame& frame, const fs::path& folder) {
+  fs::create_directories(folder);
+  auto write = [&](const std::string& name, const cv::Mat& m) {
+    if (!cv::imwrite((folder / (name + ".png")).string(), m)) throw std::runtime_error("cannot write " + name + ".png");
+  };
+  write("frame", frame.image);
+  cv::Mat mask;
+  ct.segmented().convertTo(mask, CV_8U, 255.0);
+  if (const LogPolarSampler* lp = ct.sampler()) {
+    const cv::Mat cortical = ct.last_cortical();
+    write("cortical", cortical);
+    write("retina", lp->to_cartesian(cortical));
+    write("segmented", lp->to_cartesian(mask));
+  } else {
+    write("segmented", mask);
+  }
+  auto rows = [](const cv::Mat& h) {
+    nlohmann::json out = nlohmann::json::array();
+    for (int r = 0; r < h.rows; ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int c = 0; c < h.cols; ++c) row.push_back(h.at<float>(r, c));
+      out.push_back(row);
+    }
+    return out;
+  };
+  nlohmann::ordered_json info;
+  info["t"] = frame.t;
+  info["state"] = ct.state() == ColourTracker::tracking ? "tracking" : "bootstrapping";
+  info["distance"] = ct.distance();
+  info["object"] = rows(ct.object_histogram());
+  info["background"] = rows(ct.background_histogram());
+  write_text(folder / "info.json", info.dump(1) + "\n");
 }
 
 // Wall time per stage of the loop, so a slow run says where its time went.
@@ -492,6 +529,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       if (k == frames / 2)
         if (auto* di = dynamic_cast<const DemocraticTracker*>(&perception.dominant()))
           save_saliency(*di, images[perception.dominant_index()], dir / "saliency");
+      if (k == frames / 2)
+        if (auto* ct = dynamic_cast<const ColourTracker*>(&perception.dominant()))
+          save_colour(*ct, images[perception.dominant_index()], dir / "colour");
 
       if (options.progress && (k % 30 == 0 || k + 1 == frames)) {
         std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ",

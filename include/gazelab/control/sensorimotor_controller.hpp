@@ -56,6 +56,11 @@ struct SensorimotorOptions {
   int max_trial_steps = 75;            // a trial not foveated in this many steps (3 s at 25 Hz) is dropped
   double saccade_step_gain = 0.8;      // per frame, this share of the remaining saccade is commanded as a rate
   int saccade_steps = 3;               // a saccade ends after this many frames, the closed loop then takes over
+  // Past the paper: run each saccade on a braking curve renewed at the gyro's rate (an internal model of the eye
+  // follows it between frames) instead of one rate per frame; saccade_accel (rad/s^2) is the eye's assumed
+  // acceleration.
+  bool ballistic_saccades = false;
+  double saccade_accel = 6000.0 * 3.141592653589793 / 180.0;
   NeuralGasOptions map;
 
   // Eqs. 11 and 14: the neck follows the eyes.
@@ -111,11 +116,15 @@ class SensorimotorController : public GazeController {
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();
     Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
     std::optional<Eigen::Vector2d> last_direction;   // q + C s at the previous frame (pursuit)
+    Eigen::Vector2d qhat = Eigen::Vector2d::Zero(), vhat = Eigen::Vector2d::Zero();  // a ballistic saccade's model
+    double tick_t = 0.0;
     Eigen::Vector2d target_rate = Eigen::Vector2d::Zero();
     bool valid = false;
   };
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now, const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
+  void combine();  // the eyes' rates (and exploration) into the joints' rates
+  Eigen::Vector2d ballistic(Eye& eye, double t);
   void load(const std::string& file);
 
   SensorimotorOptions o_;
@@ -131,6 +140,7 @@ class SensorimotorController : public GazeController {
   // Events of this frame, for the log (nan when none).
   double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
   bool jacobian_done_ = false;
+  Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
 };
 
 }  // namespace gazelab
