@@ -28,6 +28,19 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 }
 
 // A head from models/heads/, read once.
+// The pan-tilt head (models/heads/pantilt/) copied into dir with DC velocity drives instead of its servos.
+inline std::filesystem::path dc_pantilt(const std::filesystem::path& dir) {
+  std::filesystem::copy(data_dir() / "models/heads/pantilt", dir / "head", std::filesystem::copy_options::recursive);
+  std::ofstream(dir / "head/head.yaml")
+      << "mjcf: pantilt.xml\nurdf: pantilt.urdf\njoints:\n"
+         "  pan: {part: camera, camera: cam, axis: pan, commands: [velocity, position],\n"
+         "        actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "  tilt: {part: camera, camera: cam, axis: tilt, commands: [velocity, position],\n"
+         "         actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
+         "cameras:\n  cam: {dominant: true, width: 320, height: 240, fps: 30}\n";
+  return dir / "head";
+}
+
 inline const HeadSpec& head(const std::string& name = "uc9") {
   static std::map<std::string, HeadSpec> heads;
   auto it = heads.find(name);

@@ -138,14 +138,7 @@ TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
 // byte for byte.
 TEST(HardwareLoop, EmulatedDynamixelBusCentresAStepTargetAndRepeats) {
   const auto dir = test::scratch_dir("hil-dxl");
-  std::filesystem::copy(data_dir() / "models/heads/pantilt", dir / "head", std::filesystem::copy_options::recursive);
-  std::ofstream(dir / "head/head.yaml")
-      << "mjcf: pantilt.xml\nurdf: pantilt.urdf\njoints:\n"
-         "  pan: {part: camera, camera: cam, axis: pan, commands: [velocity, position],\n"
-         "        actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
-         "  tilt: {part: camera, camera: cam, axis: tilt, commands: [velocity, position],\n"
-         "         actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
-         "cameras:\n  cam: {dominant: true, width: 320, height: 240, fps: 30}\n";
+  test::dc_pantilt(dir);
   std::ofstream(dir / "rig.yaml") << "actuators:\n  type: dynamixel\n  port: emulated\n  baud: 1000000\n"
                                      "  update_period: 0.01\n  joints:\n    pan: {id: 1}\n"
                                      "    tilt: {id: 2, direction: -1, offset: 1000}\ncameras: sim\n";

@@ -33,17 +33,7 @@ TEST(PanTilt, TheCameraCentresAStepTarget) {
 }
 
 // The same head on DC velocity drives: the centring controller sends rates through the safety layer.
-std::filesystem::path dc_pantilt(const std::filesystem::path& dir) {
-  std::filesystem::copy(data_dir() / "models/heads/pantilt", dir / "head", std::filesystem::copy_options::recursive);
-  std::ofstream(dir / "head/head.yaml")
-      << "mjcf: pantilt.xml\nurdf: pantilt.urdf\njoints:\n"
-         "  pan: {part: camera, camera: cam, axis: pan, commands: [velocity, position],\n"
-         "        actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
-         "  tilt: {part: camera, camera: cam, axis: tilt, commands: [velocity, position],\n"
-         "         actuator: {model: dc_velocity, max_velocity_deg_s: 120, max_accel_deg_s2: 1200}}\n"
-         "cameras:\n  cam: {dominant: true, width: 320, height: 240, fps: 30}\n";
-  return dir / "head";
-}
+using test::dc_pantilt;
 
 TEST(PanTilt, VelocityCommandsOnDcDrivesCentreItToo) {
   const auto dir = test::scratch_dir("dc-pantilt");
