@@ -156,8 +156,15 @@ TrackerRegistry build_trackers() {
               "min_pixels", [](auto& o) -> int& { return o.c.min_pixels; }, 1.0, 1e7)
           .number(
               "lost_frames", [](auto& o) -> int& { return o.c.lost_frames; }, 0.0, 1e6),
-      [](const ColourChoice& o, const TrackerContext&) -> std::unique_ptr<Tracker> {
-        return std::make_unique<ColourTracker>(o.c);
+      [](const ColourChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
+        ColourTrackerOptions c = o.c;
+        // On a log-polar camera the tracker sees what its sensor gives: the camera's rings and sectors.
+        if (ctx.spec && ctx.spec->projection == "logpolar" && c.logpolar) {
+          c.sampler.rings = ctx.spec->rings;
+          c.sampler.sectors = ctx.spec->sectors;
+          c.sampler.fovea_rings = ctx.spec->fovea_rings;
+        }
+        return std::make_unique<ColourTracker>(c);
       });
   r.at("colour").traits.every_camera = [](const std::any& o) {
     return std::any_cast<const ColourChoice&>(o).both_eyes;

@@ -86,13 +86,20 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
         r.fail(it->first, p, "the MJCF " + h.mjcf.string() + " has no camera " + c.name);
       c.fovy = fovy->second;
       const YAML::Node n = it->second;
-      r.allow(n, p, {"dominant", "width", "height", "fps", "projection", "log_prefix"});
+      r.allow(n, p,
+              {"dominant", "width", "height", "fps", "projection", "log_prefix", "rings", "sectors", "fovea_rings"});
       c.dominant = r.flag(n, p, "dominant", false);
       c.width = static_cast<int>(r.number(n, p, "width", c.width, 1.0, 8192.0));
       c.height = static_cast<int>(r.number(n, p, "height", c.height, 1.0, 8192.0));
       c.fps = r.number(n, p, "fps", c.fps, 0.0, 1000.0, true);
       c.projection = r.text(n, p, "projection", c.projection);
-      if (c.projection != "pinhole") r.fail(n["projection"], p + ".projection", "expected pinhole");
+      if (c.projection != "pinhole" && c.projection != "logpolar")
+        r.fail(n["projection"], p + ".projection", "expected pinhole or logpolar");
+      for (const char* key : {"rings", "sectors", "fovea_rings"})
+        if (n[key] && c.projection != "logpolar") r.fail(n[key], p + "." + key, "only a logpolar camera has it");
+      c.rings = static_cast<int>(r.number(n, p, "rings", c.rings, 2.0, 1024.0));
+      c.sectors = static_cast<int>(r.number(n, p, "sectors", c.sectors, 4.0, 4096.0));
+      c.fovea_rings = static_cast<int>(r.number(n, p, "fovea_rings", c.fovea_rings, -1.0, c.rings));
       c.log_prefix = r.text(n, p, "log_prefix", c.name);
       if (c.width > mjcf.offscreen_width || c.height > mjcf.offscreen_height) {
         const bool wide = c.width > mjcf.offscreen_width;
@@ -266,6 +273,7 @@ std::string head_json(const HeadSpec& h, int width, int height, double fps) {
     e["native_height"] = c.height;
     e["fovy_deg"] = rad2deg(c.fovy);
     e["projection"] = c.projection;
+    if (c.projection == "logpolar") e["logpolar"] = {{"rings", c.rings}, {"sectors", c.sectors}};
     j["cameras"].push_back(e);
   }
   return j.dump(2) + "\n";

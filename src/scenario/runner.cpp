@@ -137,7 +137,8 @@ class Perception {
     trackers_.resize(cameras);
     for (size_t c = 0; c < cameras; ++c)
       if (c == dominant_ || tracks_every_camera(s.tracker))
-        trackers_[c] = make_tracker(s.tracker, {.camera = c, .width = width, .height = height, .seed = s.seed});
+        trackers_[c] = make_tracker(
+            s.tracker, {.camera = c, .width = width, .height = height, .seed = s.seed, .spec = &s.head.cameras[c]});
     for (size_t c = 0; c < cameras && !second_; ++c)
       if (c != dominant_) second_ = c;
     if (controller_wants_disparity(s.controller) && second_) vergence_.emplace();
@@ -355,6 +356,18 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   std::vector<std::string> extra = perception.columns();
   if (sim)
     for (const auto& prefix : log_prefixes(head)) extra.push_back(prefix + "_gaze_err_deg");
+  // Log-polar cameras: where the truth falls on the sensor, (ring, sector).
+  std::vector<std::pair<size_t, LogPolarSampler>> retinas;
+  if (sim)
+    for (size_t c = 0; c < head.cameras.size(); ++c)
+      if (const CameraSpec& cam = head.cameras[c]; cam.projection == "logpolar") {
+        LogPolarOptions lp;
+        lp.rings = cam.rings;
+        lp.sectors = cam.sectors;
+        lp.fovea_rings = cam.fovea_rings;
+        retinas.emplace_back(c, LogPolarSampler(s.cameras.width, s.cameras.height, lp));
+        extra.insert(extra.end(), {cam.log_prefix + "_truth_ring", cam.log_prefix + "_truth_sector"});
+      }
   const std::vector<std::string> controller_columns = controller->diagnostic_names();
   extra.insert(extra.end(), controller_columns.begin(), controller_columns.end());
   // The gyro, read in simulation at its own rate, faults and all; its samples go to the controller between frames.
@@ -509,6 +522,13 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       if (sim)
         for (const Frame& f : images)
           row.extra.push_back(f.truth && sim->stimuli.has_target() ? rad2deg(f.truth->angle) : std::nan(""));
+      for (const auto& [c, retina] : retinas) {
+        std::optional<LogPolarCell> cell;
+        if (c < images.size())
+          if (const auto px = in_view_pixel(images[c])) cell = retina.cell_of(*px);
+        row.extra.push_back(cell ? cell->ring : std::nan(""));
+        row.extra.push_back(cell ? cell->sector : std::nan(""));
+      }
       const auto diagnostics = controller->diagnostics();
       for (size_t i = 0; i < controller_columns.size(); ++i)
         row.extra.push_back(i < diagnostics.size() ? diagnostics[i] : std::nan(""));

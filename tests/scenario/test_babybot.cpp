@@ -36,6 +36,14 @@ TEST(Babybot, TheColourTrackerHoldsThePassingToyWithTheHeadStill) {
   // The object's histogram and the background's are told apart: the start condition's distance, at the end.
   EXPECT_GE(tr["colour_distance"].back(), 0.5);
   EXPECT_EQ(tr["colour_state"].back(), 1.0);
+  // The log-polar camera's ground truth: the toy left of centre falls in the left half's sectors (16-47 of 64,
+  // sector 0 at +x, counted towards +y), right of it in the others, and in outer rings when far off centre.
+  for (size_t k = 0; k < tr.size(); ++k) {
+    const double dx = tr["left_truth_x"][k] - 127.5, sector = tr["left_truth_sector"][k];
+    if (std::abs(dx) < 40.0) continue;
+    EXPECT_EQ(dx < 0, sector >= 16 && sector < 48) << "t = " << tr["t"][k];
+    EXPECT_GE(tr["left_truth_ring"][k], 16.0);
+  }
 }
 
 TEST(Babybot, WithTheHeadNeverStillTheColourTrackerNeverStarts) {

@@ -42,9 +42,10 @@ struct CameraSpec {
   int width = 640;  // native resolution
   int height = 480;
   double fps = 30.0;
-  std::string projection = "pinhole";
-  double fovy = 0.0;       // rad, from the MJCF
-  std::string log_prefix;  // log columns <prefix>_truth_x, ...; the camera's name unless set
+  std::string projection = "pinhole";  // pinhole | logpolar (rendered pinhole, resampled into rings x sectors)
+  int rings = 32, sectors = 64, fovea_rings = -1;  // logpolar: the sensor's layout (-1: the fovea from sectors)
+  double fovy = 0.0;                               // rad, from the MJCF
+  std::string log_prefix;                          // log columns <prefix>_truth_x, ...; the camera's name unless set
 };
 
 struct SensorSpec {

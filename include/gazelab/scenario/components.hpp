@@ -44,6 +44,7 @@ struct TrackerContext {
   int width = 0;  // the image the camera renders
   int height = 0;
   std::uint64_t seed = 1;
+  const CameraSpec* spec = nullptr;  // the head's description of the camera (its log-polar layout, ...)
 };
 std::unique_ptr<Tracker> make_tracker(const ComponentChoice& choice, const TrackerContext& ctx);
 // Trackers that run on every camera, not only the dominant one (the two-tracker scheme).

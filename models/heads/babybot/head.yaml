@@ -30,11 +30,13 @@ joints:
      actuator: {model: dc_velocity, max_velocity_deg_s: 350, max_accel_deg_s2: 6000, encoder_counts_per_rev: 4096,
                 control_period: 0.002}}
 # Two colour cameras at 25 Hz (one control step every 40 ms). The paper's sensors are log-polar CMOS chips; here
-# each renders 256x256 Cartesian pixels that are resampled into 32 rings x 64 sectors (the paper's 2048 pixels).
+# each renders 256x256 Cartesian pixels that are resampled into 32 rings x 64 sectors (the paper's 2048 pixels):
+# projection logpolar. The log records where the truth falls on the sensor (<prefix>_truth_ring, _truth_sector)
+# and a colour tracker on these cameras works on their rings and sectors.
 # The left eye leads (Fig. 9 is the left eye's map).
 cameras:
-  left_eye: {dominant: true, width: 256, height: 256, fps: 25, projection: pinhole, log_prefix: left}
-  right_eye: {width: 256, height: 256, fps: 25, projection: pinhole, log_prefix: right}
+  left_eye: {dominant: true, width: 256, height: 256, fps: 25, projection: logpolar, rings: 32, sectors: 64, log_prefix: left}
+  right_eye: {width: 256, height: 256, fps: 25, projection: logpolar, rings: 32, sectors: 64, log_prefix: right}
 sensors:
   gyro: {kind: gyro, site: imu, rate: 200, noise_deg_s: 0.2}
 rest: {}
