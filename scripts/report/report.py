@@ -127,12 +127,13 @@ def compute_metrics(run):
     if run.has("jacobian_error", "jacobian_samples"):
         m["learning"] = {"jacobian_error_at_steps": learning.jacobian_errors(run["jacobian_samples"],
                                                                              run["jacobian_error"])}
-    if run.has("saccade_onset", "map_samples", run.cam("gaze_err_deg")):
+    if ctrl.get("saccades") and run.has("saccade_onset", "map_samples", run.cam("gaze_err_deg")):
         trials = learning.saccade_trials(run["saccade_onset"], run["map_samples"], run[run.cam("gaze_err_deg")],
                                          int(ctrl.get("map_min_samples", 40)))
         m["saccades_learned"] = learning.saccade_summary(trials)
     pan = run.head.camera_joint("pan")
-    if run.has("gyro_z", "retinal_slip_deg_s") and ctrl.get("vor") and run.logs(pan):
+    disturbed = bool((run.scenario.get("disturbance") or {}).get("joint"))
+    if disturbed and run.has("gyro_z", "retinal_slip_deg_s") and ctrl.get("vor") and run.logs(pan):
         eye_rate = np.gradient(run[f"{pan}_pos"], t)
         sines = (run.scenario.get("disturbance") or {}).get("sines") or [{}]
         window = (float(sines[0].get("start", 0.0)), float(sines[0].get("stop", t[-1])))
@@ -373,7 +374,8 @@ def pictures(runs, all_metrics, folder):
     if all(r.has("jacobian_error", "jacobian_samples") for r in runs):
         add("jacobian.png", "Relative error of the learned inverse Jacobian against the simulator's (Fig. 8)",
             lambda p: plot_jacobian(runs, p))
-    if len(runs) == 1 and runs[0].has("saccade_onset", "map_samples") and any(runs[0]["saccade_onset"] > 0.5):
+    if (len(runs) == 1 and (runs[0].scenario.get("controller") or {}).get("saccades")
+            and runs[0].has("saccade_onset", "map_samples") and any(runs[0]["saccade_onset"] > 0.5)):
         add("saccade_map.png", "Saccade landing error as the map learns; the map itself (Fig. 9)",
             lambda p: plot_saccade_learning(runs[0], p))
     if all(r.has("retinal_slip_deg_s") and (r.scenario.get("controller") or {}).get("vor") for r in runs):
