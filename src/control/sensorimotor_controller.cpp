@@ -87,7 +87,8 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
       eye.in_trial = false;
     }
   }
-  if (!eye.in_trial && (s.norm() > o_.saccade_threshold_px || !eye.had_target)) {
+  const bool onset = !eye.in_trial && (s.norm() > o_.saccade_threshold_px || !eye.had_target);
+  if (onset) {
     eye.in_trial = true;
     eye.trial_steps = 0;
     eye.s0 = s;
@@ -95,9 +96,10 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (dominant) onset_ = 1.0;
     if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
       eye.goal = q + eye.map.predict(s);
-      eye.saccade_left = o_.saccade_steps;
+      eye.saccade_left = o_.saccade_steps + (o_.ballistic_saccades ? 2 : 0);  // ballistic: a cap, not the end
       eye.qhat = q;
       eye.vhat.setZero();
+      eye.want.setZero();
       eye.tick_t = p.t;
     }
   }
@@ -106,14 +108,35 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   if (eye.saccade_left > 0) {
     // The map's motion, commanded as rates over the next frames (the joints take velocities).
     const double dt = p.dt > 0 ? p.dt : 0.04;
-    eye.rate =
-        o_.ballistic_saccades ? ballistic(eye, p.t) : Eigen::Vector2d(o_.saccade_step_gain * (eye.goal - q) / dt);
-    eye.landing = --eye.saccade_left == 0;
+    if (o_.ballistic_saccades) {
+      // Renewed at the gyro's rate until its model rests on the goal (ballistic() ends it), at the latest after
+      // saccade_steps frames; a rate left standing after it would carry the eye past the goal.
+      eye.rate = ballistic(eye, p.t);
+      if (eye.saccade_left > 0 && --eye.saccade_left == 0) {
+        eye.rate.setZero();
+        eye.landing = true;
+      }
+    } else {
+      eye.rate = o_.saccade_step_gain * (eye.goal - q) / dt;
+      eye.landing = --eye.saccade_left == 0;
+    }
   } else {
     eye.rate = -o_.gain * eye.rls.C() * s;  // eqs. 6-7
   }
   // Pursuit (past the paper): the target's rate in the world, as the eye joints would have to turn to follow it.
   const Eigen::Vector2d direction = q - eye.rls.C() * s;  // where the eye would point to foveate it
+  // A jump (a trial's onset) and the saccade after it are no motion to pursue: the estimate starts again after.
+  // With C off by a share e, q - C s moves by e times the eye's own rate: after a saccade the estimate waits two
+  // frames for the eye to settle, or its error would feed the saccade's speed back.
+  if (onset || eye.saccade_left > 0 || eye.landing) {
+    eye.last_direction.reset();
+    eye.target_rate.setZero();
+    eye.pursuit_wait = 2;
+  }
+  if (eye.pursuit_wait > 0) {
+    --eye.pursuit_wait;
+    eye.last_direction.reset();
+  }
   if (o_.pursuit > 0 && eye.last_direction && p.dt > 0) {
     const Eigen::Vector2d rate = (direction - *eye.last_direction) / p.dt + head_rate;
     eye.target_rate += o_.pursuit * (rate - eye.target_rate);
@@ -185,13 +208,25 @@ Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t) {
   Eigen::Vector2d rate;
   const JointName* joint[2] = {&eye.pan, &joints_.tilt};
   for (int i = 0; i < 2; ++i) {
-    eye.qhat[i] += eye.vhat[i] * dt;
-    const double e = eye.goal[i] - eye.qhat[i];
+    // The drive since the last call: towards the rate commanded then, at the acceleration limit.
+    const double v0 = eye.vhat[i];
+    eye.vhat[i] += std::clamp(eye.want[i] - v0, -o_.saccade_accel * dt, o_.saccade_accel * dt);
+    eye.qhat[i] += 0.5 * (v0 + eye.vhat[i]) * dt;
+    // The distance left once this rate has acted for a tick like the last one: a rate held for a tick would
+    // otherwise carry the eye past the braking curve's end.
+    const double tick = dt > 0 ? dt : 0.005;
+    const double left = eye.goal[i] - eye.qhat[i], e = left - 0.5 * eye.vhat[i] * tick;
     const auto m = vmax_.find(*joint[i]);
     const double vmax = m != vmax_.end() && m->second > 0 ? m->second : 1e9;
-    const double want = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
-    eye.vhat[i] += std::clamp(want - eye.vhat[i], -o_.saccade_accel * dt, o_.saccade_accel * dt);
-    rate[i] = want;
+    eye.want[i] = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
+    rate[i] = eye.want[i];
+  }
+  // At rest on the goal: the saccade is over, and the eye is told to stop there.
+  if ((eye.goal - eye.qhat).norm() < 2e-3 && eye.vhat.norm() < 0.05) {
+    eye.saccade_left = 0;
+    eye.landing = true;
+    eye.want.setZero();
+    rate.setZero();
   }
   return rate;
 }

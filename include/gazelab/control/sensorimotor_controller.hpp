@@ -57,10 +57,10 @@ struct SensorimotorOptions {
   double saccade_step_gain = 0.8;      // per frame, this share of the remaining saccade is commanded as a rate
   int saccade_steps = 3;               // a saccade ends after this many frames, the closed loop then takes over
   // Past the paper: run each saccade on a braking curve renewed at the gyro's rate (an internal model of the eye
-  // follows it between frames) instead of one rate per frame; saccade_accel (rad/s^2) is the eye's assumed
-  // acceleration.
+  // follows it between frames) instead of one rate per frame; saccade_accel (rad/s^2) is the acceleration it plans
+  // with, kept below the drives' own so that they follow the plan.
   bool ballistic_saccades = false;
-  double saccade_accel = 6000.0 * 3.141592653589793 / 180.0;
+  double saccade_accel = 4000.0 * 3.141592653589793 / 180.0;  // below every eye drive's limit: they follow it
   NeuralGasOptions map;
 
   // Eqs. 11 and 14: the neck follows the eyes.
@@ -116,9 +116,11 @@ class SensorimotorController : public GazeController {
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();
     Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
     std::optional<Eigen::Vector2d> last_direction;   // q + C s at the previous frame (pursuit)
-    Eigen::Vector2d qhat = Eigen::Vector2d::Zero(), vhat = Eigen::Vector2d::Zero();  // a ballistic saccade's model
+    // A ballistic saccade's model of the eye: position, rate, and the rate last commanded.
+    Eigen::Vector2d qhat = Eigen::Vector2d::Zero(), vhat = Eigen::Vector2d::Zero(), want = Eigen::Vector2d::Zero();
     double tick_t = 0.0;
     Eigen::Vector2d target_rate = Eigen::Vector2d::Zero();
+    int pursuit_wait = 0;  // frames before pursuit estimates again
     bool valid = false;
   };
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now, const Eigen::Vector2d& head_rate);

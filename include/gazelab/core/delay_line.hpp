@@ -3,6 +3,7 @@
 // uses it for processing latency; a plant's dead time is the same part.
 
 #include <deque>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -11,7 +12,13 @@ namespace gazelab {
 template <class T>
 class DelayLine {
  public:
-  void push(double due, T value) { queue_.emplace_back(due, std::move(value)); }
+  // Kept in order of due time (values due at the same time in the order pushed): a value due sooner is not held
+  // behind one due later.
+  void push(double due, T value) {
+    auto it = queue_.end();
+    while (it != queue_.begin() && std::prev(it)->first > due) --it;
+    queue_.emplace(it, due, std::move(value));
+  }
   // Every value due by `now`, oldest first.
   std::vector<T> pop_due(double now) {
     std::vector<T> out;
