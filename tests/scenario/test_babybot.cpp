@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -150,6 +151,38 @@ TEST(Babybot, AVorThatTrustsAFrozenGyroDrivesTheEyesOff) {
   // The twin: the paper's VOR, with no stall detection, keeps counter-rotating at the frozen rate.
   const auto tr = test::run_trace("babybot_vor.yaml", {"gyro={stall_at: 26}", "controller.preset=paper"});
   EXPECT_GT(worst_gaze(tr, 27.0, 32.0), 1.2 * worst_gaze(tr, 13.0, 22.0));
+}
+
+// Median gaze error (deg) three frames after each trial's onset (a jump of the target above the threshold).
+double median_landing(const test::ScenarioTrace& tr) {
+  std::vector<double> landing;
+  for (size_t k = 0; k + 3 < tr.size(); ++k)
+    if (tr["saccade_onset"][k] > 0.5 && tr["t"][k] > 3.0) landing.push_back(tr["left_gaze_err_deg"][k + 3]);
+  if (landing.empty()) return std::nan("");
+  std::nth_element(landing.begin(), landing.begin() + landing.size() / 2, landing.end());
+  return landing[landing.size() / 2];
+}
+
+// From the learned state (its C and saccade map), targets jumping within 15 deg every 1.5 s.
+const std::vector<std::string> kLearnedJumps = {"controller.preset=best",
+                                                "controller.load=models/heads/babybot/learned.json",
+                                                "controller.learn_jacobian=false",
+                                                "controller.learn_saccades=false",
+                                                "stimulus.first_hold=2",
+                                                "duration=45",
+                                                "record.video=false"};
+
+TEST(Babybot, LearnedSaccadesLandNearTheTarget) {
+  const auto tr = test::run_trace("babybot_saccades.yaml", kLearnedJumps);
+  EXPECT_LE(median_landing(tr), 2.0);
+}
+
+TEST(Babybot, WithoutTheSaccadeMapTheClosedLoopLandsFarther) {
+  // The twin: the same jumps with the map switched off; the closed loop alone is still on its way.
+  auto sets = kLearnedJumps;
+  sets.push_back("controller.saccades=false");
+  const auto tr = test::run_trace("babybot_saccades.yaml", sets);
+  EXPECT_GT(median_landing(tr), 3.0);
 }
 
 // Share of the frames from t0 on whose gaze error (deg, the dominant eye, ground truth) is below max_deg.
