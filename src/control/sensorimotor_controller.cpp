@@ -80,7 +80,10 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   if (eye.in_trial) {
     ++eye.trial_steps;
     if (s.norm() < o_.foveated_px) {
-      if (o_.learn_saccades) eye.map.train(eye.s0, q - eye.q0);
+      // The whole joint motion, plus (past the paper, map_residual) the few pixels still left, through C.
+      const Eigen::Vector2d dq =
+          q - eye.q0 - (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
+      if (o_.learn_saccades) eye.map.train(eye.s0, dq);
       if (dominant) foveate_steps_ = eye.trial_steps;
       eye.in_trial = false;
     } else if (eye.trial_steps > o_.max_trial_steps) {
@@ -97,9 +100,6 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
       eye.goal = q + eye.map.predict(s);
       eye.saccade_left = o_.saccade_steps + (o_.ballistic_saccades ? 2 : 0);  // ballistic: a cap, not the end
-      eye.qhat = q;
-      eye.vhat.setZero();
-      eye.want.setZero();
       eye.tick_t = p.t;
     }
   }
@@ -111,7 +111,11 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.ballistic_saccades) {
       // Renewed at the gyro's rate until its model rests on the goal (ballistic() ends it), at the latest after
       // saccade_steps frames; a rate left standing after it would carry the eye past the goal.
-      eye.rate = ballistic(eye, p.t);
+      Eigen::Vector2d v = Eigen::Vector2d::Zero();
+      for (const auto& st : p.joints)
+        for (int i = 0; i < 2; ++i)
+          if (st.joint == (i == 0 ? eye.pan : joints_.tilt)) v[i] = st.velocity;
+      eye.rate = ballistic(eye, p.t, q, v);
       if (eye.saccade_left > 0 && --eye.saccade_left == 0) {
         eye.rate.setZero();
         eye.landing = true;
@@ -199,43 +203,44 @@ void SensorimotorController::combine() {
   second_rate_ += eta_[2];
 }
 
-Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t) {
-  // Each axis on the eye's braking curve towards the goal: the fastest rate from which it still stops there, at
-  // the assumed acceleration, capped at the joint's speed. The internal model (efference copy) follows the rate
-  // as the drive would, so the rate is renewed between frames without waiting for the encoders.
-  const double dt = std::max(0.0, t - eye.tick_t);
+Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t, const Eigen::Vector2d& q,
+                                                  const Eigen::Vector2d& v) {
+  // Each axis on the braking curve towards the goal from where the encoders put the eye now: the fastest rate
+  // from which it still stops there at the planned acceleration, capped at the joint's speed, and taken for the
+  // distance left once the current rate has acted for a tick. Renewed at the gyro's rate between frames.
+  const double dt = t - eye.tick_t;
+  const double tick = dt > 1e-6 ? dt : 0.005;
   eye.tick_t = t;
   Eigen::Vector2d rate;
   const JointName* joint[2] = {&eye.pan, &joints_.tilt};
   for (int i = 0; i < 2; ++i) {
-    // The drive since the last call: towards the rate commanded then, at the acceleration limit.
-    const double v0 = eye.vhat[i];
-    eye.vhat[i] += std::clamp(eye.want[i] - v0, -o_.saccade_accel * dt, o_.saccade_accel * dt);
-    eye.qhat[i] += 0.5 * (v0 + eye.vhat[i]) * dt;
-    // The distance left once this rate has acted for a tick like the last one: a rate held for a tick would
-    // otherwise carry the eye past the braking curve's end.
-    const double tick = dt > 0 ? dt : 0.005;
-    const double left = eye.goal[i] - eye.qhat[i], e = left - 0.5 * eye.vhat[i] * tick;
+    const double e = eye.goal[i] - q[i] - 0.5 * v[i] * tick;
     const auto m = vmax_.find(*joint[i]);
     const double vmax = m != vmax_.end() && m->second > 0 ? m->second : 1e9;
-    eye.want[i] = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
-    rate[i] = eye.want[i];
+    rate[i] = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
   }
-  // At rest on the goal: the saccade is over, and the eye is told to stop there.
-  if ((eye.goal - eye.qhat).norm() < 2e-3 && eye.vhat.norm() < 0.05) {
+  // On the goal and nearly still: the saccade is over, and the eye is told to stop there.
+  if ((eye.goal - q).norm() < 2e-3 && v.norm() < 0.05) {
     eye.saccade_left = 0;
     eye.landing = true;
-    eye.want.setZero();
     rate.setZero();
   }
   return rate;
 }
 
-std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen::Vector3d& omega) {
+std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen::Vector3d& omega,
+                                                          const std::vector<JointState>& joints) {
   bool moving = false;
   for (auto& e : eyes_)
     if (e.saccade_left > 0 && o_.ballistic_saccades) {
-      e.rate = ballistic(e, t);
+      Eigen::Vector2d q = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+      for (const auto& st : joints)
+        for (int i = 0; i < 2; ++i)
+          if (st.joint == (i == 0 ? e.pan : joints_.tilt)) {
+            q[i] = st.position;
+            v[i] = st.velocity;
+          }
+      e.rate = ballistic(e, t, q, v);
       moving = true;
     }
   if (moving) combine();

@@ -233,6 +233,7 @@ struct SensorimotorChoice {
       o.pursuit = 1.0;               // feed the target's own rate forward: pursuit without the 1/λ lag
       o.gain = 10.0;                 // a stiffer closed loop (40% of the error per 40 ms step)
       o.ballistic_saccades = true;   // saccades on a braking curve at the gyro's rate, not one rate per frame
+      o.map_residual = true;         // training pairs include the error still left at "foveated"
       o.map.units = 12;              // fewer units: each learns from more of the few hundred pairs an hour gives
       o.map.anneal_samples = 300;    // and they settle within those pairs (the gas's default anneals over 2000)
       o.vor_options.timeout = 0.04;  // a stalled gyro fades the VOR out (iCub's IMU timeout)
@@ -313,6 +314,7 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .number(
           "saccade_steps", [](auto& c) -> int& { return c.o.saccade_steps; }, 1.0, 100.0)
       .flag("ballistic_saccades", [](auto& c) -> bool& { return c.o.ballistic_saccades; })
+      .flag("map_residual", [](auto& c) -> bool& { return c.o.map_residual; })
       .degrees("saccade_accel_deg_s2", [](auto& c) -> double& { return c.o.saccade_accel; })
       .nested(
           "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)

@@ -390,7 +390,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         for (int i = 0; i < 3; ++i) w[i] += gyro_rng.normal(0.0, gyro_noise);
       gyro_sample = w;
     }
-    auto commands = controller->on_gyro(t, *gyro_sample);
+    auto commands = controller->on_gyro(t, *gyro_sample, sim->drives->read());
     if (!commands.empty()) delay.push(t, std::move(commands));
   };
   // The target's direction in the dominant camera at the previous frame, for the retinal slip.

@@ -39,8 +39,12 @@ class GazeController {
   // The joints its commands name; the safety layer refuses a rig that does not map them.
   virtual std::vector<JointName> required_joints() const = 0;
   virtual std::vector<JointCommand> update(const Percept& input) = 0;
-  // A gyro sample (rad/s, the gyro's frame), at the gyro's own rate between frames; commands are sent at once.
-  virtual std::vector<JointCommand> on_gyro(double /*t*/, const Eigen::Vector3d& /*omega*/) { return {}; }
+  // A gyro sample (rad/s, the gyro's frame) with the joints' encoders read at the same instant, at the gyro's own
+  // rate between frames; commands are sent at once.
+  virtual std::vector<JointCommand> on_gyro(double /*t*/, const Eigen::Vector3d& /*omega*/,
+                                            const std::vector<JointState>& /*joints*/) {
+    return {};
+  }
   // Named per-frame values for the log, fixed names, values after each update().
   virtual std::vector<std::string> diagnostic_names() const { return {}; }
   virtual std::vector<double> diagnostics() const { return {}; }

@@ -53,12 +53,15 @@ struct SensorimotorOptions {
   double saccade_threshold_px = 20.0;  // catch-up saccade above this retinal error (the paper: fixed, empirical)
   double foveated_px = 3.0;            // the error counted as zeroed for a training pair
   int map_min_samples = 40;            // the map fires only after this many pairs
-  int max_trial_steps = 75;            // a trial not foveated in this many steps (3 s at 25 Hz) is dropped
-  double saccade_step_gain = 0.8;      // per frame, this share of the remaining saccade is commanded as a rate
-  int saccade_steps = 3;               // a saccade ends after this many frames, the closed loop then takes over
-  // Past the paper: run each saccade on a braking curve renewed at the gyro's rate (an internal model of the eye
-  // follows it between frames) instead of one rate per frame; saccade_accel (rad/s^2) is the acceleration it plans
-  // with, kept below the drives' own so that they follow the plan.
+  // Past the paper: a training pair's motion includes the error still left when it counts as zeroed (the
+  // foveated_px or fewer pixels), through C, so the map learns the whole motion, not all but the last pixels.
+  bool map_residual = false;
+  int max_trial_steps = 75;        // a trial not foveated in this many steps (3 s at 25 Hz) is dropped
+  double saccade_step_gain = 0.8;  // per frame, this share of the remaining saccade is commanded as a rate
+  int saccade_steps = 3;           // a saccade ends after this many frames, the closed loop then takes over
+  // Past the paper: run each saccade on a braking curve renewed at the gyro's rate from the encoders (read with
+  // each gyro sample) instead of one rate per frame; saccade_accel (rad/s^2) is the acceleration it plans with,
+  // kept below the drives' own so that they follow the plan.
   bool ballistic_saccades = false;
   double saccade_accel = 4000.0 * 3.141592653589793 / 180.0;  // below every eye drive's limit: they follow it
   NeuralGasOptions map;
@@ -92,7 +95,8 @@ class SensorimotorController : public GazeController {
   std::string name() const override { return "sensorimotor"; }
   std::vector<JointName> required_joints() const override;
   std::vector<JointCommand> update(const Percept& p) override;
-  std::vector<JointCommand> on_gyro(double t, const Eigen::Vector3d& omega) override;
+  std::vector<JointCommand> on_gyro(double t, const Eigen::Vector3d& omega,
+                                    const std::vector<JointState>& joints) override;
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics() const override;
   std::optional<LearnedJacobian> learned_jacobian() const override;
@@ -116,9 +120,7 @@ class SensorimotorController : public GazeController {
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();
     Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
     std::optional<Eigen::Vector2d> last_direction;   // q + C s at the previous frame (pursuit)
-    // A ballistic saccade's model of the eye: position, rate, and the rate last commanded.
-    Eigen::Vector2d qhat = Eigen::Vector2d::Zero(), vhat = Eigen::Vector2d::Zero(), want = Eigen::Vector2d::Zero();
-    double tick_t = 0.0;
+    double tick_t = 0.0;                             // a ballistic saccade's last renewal
     Eigen::Vector2d target_rate = Eigen::Vector2d::Zero();
     int pursuit_wait = 0;  // frames before pursuit estimates again
     bool valid = false;
@@ -126,7 +128,8 @@ class SensorimotorController : public GazeController {
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now, const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
   void combine();  // the eyes' rates (and exploration) into the joints' rates
-  Eigen::Vector2d ballistic(Eye& eye, double t);
+  // q, v: the eye's pan and tilt as its encoders read them now.
+  Eigen::Vector2d ballistic(Eye& eye, double t, const Eigen::Vector2d& q, const Eigen::Vector2d& v);
   void load(const std::string& file);
 
   SensorimotorOptions o_;
