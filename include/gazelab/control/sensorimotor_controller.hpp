@@ -6,8 +6,8 @@
 //     the error is zeroed), fired when the error exceeds a threshold or a target appears;
 //   - the common eye tilt: the two eyes' tilt commands, averaged;
 //   - the neck: pan from the eyes' pans (eq. 11), tilt from the eye tilt (eq. 14), each through a PD;
-//   - a VOR: eye velocities counter-rotating the head's rotation as the gyro measures it, at the gyro's rate,
-//     fading out when the gyro stalls.
+//   - a VOR: eye velocities counter-rotating the head's rotation as the gyro measures it, at the gyro's rate
+//     (with the best preset's stall detection, fading out when the gyro stalls).
 // Everything it learns is written as learned.json and can be loaded by a later run.
 //
 // Sign conventions (head.yaml's): positive pan turns a camera's view left, positive tilt up, for both eyes. Eq. 11
@@ -58,7 +58,7 @@ struct SensorimotorOptions {
   bool map_residual = false;
   int max_trial_steps = 75;        // a trial not foveated in this many steps (3 s at 25 Hz) is dropped
   double saccade_step_gain = 0.8;  // per frame, this share of the remaining saccade is commanded as a rate
-  int saccade_steps = 3;           // a saccade ends after this many frames, the closed loop then takes over
+  int saccade_steps = 3;           // a saccade ends after this many frames (ballistic: 2 more, as a cap)
   // Past the paper: run each saccade on a braking curve renewed at the gyro's rate from the encoders (read with
   // each gyro sample) instead of one rate per frame; saccade_accel (rad/s^2) is the acceleration it plans with,
   // kept below the drives' own so that they follow the plan.
