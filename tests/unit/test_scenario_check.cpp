@@ -109,6 +109,34 @@ TEST(Distractor, NamingOneSwitchesItOnUnlessItSaysOtherwise) {
   EXPECT_FALSE(load_scenario(data_dir() / "scenarios/uc9_step.yaml").distractor.enabled);  // none named
 }
 
+// A disturbance moves a world joint the head does not drive, a gyro fault needs a head with a gyro: each refusal
+// names the file, the line and the key, and check exits 2.
+TEST(Disturbance, ABadJointOrAGyroTheHeadLacksIsRefusedAtItsLine) {
+  const auto dir = test::scratch_dir("disturbance");
+  struct Case {
+    std::string yaml, where, words;
+  };
+  const std::vector<Case> cases = {
+      {"head: babybot\ndisturbance:\n  joint: neck_pan\n", ":3: disturbance.joint: ", "is driven by head babybot"},
+      {"head: babybot\ndisturbance:\n  joint: elbow\n", ":3: disturbance.joint: ", "no limited hinge named 'elbow'"},
+      {"head: babybot\ndisturbance:\n  sines: [{amplitude_deg: 5, freq_hz: 1}]\n", ":3: disturbance: ", "needs joint"},
+      {"head: babybot\ndisturbance:\n  joint: torso_yaw\n  steps: [{t: 2, deg: 5}, {t: 1, deg: 0}]\n",
+       ":4: disturbance.steps[1].t: ", "steps go in time order"},
+      {"head: uc9\ngyro: {stall_at: 3}\n", ":2: gyro: ", "has no gyro"},
+  };
+  for (const auto& c : cases) {
+    std::ofstream(dir / "s.yaml") << c.yaml;
+    const auto p = test::run_gazelab("check " + (dir / "s.yaml").string());
+    EXPECT_EQ(p.exit_code, 2) << c.yaml << p.output;
+    EXPECT_NE(p.output.find((dir / "s.yaml").string() + c.where), std::string::npos) << c.yaml << p.output;
+    EXPECT_NE(p.output.find(c.words), std::string::npos) << c.yaml << p.output;
+  }
+  // The twin: the torso, moved in time order, checks.
+  std::ofstream(dir / "s.yaml") << "head: babybot\ndisturbance:\n  joint: torso_yaw\n  steps: [{t: 1, deg: 5}]\n";
+  EXPECT_EQ(test::run_gazelab("check " + (dir / "s.yaml").string()).exit_code, 0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Keys, AKeyThatIsNotAWordIsRefusedAtItsLine) {
   const auto dir = test::scratch_dir("keys");
   std::ofstream(dir / "s.yaml") << "head: uc9\ninitial_pose:\n  [a, b]: 3\n";
