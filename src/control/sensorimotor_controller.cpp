@@ -7,6 +7,24 @@
 #include <stdexcept>
 
 namespace gazelab {
+namespace {
+
+// One eye's pan and the common tilt as the encoders read them: positions (rad) and rates (rad/s).
+struct EyeReading {
+  Eigen::Vector2d q = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+};
+EyeReading read_eye(const std::vector<JointState>& joints, const JointName& pan, const JointName& tilt) {
+  EyeReading r;
+  for (const auto& st : joints)
+    for (int i = 0; i < 2; ++i)
+      if (st.joint == (i == 0 ? pan : tilt)) {
+        r.q[i] = st.position;
+        r.v[i] = st.velocity;
+      }
+  return r;
+}
+
+}  // namespace
 
 SensorimotorController::SensorimotorController(const SensorimotorOptions& options, const Joints& joints,
                                                std::array<size_t, 2> cameras,
@@ -17,8 +35,8 @@ SensorimotorController::SensorimotorController(const SensorimotorOptions& option
       noise_(3, options.exploration),
       axes_(std::move(gyro_axes)),
       vmax_(std::move(max_velocity)),
-      neck_pan_pd_(options.neck_pan_kp, options.neck_pan_kd),
-      neck_tilt_pd_(options.neck_tilt_kp, options.neck_tilt_kd) {
+      neck_pan_pd_(options.neck_pan_pd[0], options.neck_pan_pd[1]),
+      neck_tilt_pd_(options.neck_tilt_pd[0], options.neck_tilt_pd[1]) {
   Eye first;
   first.camera = cameras[0];
   first.pan = joints.pan;
@@ -49,8 +67,8 @@ std::vector<JointName> SensorimotorController::required_joints() const {
   return out;
 }
 
-void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now,
-                                     const Eigen::Vector2d& head_rate) {
+void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v,
+                                     bool learn_now, const Eigen::Vector2d& head_rate) {
   const bool dominant = &eye == &eyes_.front();
   eye.valid = eye.camera < p.targets.size() && p.targets[eye.camera].valid && eye.camera < p.cameras.size();
   if (!eye.valid) {
@@ -111,10 +129,6 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.ballistic_saccades) {
       // Renewed at the gyro's rate until its model rests on the goal (ballistic() ends it), at the latest after
       // saccade_steps frames; a rate left standing after it would carry the eye past the goal.
-      Eigen::Vector2d v = Eigen::Vector2d::Zero();
-      for (const auto& st : p.joints)
-        for (int i = 0; i < 2; ++i)
-          if (st.joint == (i == 0 ? eye.pan : joints_.tilt)) v[i] = st.velocity;
       eye.rate = ballistic(eye, p.t, q, v);
       if (eye.saccade_left > 0 && --eye.saccade_left == 0) {
         eye.rate.setZero();
@@ -152,17 +166,13 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
 std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   landing_deg_ = foveate_steps_ = std::nan("");
   onset_ = 0.0;
-  auto at = [&](const JointName& j) {
-    for (const auto& st : p.joints)
-      if (st.joint == j) return st.position;
-    return 0.0;
-  };
-  const double tilt = at(joints_.tilt);
   // C is learned while nothing but the eyes turns the view (the paper's first stage: the neck still).
   const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, well above the gyro's noise
   if (o_.learn_jacobian && noise_.sigma() < o_.learn_until_sigma) jacobian_done_ = true;
   const bool learn_now = o_.learn_jacobian && !jacobian_done_ && head_still;
+  std::vector<EyeReading> read;
   for (auto& e : eyes_) {
+    read.push_back(read_eye(p.joints, e.pan, joints_.tilt));
     // The head's rotation about this eye's pan and tilt axes (rad/s), so that pursuit follows the target in the
     // world while the VOR takes care of the head.
     Eigen::Vector2d head_rate = Eigen::Vector2d::Zero();
@@ -170,7 +180,7 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
       for (int i = 0; i < 2; ++i)
         if (auto a = axes_.find(i == 0 ? e.pan : joints_.tilt); a != axes_.end())
           head_rate[i] = Vor::project(*p.gyro, a->second);
-    run_eye(e, p, Eigen::Vector2d(at(e.pan), tilt), learn_now, head_rate);
+    run_eye(e, p, read.back().q, read.back().v, learn_now, head_rate);
   }
 
   sigma_ = 0.0;
@@ -182,9 +192,9 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   }
   combine();
   if (o_.neck) {
-    const double mean_pan = eyes_.size() > 1 ? 0.5 * (at(joints_.pan) + at(joints_.second_pan)) : at(joints_.pan);
-    neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);  // eq. 11
-    neck_tilt_rate_ = neck_tilt_pd_.update(tilt, 0.0, p.dt);    // eq. 14
+    const double mean_pan = read.size() > 1 ? 0.5 * (read[0].q[0] + read[1].q[0]) : read[0].q[0];
+    neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);        // eq. 11
+    neck_tilt_rate_ = neck_tilt_pd_.update(read[0].q[1], 0.0, p.dt);  // eq. 14
   }
   return commands(p.t);
 }
@@ -233,14 +243,8 @@ std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen:
   bool moving = false;
   for (auto& e : eyes_)
     if (e.saccade_left > 0 && o_.ballistic_saccades) {
-      Eigen::Vector2d q = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
-      for (const auto& st : joints)
-        for (int i = 0; i < 2; ++i)
-          if (st.joint == (i == 0 ? e.pan : joints_.tilt)) {
-            q[i] = st.position;
-            v[i] = st.velocity;
-          }
-      e.rate = ballistic(e, t, q, v);
+      const EyeReading r = read_eye(joints, e.pan, joints_.tilt);
+      e.rate = ballistic(e, t, r.q, r.v);
       moving = true;
     }
   if (moving) combine();

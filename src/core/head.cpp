@@ -91,9 +91,12 @@ const SensorSpec* HeadSpec::sensor(const std::string& kind) const {
 
 std::optional<JointName> HeadSpec::find(const JointNeed& need) const {
   if (need.part == Part::camera && cameras.empty()) return std::nullopt;
+  auto fits = [&](const JointSpec& j) {
+    return j.part == need.part && j.axis == need.axis && (!need.stepped || j.resolution > 0);
+  };
   if (need.part == Part::camera) {
     for (const auto& j : joints)
-      if (j.part == Part::camera && j.axis == need.axis && (!need.stepped || j.resolution > 0)) {
+      if (fits(j)) {
         const bool is_dominant = j.camera == dominant().name;
         if ((need.which == JointNeed::Which::dominant && is_dominant) ||
             (need.which == JointNeed::Which::other && !is_dominant) ||
@@ -106,7 +109,7 @@ std::optional<JointName> HeadSpec::find(const JointNeed& need) const {
     return find(eyes);
   }
   for (const auto& j : joints)
-    if (j.part == need.part && j.axis == need.axis && (!need.stepped || j.resolution > 0)) return j.name;
+    if (fits(j)) return j.name;
   return std::nullopt;
 }
 

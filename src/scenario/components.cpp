@@ -159,11 +159,7 @@ TrackerRegistry build_trackers() {
       [](const ColourChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
         ColourTrackerOptions c = o.c;
         // On a log-polar camera the tracker sees what its sensor gives: the camera's rings and sectors.
-        if (ctx.spec && ctx.spec->projection == "logpolar" && c.logpolar) {
-          c.sampler.rings = ctx.spec->rings;
-          c.sampler.sectors = ctx.spec->sectors;
-          c.sampler.fovea_rings = ctx.spec->fovea_rings;
-        }
+        if (ctx.spec && ctx.spec->projection == "logpolar" && c.logpolar) c.sampler = layout_of(*ctx.spec, c.sampler);
         return std::make_unique<ColourTracker>(c);
       });
   r.at("colour").traits.every_camera = [](const std::any& o) {
@@ -319,26 +315,8 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .nested(
           "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)
       .flag("neck", [](auto& c) -> bool& { return c.o.neck; })
-      .custom(
-          "neck_pan_pd",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
-            const Eigen::Vector2d v = c.r.pair(n, k);
-            o.o.neck_pan_kp = v.x();
-            o.o.neck_pan_kd = v.y();
-          },
-          [](YAML::Emitter& out, const SensorimotorChoice& o) {
-            out << YAML::Flow << YAML::BeginSeq << o.o.neck_pan_kp << o.o.neck_pan_kd << YAML::EndSeq;
-          })
-      .custom(
-          "neck_tilt_pd",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
-            const Eigen::Vector2d v = c.r.pair(n, k);
-            o.o.neck_tilt_kp = v.x();
-            o.o.neck_tilt_kd = v.y();
-          },
-          [](YAML::Emitter& out, const SensorimotorChoice& o) {
-            out << YAML::Flow << YAML::BeginSeq << o.o.neck_tilt_kp << o.o.neck_tilt_kd << YAML::EndSeq;
-          })
+      .pair("neck_pan_pd", [](auto& c) -> Eigen::Vector2d& { return c.o.neck_pan_pd; })
+      .pair("neck_tilt_pd", [](auto& c) -> Eigen::Vector2d& { return c.o.neck_tilt_pd; })
       .flag("vor", [](auto& c) -> bool& { return c.o.vor; })
       .number(
           "vor_from", [](auto& c) -> double& { return c.o.vor_from; }, 0.0)
@@ -542,6 +520,18 @@ Schema<FaceSpec> face_path_schema(PathType type) {
   return s;
 }
 
+// A stimulus factory: its options into their slot of a StimulusSpec of that type, with the distractor.
+template <class O>
+auto stimulus_of(StimulusType type, O StimulusSpec::*slot) {
+  return [type, slot](const O& o, const DistractorSpec& d) {
+    StimulusSpec s;
+    s.type = type;
+    s.*slot = o;
+    s.distractor = d;
+    return s;
+  };
+}
+
 StimulusRegistry build_stimuli() {
   StimulusRegistry r("stimulus");
   r.add<PendulumSpec>("pendulum", "a tennis ball on a string, swinging across the dominant camera's view", {},
@@ -552,13 +542,7 @@ StimulusRegistry build_stimuli() {
                               "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
                           .number("amplitude_px", [](auto& o) -> double& { return o.amplitude_px; })
                           .pair("centre_px", [](auto& o) -> Eigen::Vector2d& { return o.centre_px; }),
-                      [](const PendulumSpec& o, const DistractorSpec& d) {
-                        StimulusSpec s;
-                        s.type = StimulusType::pendulum;
-                        s.pendulum = o;
-                        s.distractor = d;
-                        return s;
-                      });
+                      stimulus_of(StimulusType::pendulum, &StimulusSpec::pendulum));
   r.add<StepSpec>("step", "a ball placed at a pixel offset, sliding into place", {},
                   Schema<StepSpec>()
                       .number(
@@ -567,13 +551,7 @@ StimulusRegistry build_stimuli() {
                       .pair("approach_px", [](auto& o) -> Eigen::Vector2d& { return o.approach_px; })
                       .number(
                           "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0),
-                  [](const StepSpec& o, const DistractorSpec& d) {
-                    StimulusSpec s;
-                    s.type = StimulusType::step;
-                    s.step = o;
-                    s.distractor = d;
-                    return s;
-                  });
+                  stimulus_of(StimulusType::step, &StimulusSpec::step));
   const auto path_type = Schema<FaceSpec>().choice(
       "type", [](auto& f) -> PathType& { return f.path; },
       std::vector<std::pair<std::string, PathType>>{
@@ -595,13 +573,7 @@ StimulusRegistry build_stimuli() {
                             face_path_schema(f.path).write_keys(out, f);
                             out << YAML::EndMap;
                           }),
-                  [](const FaceSpec& o, const DistractorSpec& d) {
-                    StimulusSpec s;
-                    s.type = StimulusType::face;
-                    s.face = o;
-                    s.distractor = d;
-                    return s;
-                  });
+                  stimulus_of(StimulusType::face, &StimulusSpec::face));
   using TM = ToySpec::Motion;
   r.add<ToySpec>("toy", "a coloured ball that holds still, sweeps, jumps to random places or wanders in 3-D", {},
                  Schema<ToySpec>()
@@ -641,13 +613,7 @@ StimulusRegistry build_stimuli() {
                          "depth_range", [](auto& o) -> double& { return o.depth_range; }, 0.0, 3.0)
                      .number(
                          "depth_period", [](auto& o) -> double& { return o.depth_period; }, 0.0, 3600.0, true),
-                 [](const ToySpec& o, const DistractorSpec& d) {
-                   StimulusSpec s;
-                   s.type = StimulusType::toy;
-                   s.toy = o;
-                   s.distractor = d;
-                   return s;
-                 });
+                 stimulus_of(StimulusType::toy, &StimulusSpec::toy));
   r.add<NoOptions>("none", "nothing to look at", {}, Schema<NoOptions>(),
                    [](const NoOptions&, const DistractorSpec& d) {
                      StimulusSpec s;

@@ -361,11 +361,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   if (sim)
     for (size_t c = 0; c < head.cameras.size(); ++c)
       if (const CameraSpec& cam = head.cameras[c]; cam.projection == "logpolar") {
-        LogPolarOptions lp;
-        lp.rings = cam.rings;
-        lp.sectors = cam.sectors;
-        lp.fovea_rings = cam.fovea_rings;
-        retinas.emplace_back(c, LogPolarSampler(s.cameras.width, s.cameras.height, lp));
+        retinas.emplace_back(c, LogPolarSampler(s.cameras.width, s.cameras.height, layout_of(cam)));
         extra.insert(extra.end(), {cam.log_prefix + "_truth_ring", cam.log_prefix + "_truth_sector"});
       }
   const std::vector<std::string> controller_columns = controller->diagnostic_names();
@@ -413,7 +409,6 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   const auto loop_start = std::chrono::steady_clock::now();
   double next_tick = now();
   double last_t = -1.0 / s.cameras.fps;
-  double row_t_before = last_t;
   bool head_still = true;
   constexpr double kStillRate = 0.02;  // rad/s (1.1 deg/s, 0.2 px a frame on the Babybot): slower counts as still
   std::vector<Frame> images(head.cameras.size());
@@ -475,6 +470,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       perception.see(images, fresh, clock);
       const auto& targets = perception.targets();
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
+      const double frame_dt = t - last_t;  // since the previous frame (one frame period on the first)
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
       // What the joints measure: the simulated head's sensors in simulation (an emulated one-way board only echoes).
       const auto states = sim ? sim->drives->read() : backend->read();
@@ -483,7 +479,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       for (const auto& st : states) head_still = head_still && std::abs(st.velocity) < kStillRate;
       if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update({.t = t,
-                                            .dt = t - last_t,
+                                            .dt = frame_dt,
                                             .targets = targets,
                                             .cameras = intrinsics,
                                             .joints = states,
@@ -535,10 +531,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       if (gyro_spec)
         for (int i = 0; i < 3; ++i) row.extra.push_back(gyro_sample ? (*gyro_sample)[i] : std::nan(""));
       if (sim) {
-        row.extra.push_back(retinal_slip(*sim, perception.dominant_index(), last_direction, t - row_t_before));
+        row.extra.push_back(retinal_slip(*sim, perception.dominant_index(), last_direction, frame_dt));
         row.extra.push_back(jacobian_error(*sim, *controller, intrinsics));
       }
-      row_t_before = t;
       recorder.write(row);
       for (size_t c = 0; c < archives.size() && c < images.size(); ++c)
         if (fresh[c]) archives[c].add(images[c]);
@@ -546,12 +541,13 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       recorder.video_frame(images, targets);
       clock.lap("video");
       if (options.on_frame) options.on_frame({row, joints, images, targets, extra});
-      if (k == frames / 2)
+      if (k == frames / 2) {  // one frame of the dominant tracker's inner pictures, for the report
+        const Frame& frame = images[perception.dominant_index()];
         if (auto* di = dynamic_cast<const DemocraticTracker*>(&perception.dominant()))
-          save_saliency(*di, images[perception.dominant_index()], dir / "saliency");
-      if (k == frames / 2)
+          save_saliency(*di, frame, dir / "saliency");
         if (auto* ct = dynamic_cast<const ColourTracker*>(&perception.dominant()))
-          save_colour(*ct, images[perception.dominant_index()], dir / "colour");
+          save_colour(*ct, frame, dir / "colour");
+      }
 
       if (options.progress && (k % 30 == 0 || k + 1 == frames)) {
         std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ",

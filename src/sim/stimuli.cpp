@@ -20,6 +20,12 @@ void set_mocap(World& world, int mocap, const Eigen::Vector3d& p) {
   pos[2] = p.z();
 }
 
+// How far along a slide that takes T seconds a body is at t: smoothstep from 0 to 1, at once for T <= 0.
+double slide(double t, double T) {
+  const double u = T > 0.0 ? std::clamp(t / T, 0.0, 1.0) : 1.0;
+  return u * u * (3.0 - 2.0 * u);
+}
+
 int mocap_of(const World& world, const char* body) {
   const int id = world.body_id(body);
   if (id < 0) throw std::logic_error(std::string("stimulus body missing: ") + body);
@@ -222,18 +228,14 @@ Eigen::Vector3d Stimuli::toy_position(double t) {
         const double a = rng_.uniform(0.0, 2.0 * std::numbers::pi);
         jump_to_ = r * Eigen::Vector2d(std::cos(a), std::sin(a));
       }
-      double u = 1.0;
-      if (index == 0 && y.approach_time > 0) u = std::clamp(t / y.approach_time, 0.0, 1.0);
-      u = u * u * (3.0 - 2.0 * u);
+      const double u = index == 0 ? slide(t, y.approach_time) : 1.0;
       return direction_point(y.at_deg + jump_from_ + u * (jump_to_ - jump_from_), y.distance);
     }
     case ToySpec::Motion::wander: {
       // It slides in from the field's edge first (motion starts a colour tracker), then walks.
-      if (t < y.approach_time) {
-        double u = std::clamp(t / y.approach_time, 0.0, 1.0);
-        u = u * u * (3.0 - 2.0 * u);
-        return direction_point(y.at_deg + (1.0 - u) * Eigen::Vector2d(-y.field_deg, 0.0), y.distance);
-      }
+      if (t < y.approach_time)
+        return direction_point(y.at_deg + (1.0 - slide(t, y.approach_time)) * Eigen::Vector2d(-y.field_deg, 0.0),
+                               y.distance);
       const Eigen::Vector2d w = walk(t - y.approach_time, y.speed_deg_s, y.field_deg);
       const double d = y.distance + y.depth_range * std::sin(2.0 * std::numbers::pi * t / y.depth_period);
       return direction_point(y.at_deg + w, d);
@@ -246,10 +248,7 @@ void Stimuli::update(World& world, double t) {
   if (toy_mocap_ >= 0) set_mocap(world, toy_mocap_, toy_position(t));
   if (step_mocap_ >= 0) {
     // Smoothstep from the approach point to the place, then still.
-    const double T = spec_.step.approach_time;
-    const double u = T > 0.0 ? std::clamp(t / T, 0.0, 1.0) : 1.0;
-    const double s = u * u * (3.0 - 2.0 * u);
-    set_mocap(world, step_mocap_, step_from_ + s * (step_to_ - step_from_));
+    set_mocap(world, step_mocap_, step_from_ + slide(t, spec_.step.approach_time) * (step_to_ - step_from_));
   }
   if (face_mocap_ >= 0) set_mocap(world, face_mocap_, plane_point(spec_.face.distance, face_path(t)));
   if (distractor_mocap_ >= 0) {

@@ -7,6 +7,14 @@
 #include <stdexcept>
 
 namespace gazelab {
+
+LogPolarOptions layout_of(const CameraSpec& camera, LogPolarOptions base) {
+  base.rings = camera.rings;
+  base.sectors = camera.sectors;
+  base.fovea_rings = camera.fovea_rings;
+  return base;
+}
+
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;

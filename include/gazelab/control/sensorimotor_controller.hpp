@@ -68,8 +68,8 @@ struct SensorimotorOptions {
 
   // Eqs. 11 and 14: the neck follows the eyes.
   bool neck = false;
-  double neck_pan_kp = 2.0, neck_pan_kd = 0.0;  // 1/s, s (the paper gives none)
-  double neck_tilt_kp = 2.0, neck_tilt_kd = 0.0;
+  Eigen::Vector2d neck_pan_pd{2.0, 0.0};  // [kp 1/s, kd s] (the paper gives none)
+  Eigen::Vector2d neck_tilt_pd{2.0, 0.0};
 
   // The VOR from the gyro.
   bool vor = false;
@@ -125,7 +125,9 @@ class SensorimotorController : public GazeController {
     int pursuit_wait = 0;  // frames before pursuit estimates again
     bool valid = false;
   };
-  void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, bool learn_now, const Eigen::Vector2d& head_rate);
+  // q, v: the eye's pan and the common tilt as the encoders read them.
+  void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v, bool learn_now,
+               const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
   void combine();  // the eyes' rates (and exploration) into the joints' rates
   // q, v: the eye's pan and tilt as its encoders read them now.

@@ -20,6 +20,8 @@
 #include <optional>
 #include <vector>
 
+#include "gazelab/core/head.hpp"
+
 namespace gazelab {
 
 struct LogPolarOptions {
@@ -31,6 +33,10 @@ struct LogPolarOptions {
   bool average = true;  // true: each cell is the mean of its pixels; false: point-sample the pixel nearest the cell's
                         // geometric centre (the aliasing twin, as cv::warpPolar does)
 };
+
+// The sensor layout a head's log-polar camera declares (head.yaml: rings, sectors, fovea_rings), the rest of
+// `base` kept.
+LogPolarOptions layout_of(const CameraSpec& camera, LogPolarOptions base = {});
 
 struct LogPolarCell {
   int ring = 0;
