@@ -1,0 +1,54 @@
+"""The figures of a run: the leaves of its metrics.json (report.py writes it), addressed by dotted path.
+
+    flatten(metrics)       {"tracking.precision_5px": 0.84, "saccades.count": 3, ...}
+    figure(metrics, path)  one of those values; KeyError when the run does not provide it
+
+Nested objects join their keys with '.'; a list becomes <key>.count, its length; numbers (NaN included), booleans,
+strings and None stay as they are. The top-level `run` and `scenario` name the run and are no figures, and neither
+is anything that measures the machine rather than the simulated behaviour (WALL_CLOCK): a sweep's figures must not
+depend on where its points ran.
+"""
+
+# The names of the run itself, at the top level only (a nested "scenario" is a figure like any other).
+RUN_NAMES = ("run", "scenario")
+
+# Figures measured in wall-clock time, not in simulated time: a key (at any depth) ending in one of these is dropped
+# with everything under it. real_time_factor also matches loop_real_time_factor; *ms_per_frame is the replay's speed;
+# *_wall_s are wall-clock seconds (set-up, loop stages).
+WALL_CLOCK = ("real_time_factor", "ms_per_frame", "_wall_s")
+
+
+def wall_clock(key):
+    """Whether a metrics key measures wall-clock time (see WALL_CLOCK)."""
+    return str(key).endswith(WALL_CLOCK)
+
+
+def flatten(metrics):
+    """The figures of one run's metrics (a dict, as json.load gives it): dotted path -> number, bool, str or None."""
+    if not isinstance(metrics, dict):
+        raise TypeError(f"metrics must be a JSON object, not {type(metrics).__name__}")
+    out = {}
+
+    def walk(prefix, node):
+        for key, value in node.items():
+            if wall_clock(key):
+                continue
+            path = f"{prefix}{key}"
+            if isinstance(value, dict):
+                walk(path + ".", value)
+            elif isinstance(value, list):
+                out[path + ".count"] = len(value)
+            else:
+                out[path] = value
+
+    walk("", {k: v for k, v in metrics.items() if k not in RUN_NAMES})
+    return out
+
+
+def figure(metrics, path):
+    """The figure at a dotted path, by flatten's rules ('saccades.count': the number of saccades). A path the run
+    lacks, a path to a block rather than a leaf, and a dropped figure (RUN_NAMES, WALL_CLOCK) raise KeyError."""
+    figures = flatten(metrics)
+    if path not in figures:
+        raise KeyError(path)
+    return figures[path]
