@@ -164,9 +164,14 @@ def axis_values(finished, axis):
     seen = []
     for p in finished:
         v = p["values"][axis]
-        if not any(v == s and type(v) is type(s) for s in seen):
+        if not any(same(v, s) for s in seen):
             seen.append(v)
     return sorted(seen) if numeric(seen) else seen
+
+
+def same(a, b):
+    """Whether two axis values are the same value (true is not 1, 1 is not 1.0)."""
+    return a == b and type(a) is type(b)
 
 
 def numeric(values):
@@ -192,7 +197,7 @@ def save(fig, path):
 
 
 def statistics(points, name):
-    """Mean, min and max of a figure over points (its seeds), None where none of them has it."""
+    """(mean, min, max, count) of a figure over points (a point's seeds), None where none of them has it."""
     values = [v for v in (number(p["figures"].get(name), bools=True) for p in points) if v is not None]
     return (float(np.mean(values)), min(values), max(values), len(values)) if values else None
 
@@ -210,7 +215,7 @@ def plot_against(axis, finished, names, varying, path):
     for ax, name in zip(axs.flat, names):
         for i, pts in enumerate(groups.values()):
             xs = axis_values(pts, axis)
-            stats = [(x, statistics([p for p in pts if p["values"][axis] == x], name)) for x in xs]
+            stats = [(x, statistics([p for p in pts if same(p["values"][axis], x)], name)) for x in xs]
             stats = [(x, s) for x, s in stats if s]
             if not stats:
                 continue
@@ -245,7 +250,8 @@ def plot_heat_map(name, rows_axis, cols_axis, finished, path):
     grid = np.full((len(rows), len(cols)), np.nan)
     for i, r in enumerate(rows):
         for j, c in enumerate(cols):
-            s = statistics([p for p in finished if p["values"][rows_axis] == r and p["values"][cols_axis] == c], name)
+            s = statistics([p for p in finished if same(p["values"][rows_axis], r) and same(p["values"][cols_axis], c)],
+                           name)
             if s:
                 grid[i, j] = s[0]
     if np.all(np.isnan(grid)):
@@ -323,7 +329,7 @@ def write_html(path, plan, points, names, absent, varied, pics, folder):
     else:
         out.append("<p>The figures that vary across the points.</p>")
     if absent:
-        out.append(f"<p>No finished point has {html.escape(', '.join(absent))}.</p>")
+        out.append(f"<p>No finished point has a number for {html.escape(', '.join(absent))}.</p>")
     shown = names if plan.get("figures") else names[:TABLE_FIGURES]
     out.append("<table id='points'><tr><th>point</th>" + "".join(
         f"<th>{html.escape(h)}</th>" for h in (*plan["axes"], *shown)) + "</tr>")
