@@ -22,7 +22,9 @@ add_test(NAME report.pages COMMAND /usr/bin/python3 -m unittest -v test_report
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
 add_test(NAME report.ptz_sweep COMMAND /usr/bin/python3 -m unittest -v test_ptz_sweep
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
-set_tests_properties(report.metrics report.pages report.ptz_sweep PROPERTIES LABELS report)
+add_test(NAME report.sweep COMMAND /usr/bin/python3 -m unittest -v test_sweep
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/report)
+set_tests_properties(report.metrics report.pages report.ptz_sweep report.sweep PROPERTIES LABELS report)
 set_tests_properties(report.pages report.ptz_sweep PROPERTIES ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")
 
 # Every C++ file holds .clang-format (clang-format-14, dry run, any difference fails).
