@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libmujoco-dev libqhull-dev libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri
   libeigen3-dev libopencv-dev libopencv-contrib-dev opencv-data
-  liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libserialport-dev
+  liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpugixml-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format-14
   python3 python3-numpy python3-matplotlib python3-yaml
 )

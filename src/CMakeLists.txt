@@ -1,7 +1,7 @@
 find_package(Threads REQUIRED)
 
 add_library(gazelab_core
-  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp)
+  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp)
 target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
 
@@ -30,10 +30,11 @@ add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/t
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
-  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp)
+  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp
+  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
-  PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
+  PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(gazelab_scenario PUBLIC GAZELAB_DATA_DIR="${GAZELAB_DATA_DIR}")
 
 add_executable(gazelab app/main.cpp)

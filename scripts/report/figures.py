@@ -9,6 +9,10 @@ is anything that measures the machine rather than the simulated behaviour (WALL_
 depend on where its points ran.
 """
 
+import os
+
+import yaml
+
 # The names of the run itself, at the top level only (a nested "scenario" is a figure like any other).
 RUN_NAMES = ("run", "scenario")
 
@@ -52,3 +56,27 @@ def figure(metrics, path):
     if path not in figures:
         raise KeyError(path)
     return figures[path]
+
+
+CATALOGUE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "figures.yaml")
+
+
+def catalogue(cameras, path=CATALOGUE):
+    """Every figure figures.yaml lists, its placeholders expanded (<camera>: the given log prefixes)."""
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    places = {f"<{k}>": [str(v) for v in vs] for k, vs in (data.get("placeholders") or {}).items()}
+    places["<camera>"] = list(cameras)
+    out = set()
+    for pattern in data["figures"]:
+        done = [pattern]
+        for word, values in places.items():
+            done = [d.replace(word, v, 1) for d in done for v in values] if any(word in d for d in done) else done
+        out.update(done)
+    return out
+
+
+def uncatalogued(metrics, cameras, path=CATALOGUE):
+    """The figures of a run (strings aside: labels, not figures) that figures.yaml does not list."""
+    known = catalogue(cameras, path)
+    return sorted(k for k, v in flatten(metrics).items() if not isinstance(v, str) and k not in known)

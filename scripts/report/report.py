@@ -2,6 +2,7 @@
 """Builds a gazelab run's report: metrics.json, the pictures (matplotlib) and one report.html.
 
     report.py RUN_DIR                 metrics, pictures and report.html inside RUN_DIR
+    report.py --metrics-only RUN_DIR  metrics.json alone (what a sweep point needs)
     report.py --out DIR RUN_A RUN_B   runs overlaid on the same axes, metrics side by side, in DIR
 
 Needs Debian's python3-numpy, python3-matplotlib and python3-yaml: run it with /usr/bin/python3.
@@ -23,6 +24,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import figures  # noqa: E402
 import learning  # noqa: E402
 import metrics  # noqa: E402
 import ptz  # noqa: E402
@@ -530,10 +532,23 @@ def write_html(path, runs, all_metrics, pics):
     os.replace(tmp, path)
 
 
+def strict(value):
+    """The value with every NaN or infinity replaced by None: strict JSON (null for a figure that does not exist)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict(v) for v in value]
+    if isinstance(value, np.generic):
+        return strict(value.item())
+    return value
+
+
 def write_json(path, data):
     tmp = path + ".partial"
     with open(tmp, "w") as f:
-        json.dump(data, f, indent=2, allow_nan=True)
+        json.dump(strict(data), f, indent=2, allow_nan=False)
         f.write("\n")
     os.replace(tmp, path)
 
@@ -542,6 +557,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="run folders")
     ap.add_argument("--out", help="where the report goes (default: the run folder; needed for several runs)")
+    ap.add_argument("--metrics-only", action="store_true", help="write metrics.json alone: no pictures, no page")
     args = ap.parse_args()
     for path in args.runs:
         for needed in ("scenario.yaml", "log.csv"):
@@ -551,12 +567,20 @@ def main():
         sys.exit("--out DIR is needed to compare several runs")
     runs = [Run(p) for p in args.runs]
     all_metrics = [compute_metrics(r) for r in runs]
+    for run, m in zip(runs, all_metrics):
+        # A scenario's expect: may name only catalogued figures: a figure written here must be listed there.
+        missing = figures.uncatalogued(m, [c["log_prefix"] for c in run.head.cameras])
+        if missing:
+            sys.exit(f"report.py: {', '.join(missing)} not listed in {figures.CATALOGUE}: add them there")
     out = args.out or runs[0].path
     os.makedirs(out, exist_ok=True)
     if len(runs) == 1:
         write_json(os.path.join(out, "metrics.json"), all_metrics[0])
     else:
         write_json(os.path.join(out, "metrics.json"), all_metrics)
+    if args.metrics_only:
+        print(os.path.join(out, "metrics.json"))
+        return
     pics = pictures(runs, all_metrics, os.path.join(out, "report"))
     write_html(os.path.join(out, "report.html"), runs, all_metrics, pics)
     print(os.path.join(out, "report.html"))

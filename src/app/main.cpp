@@ -20,6 +20,8 @@
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"
+#include "gazelab/scenario/suite.hpp"
+#include "gazelab/scenario/sweep.hpp"
 
 namespace fs = std::filesystem;
 using namespace gazelab;
@@ -133,6 +135,39 @@ int main(int argc, char** argv) {
   report_cmd->add_option("runs", report_runs, "run folders")->required();
   report_cmd->add_option("--out", report_out, "folder for a comparison of several runs");
 
+  SuiteOptions suite;
+  CLI::App* test = app.add_subcommand(
+      "test", "run scenarios and check their expect: conditions: a table, exit 0 only if all hold, JUnit XML");
+  test->add_option("scenarios", suite.inputs, "scenario files, or folders of them")->required();
+  test->add_option("--junit", suite.junit, "write JUnit XML here (one testcase per scenario)");
+  test->add_option("-j,--jobs", suite.jobs, "scenarios run side by side (default 1)")->check(CLI::Range(1, 256));
+  test->add_option("--out", suite.out, "folder for the run folders (default: runs/test-DATE-TIME)");
+  test->add_flag("--keep", suite.keep, "keep the run folders of passing scenarios too (failures' are always kept)");
+  test->add_option("--rig", suite.rig, "rig file for every scenario (default: each scenario's)");
+  test->add_option("--set", suite.sets, "override a key of every scenario: key.path=value (repeatable)");
+  test->add_option("--seed", suite.seed, "random seed for every scenario")->check(CLI::NonNegativeNumber);
+
+  std::string sweep_file;
+  SweepOptions sweep_opts;
+  bool collect = false;
+  int point = -1;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run a scenario over a sweep file's axes (local processes or a Slurm job array) into sweep.csv");
+  sweep->add_option("sweep", sweep_file, "sweep file (sweeps/*.yaml)")->required();
+  sweep->add_option("--out", sweep_opts.out, "sweep folder (default: runs/NAME); a sweep run again resumes");
+  sweep->add_option("-j,--jobs", sweep_opts.jobs, "points run side by side (default 1)")->check(CLI::Range(1, 256));
+  CLI::Option* slurm = sweep->add_flag("--slurm", sweep_opts.slurm,
+                                       "submit one Slurm job array (a task per point) and a job that aggregates");
+  sweep->add_option("--partition", sweep_opts.partition, "Slurm partition (with --slurm)")->needs(slurm);
+  sweep->add_option("--time", sweep_opts.time, "Slurm time limit per task, e.g. 00:30:00 (with --slurm)")->needs(slurm);
+  CLI::Option* collect_opt =
+      sweep->add_flag("--collect", collect, "aggregate the points finished so far into sweep.csv and the report");
+  sweep->add_option("--point", point, "run the point with this index in this process (what each task does)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(collect_opt)
+      ->excludes(slurm);
+  collect_opt->excludes(slurm);
+
   CLI::App* list = app.add_subcommand("list",
                                       "the registered trackers, controllers, stimuli, actuator models, "
                                       "backends and camera sources, with their options and defaults");
@@ -151,6 +186,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
+    if (test->parsed()) return run_suite(suite, std::cout, &interrupted);
+    if (sweep->parsed()) {
+      const Sweep plan = load_sweep(sweep_file);
+      const fs::path dir = sweep_dir(plan, sweep_opts);
+      if (collect) return collect_sweep(dir) == 0 ? 0 : 1;
+      if (point >= 0) return run_sweep_point(plan, dir, point, &interrupted);
+      return run_sweep(plan, sweep_opts, std::cout, &interrupted);
+    }
     if (hw->parsed()) {
       const Rig rig = load_rig(hw_rig);
       if (hw_head.empty()) hw_head = rig.head;

@@ -716,7 +716,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     std::string report_error;
     if (options.report) {
       try {
-        build_report(data_dir() / "scripts/report/report.py", {partial});
+        build_report(data_dir() / "scripts/report/report.py", {partial}, std::nullopt, options.metrics_only);
       } catch (const std::exception& e) {
         report_error = e.what();
       }

@@ -300,7 +300,53 @@ Schema<Scenario> scenario_schema() {
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.rig.string(); })
       .nested(
-          "record", [](auto& s) -> Scenario& { return s; }, record);
+          "record", [](auto& s) -> Scenario& { return s; }, record)
+      .custom(
+          "expect",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
+            if (!n.IsSequence()) c.r.fail(n, k, "expected a list of conditions (FIGURE >= NUMBER, ...)");
+            s.expect.clear();
+            const auto& catalogue = FigureCatalogue::shipped();
+            for (size_t i = 0; i < n.size(); ++i) {
+              const std::string ik = k + "[" + std::to_string(i) + "]";
+              const YAML::Node item = n[i];
+              YAML::Node that = item;
+              std::string why;
+              if (item.IsMap()) {
+                c.r.allow(item, ik, {"that", "why"});
+                if (!item["that"]) c.r.fail(item, ik, "needs that: the condition");
+                that.reset(item["that"]);
+                why = c.r.text(item, ik, "why", "");
+              }
+              Expectation e;
+              try {
+                e = parse_expectation(c.r.scalar<std::string>(that, ik, "a condition"));
+              } catch (const std::invalid_argument& err) {
+                c.r.fail(that, ik, err.what());
+              }
+              if (!catalogue.provides(e.figure, s.head)) {
+                const std::string near = catalogue.near(e.figure, s.head);
+                c.r.fail(that, ik,
+                         "no metric provides '" + e.figure + "' (the figures are listed in " +
+                             catalogue.file().string() + (near.empty() ? "" : "; in this section: " + near) + ")");
+              }
+              e.why = why;
+              e.line = detail::YamlReader::line(that);
+              s.expect.push_back(std::move(e));
+            }
+          },
+          [](YAML::Emitter& out, const Scenario& s) {
+            out << YAML::BeginSeq;
+            for (const auto& e : s.expect) {
+              if (e.why.empty()) {
+                out << e.text;
+              } else {
+                out << YAML::BeginMap << YAML::Key << "that" << YAML::Value << e.text << YAML::Key << "why"
+                    << YAML::Value << e.why << YAML::EndMap;
+              }
+            }
+            out << YAML::EndSeq;
+          });
   return s;
 }
 

@@ -9,6 +9,7 @@
 
 #include "gazelab/core/head.hpp"
 #include "gazelab/scenario/components.hpp"
+#include "gazelab/scenario/expectations.hpp"
 #include "gazelab/sim/disturbance.hpp"
 #include "gazelab/sim/stimuli.hpp"
 
@@ -64,7 +65,8 @@ struct Scenario {
   ComponentChoice controller;
   std::filesystem::path rig;
   bool record_video = true;
-  bool record_frames = false;  // every camera's frames, lossless (PNG), with their ground truth, for replay
+  bool record_frames = false;       // every camera's frames, lossless (PNG), with their ground truth, for replay
+  std::vector<Expectation> expect;  // what the run's metrics.json must show (gazelab test)
 
   StimulusSpec stimulus_spec() const { return make_stimulus(stimulus, distractor); }
 };

@@ -1,0 +1,258 @@
+#include "gazelab/scenario/suite.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <pugixml.hpp>
+#include <set>
+#include <sstream>
+
+#include "gazelab/core/error.hpp"
+#include "gazelab/core/process.hpp"
+#include "gazelab/scenario/rig.hpp"
+#include "gazelab/scenario/runner.hpp"
+#include "gazelab/scenario/scenario.hpp"
+
+namespace gazelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  fs::path file;
+  std::string name;  // the run folder's name: the file's stem, made unique
+  Scenario scenario;
+  int status = -1;
+  double seconds = 0.0;
+  std::vector<Verdict> verdicts;
+  std::string error;  // why the run gave no verdicts
+  bool pass() const {
+    return error.empty() && std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) { return v.pass; });
+  }
+};
+
+std::string last_line(const fs::path& log) {
+  std::ifstream f(log);
+  std::string line, last;
+  while (std::getline(f, line)) {
+    // A progress line is rewritten in place with \r: keep what follows the last one.
+    const auto cr = line.find_last_of('\r');
+    if (cr != std::string::npos) line = line.substr(cr + 1);
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::string failure_text(const Case& c) {
+  if (!c.error.empty()) return c.error;
+  std::string text;
+  for (const auto& v : c.verdicts)
+    if (!v.pass)
+      text += (text.empty() ? "" : "; ") + v.expectation->figure + " = " + v.value + ", expected " +
+              v.expectation->bound();
+  return text;
+}
+
+void write_junit(const fs::path& file, const std::vector<Case>& cases, double seconds) {
+  pugi::xml_document doc;
+  auto decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  auto suites = doc.append_child("testsuites");
+  auto suite = suites.append_child("testsuite");
+  int failures = 0, errors = 0;
+  for (const auto& c : cases) {
+    if (c.status < 0) continue;
+    if (!c.error.empty())
+      ++errors;
+    else if (!c.pass())
+      ++failures;
+  }
+  for (auto node : {suites, suite}) {
+    node.append_attribute("name") = "gazelab scenarios";
+    node.append_attribute("tests") = static_cast<int>(cases.size());
+    node.append_attribute("failures") = failures;
+    node.append_attribute("errors") = errors;
+    node.append_attribute("time") = seconds;
+  }
+  for (const auto& c : cases) {
+    auto tc = suite.append_child("testcase");
+    tc.append_attribute("classname") = ("gazelab." + c.scenario.head.name).c_str();
+    tc.append_attribute("name") = c.name.c_str();
+    tc.append_attribute("file") = c.file.string().c_str();
+    tc.append_attribute("time") = c.seconds;
+    std::ostringstream detail;
+    for (const auto& v : c.verdicts)
+      detail << (v.pass ? "pass " : "FAIL ") << v.expectation->figure << " " << v.expectation->bound() << ": "
+             << v.value << (v.expectation->why.empty() ? "" : " (" + v.expectation->why + ")") << "\n";
+    if (c.status < 0) {
+      tc.append_child("skipped").append_attribute("message") = "not run: the suite was interrupted";
+    } else if (!c.error.empty()) {
+      auto e = tc.append_child("error");
+      e.append_attribute("message") = c.error.c_str();
+      e.append_attribute("type") = "run";
+    } else if (!c.pass()) {
+      auto f = tc.append_child("failure");
+      f.append_attribute("message") = failure_text(c).c_str();
+      f.append_attribute("type") = "expectation";
+      f.text().set(detail.str().c_str());
+    }
+    tc.append_child("system-out").text().set(detail.str().c_str());
+  }
+  if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
+  const fs::path tmp = file.string() + ".partial";
+  if (!doc.save_file(tmp.c_str(), "  ")) throw std::runtime_error("cannot write " + tmp.string());
+  fs::rename(tmp, file);
+}
+
+std::string stamp() {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+std::vector<fs::path> scenario_files(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> files;
+  for (const auto& in : inputs) {
+    if (fs::is_regular_file(in)) {
+      files.emplace_back(in);
+    } else if (fs::is_directory(in)) {
+      std::vector<fs::path> found;
+      for (const auto& e : fs::directory_iterator(in))
+        if (e.is_regular_file() && e.path().extension() == ".yaml") found.push_back(e.path());
+      if (found.empty()) throw ConfigError(in, 0, "", "no scenario (*.yaml) in this folder");
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      throw ConfigError(in, 0, "", "no such scenario file or folder");
+    }
+  }
+  return files;
+}
+
+fs::path create_fresh_dir(const fs::path& path) {
+  if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
+  for (int i = 1;; ++i) {
+    const fs::path p = i == 1 ? path : fs::path(path.string() + "-" + std::to_string(i));
+    if (fs::create_directory(p)) return p;
+  }
+}
+
+int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>* interrupt) {
+  // Every scenario is read and checked before any runs: bad input costs no run time.
+  std::vector<Case> cases;
+  std::set<std::string> names;
+  std::vector<std::string> sets = o.sets;
+  if (o.seed >= 0) sets.push_back("seed=" + std::to_string(o.seed));
+  for (const auto& file : scenario_files(o.inputs)) {
+    Case c;
+    c.file = file;
+    c.scenario = load_scenario(file, sets);
+    if (!o.rig.empty()) c.scenario.rig = o.rig;
+    check_rig(c.scenario, load_rig(c.scenario.rig));
+    c.name = file.stem().string();
+    for (int i = 2; names.count(c.name); ++i) c.name = file.stem().string() + "-" + std::to_string(i);
+    names.insert(c.name);
+    cases.push_back(std::move(c));
+  }
+  const fs::path dir = create_fresh_dir(o.out.empty() ? fs::path("runs") / ("test-" + stamp()) : o.out);
+  const int jobs = std::max(1, o.jobs);
+  std::vector<ProcessSpec> specs;
+  for (const auto& c : cases) {
+    ProcessSpec p{.argv = {self_executable().string(), "run", c.file.string(), "--out", (dir / c.name).string()},
+                  .env = renderer_threads_env(jobs),
+                  .output = dir / (c.name + ".log")};
+    if (!o.rig.empty()) p.argv.insert(p.argv.end(), {"--rig", o.rig});
+    for (const auto& s : o.sets) p.argv.insert(p.argv.end(), {"--set", s});
+    if (o.seed >= 0) p.argv.insert(p.argv.end(), {"--seed", std::to_string(o.seed)});
+    specs.push_back(std::move(p));
+  }
+  out << "gazelab test: " << cases.size() << " scenario" << (cases.size() == 1 ? "" : "s") << ", " << jobs
+      << " at a time, run folders in " << dir.string() << "\n";
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::vector<clock::time_point> began(cases.size());
+  size_t done = 0;
+  run_pool(
+      specs, jobs, interrupt, [&](size_t i) { began[i] = clock::now(); },
+      [&](size_t i, int status) {
+        Case& c = cases[i];
+        c.status = status;
+        c.seconds = std::chrono::duration<double>(clock::now() - began[i]).count();
+        const fs::path metrics = dir / c.name / "metrics.json";
+        if (status != 0) {
+          c.error = "the run failed (exit " + std::to_string(status) + "): " + last_line(dir / (c.name + ".log"));
+        } else if (!fs::is_regular_file(metrics)) {
+          c.error = "the run wrote no metrics.json";
+        } else {
+          try {
+            c.verdicts = evaluate(c.scenario.expect, metrics);
+          } catch (const std::runtime_error& e) {
+            c.error = e.what();
+          }
+        }
+        ++done;
+        out << "[" << done << "/" << cases.size() << "] " << c.name << ": "
+            << (c.pass() ? "pass" : c.error.empty() ? "FAIL" : "ERROR") << " (" << c.verdicts.size() << " of "
+            << c.scenario.expect.size() << " expectations evaluated, " << static_cast<int>(c.seconds) << " s)\n"
+            << std::flush;
+      });
+  const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  const bool stopped = interrupt && interrupt->load();
+
+  // The table: one row per expectation (or per run that gave none).
+  std::vector<std::array<std::string, 5>> rows{{"scenario", "figure", "bound", "value", "verdict"}};
+  for (const auto& c : cases) {
+    if (c.status < 0) {
+      rows.push_back({c.name, "", "", "", "not run"});
+    } else if (!c.error.empty()) {
+      rows.push_back({c.name, "(run)", "exit 0", "exit " + std::to_string(c.status), "ERROR"});
+    } else if (c.verdicts.empty()) {
+      rows.push_back({c.name, "(no expectations)", "", "", "pass"});
+    }
+    for (const auto& v : c.verdicts)
+      rows.push_back({c.name, v.expectation->figure, v.expectation->bound(), v.value, v.pass ? "pass" : "FAIL"});
+  }
+  std::array<size_t, 5> width{};
+  for (const auto& r : rows)
+    for (size_t k = 0; k < 5; ++k) width[k] = std::max(width[k], r[k].size());
+  for (const auto& r : rows) {
+    for (size_t k = 0; k < 5; ++k) {
+      out << r[k];
+      if (k + 1 < 5) out << std::string(width[k] - r[k].size() + 2, ' ');
+    }
+    out << "\n";
+  }
+  int passed = 0;
+  for (const auto& c : cases) passed += c.status >= 0 && c.pass();
+  out << passed << " of " << cases.size() << " scenarios passed in " << static_cast<int>(seconds) << " s\n";
+  for (const auto& c : cases) {
+    if (c.status < 0) continue;
+    if (c.pass() && !o.keep) {
+      std::error_code ec;
+      fs::remove_all(dir / c.name, ec);
+      fs::remove(dir / (c.name + ".log"), ec);
+    } else if (!c.pass()) {
+      out << "kept: " << (dir / c.name).string() << " (" << failure_text(c) << ")\n";
+    }
+  }
+  if (!o.junit.empty()) {
+    write_junit(o.junit, cases, seconds);
+    out << "junit: " << o.junit.string() << "\n";
+  }
+  if (fs::is_empty(dir)) fs::remove(dir);
+  if (stopped) return 130;
+  return passed == static_cast<int>(cases.size()) ? 0 : 1;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,399 @@
+#include "gazelab/scenario/sweep.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "gazelab/core/error.hpp"
+#include "gazelab/core/process.hpp"
+#include "gazelab/scenario/expectations.hpp"
+#include "gazelab/scenario/rig.hpp"
+#include "gazelab/scenario/runner.hpp"
+#include "gazelab/scenario/scenario.hpp"
+#include "yaml_reader.hpp"
+
+namespace gazelab {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::YamlReader;
+using json = nlohmann::ordered_json;
+
+// A YAML value as the text --set takes (flow style: a list stays one line).
+std::string yaml_text(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+// The values of one axis: a list, or a range {from, to, steps} (steps values, ends included) or {from, to, step}.
+std::vector<std::string> axis_values(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  std::vector<std::string> out;
+  if (n.IsSequence()) {
+    if (n.size() == 0) r.fail(n, key, "an axis needs at least one value");
+    for (const auto& v : n) out.push_back(yaml_text(v));
+    return out;
+  }
+  if (!n.IsMap()) r.fail(n, key, "expected a list of values or a range {from, to, steps} or {from, to, step}");
+  r.allow(n, key, {"from", "to", "steps", "step"});
+  if (!n["from"] || !n["to"] || (!n["steps"] == !n["step"]))
+    r.fail(n, key, "a range needs from, to and one of steps or step");
+  const double from = r.checked(n["from"], key + ".from");
+  const double to = r.checked(n["to"], key + ".to");
+  std::vector<double> values;
+  if (n["steps"]) {
+    const double steps = r.checked(n["steps"], key + ".steps", 1.0, 10000.0);
+    if (steps != std::floor(steps)) r.fail(n["steps"], key + ".steps", "expected a whole number");
+    for (int i = 0; i < static_cast<int>(steps); ++i)
+      values.push_back(steps == 1 ? from : from + (to - from) * i / (steps - 1));
+  } else {
+    const double step = r.checked(n["step"], key + ".step", 0.0, std::nullopt, true);
+    const double count = std::floor(std::abs(to - from) / step + 1e-9) + 1;
+    if (count > 10000) r.fail(n["step"], key + ".step", "more than 10000 values");
+    for (int i = 0; i < static_cast<int>(count); ++i) values.push_back(from + (to >= from ? step : -step) * i);
+  }
+  for (double v : values) out.push_back(number_text(v));
+  return out;
+}
+
+// A value for points.json: a number, a boolean or a string, as YAML reads it.
+json typed(const std::string& text) {
+  const YAML::Node n = YAML::Load(text);
+  if (n.IsScalar()) {
+    long long i = 0;
+    double d = 0.0;
+    bool b = false;
+    if (YAML::convert<long long>::decode(n, i)) return i;
+    if (YAML::convert<double>::decode(n, d)) return d;
+    if (YAML::convert<bool>::decode(n, b)) return b;
+    return n.Scalar();
+  }
+  return text;
+}
+
+json plan(const Sweep& s) {
+  json points = json::array();
+  for (const auto& p : s.points) {
+    json values = json::object();
+    for (const auto& [k, v] : p.values) values[k] = typed(v);
+    points.push_back({{"index", p.index}, {"name", p.name}, {"values", values}, {"sets", s.overrides(p)}});
+  }
+  return {{"sweep", s.name},          {"file", fs::absolute(s.file).string()},
+          {"scenario", fs::absolute(s.scenario).string()},
+          {"axes", s.axes},           {"figures", s.figures},
+          {"points", points}};
+}
+
+fs::path point_dir(const fs::path& out, const SweepPoint& p) { return out / "points" / p.name; }
+bool complete(const fs::path& out, const SweepPoint& p) { return fs::is_regular_file(point_dir(out, p) / "metrics.json"); }
+
+void write_file(const fs::path& file, const std::string& text, bool executable = false) {
+  const fs::path tmp = file.string() + ".partial";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("writing " + tmp.string() + " failed");
+  }
+  if (executable) fs::permissions(tmp, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                            fs::perms::others_read | fs::perms::others_exec);
+  fs::rename(tmp, file);
+}
+
+// Creates the sweep folder with its plan, or checks that the folder holds this very sweep (to resume it).
+void prepare(const Sweep& s, const fs::path& out) {
+  fs::create_directories(out / "points");
+  const json want = plan(s);
+  const fs::path file = out / "points.json";
+  if (fs::is_regular_file(file)) {
+    json have;
+    try {
+      std::ifstream f(file);
+      have = json::parse(f);
+    } catch (const json::parse_error&) {
+      throw ConfigError(file.string(), 0, "", "not a sweep plan (malformed JSON): remove it or use another --out");
+    }
+    for (const char* key : {"scenario", "points"})
+      if (!have.contains(key) || have[key] != want[key])
+        throw ConfigError(out.string(), 0, "--out",
+                          "holds another sweep's points (its points.json differs in '" + std::string(key) +
+                              "'): use another --out, or remove the folder to start again");
+  }
+  write_file(file, want.dump(2) + "\n");
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string sbatch(std::vector<std::string> args) {
+  args.insert(args.begin(), {"sbatch", "--parsable"});
+  std::string output;
+  int status = 0;
+  try {
+    ProcessSpec spec;
+    spec.argv = args;
+    status = run_process(spec, &output);
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("sbatch not found: is Slurm installed? (without --slurm the sweep runs locally)");
+  }
+  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+  if (status != 0) throw std::runtime_error("sbatch failed: " + output);
+  const std::string id = output.substr(output.rfind('\n') == std::string::npos ? 0 : output.rfind('\n') + 1);
+  return id.substr(0, id.find(';'));
+}
+
+int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std::vector<int>& pending,
+           std::ostream& os) {
+  const fs::path dir = fs::absolute(out);
+  const fs::path slurm = dir / "slurm";
+  fs::create_directories(slurm);
+  const std::string self = shell_quote(self_executable().string());
+  const std::string sweep = shell_quote(fs::absolute(s.file).string());
+  write_file(slurm / "task.sh",
+             "#!/bin/sh\n# One sweep point per array task: SLURM_ARRAY_TASK_ID is the point's index.\n"
+             "export LP_NUM_THREADS=\"${SLURM_CPUS_PER_TASK:-1}\"\n"
+             "exec " + self + " sweep " + sweep + " --out " + shell_quote(dir.string()) +
+                 " --point \"$SLURM_ARRAY_TASK_ID\"\n",
+             true);
+  write_file(slurm / "collect.sh",
+             "#!/bin/sh\n# After the array: sweep.csv and the sweep report from whatever finished.\n"
+             "exec " + self + " sweep " + sweep + " --out " + shell_quote(dir.string()) + " --collect\n",
+             true);
+  std::vector<std::string> common{"--job-name=gazelab-" + s.name};
+  if (!o.partition.empty()) common.push_back("--partition=" + o.partition);
+  if (!o.time.empty()) common.push_back("--time=" + o.time);
+  std::string indices;
+  for (int i : pending) indices += (indices.empty() ? "" : ",") + std::to_string(i);
+  std::vector<std::string> array = common;
+  array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1",
+                             "--output=" + (slurm / "%A_%a.out").string(), (slurm / "task.sh").string()});
+  const std::string array_id = sbatch(array);
+  std::vector<std::string> collect = common;
+  collect.insert(collect.end(), {"--dependency=afterany:" + array_id, "--kill-on-invalid-dep=yes",
+                                 "--output=" + (slurm / "collect_%j.out").string(), (slurm / "collect.sh").string()});
+  const std::string collect_id = sbatch(collect);
+  write_file(slurm / "jobs.json",
+             json{{"array", array_id}, {"collect", collect_id}, {"points", pending}}.dump(2) + "\n");
+  os << "sweep " << s.name << ": submitted job array " << array_id << " (" << pending.size() << " of "
+     << s.points.size() << " points) and job " << collect_id << " to aggregate them after it\n"
+     << "  watch: squeue -j " << array_id << "," << collect_id << "\n"
+     << "  results: " << (dir / "sweep.csv").string() << " and " << (dir / "sweep.html").string()
+     << " once both are done; gazelab sweep " << s.file.string() << " --out " << out.string()
+     << " --collect aggregates what has finished\n";
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> Sweep::overrides(const SweepPoint& p) const {
+  std::vector<std::string> o = sets;
+  for (const auto& [k, v] : p.values) o.push_back(k + "=" + v);
+  return o;
+}
+
+Sweep load_sweep(const fs::path& file) {
+  const YamlReader r(file);
+  const YAML::Node root = r.load();
+  r.allow(root, "", {"name", "scenario", "set", "axes", "seeds", "figures"});
+  Sweep s;
+  s.file = file;
+  s.name = r.text(root, "", "name", file.stem().string());
+  if (!root["scenario"]) r.fail(root, "scenario", "a sweep needs scenario: the base scenario file");
+  const fs::path scen = r.scalar<std::string>(root["scenario"], "scenario", "a scenario file");
+  // Beside the sweep file first, then in the data folder.
+  s.scenario = scen.is_absolute()                      ? scen
+               : fs::exists(file.parent_path() / scen) ? file.parent_path() / scen
+                                                       : data_dir() / scen;
+  if (!fs::is_regular_file(s.scenario)) r.fail(root["scenario"], "scenario", "not found: " + s.scenario.string());
+  std::vector<std::pair<std::string, YAML::Node>> fixed;
+  if (const YAML::Node set = root["set"]) {
+    if (!set.IsMap()) r.fail(set, "set", "expected a mapping of scenario key: value");
+    for (auto it = set.begin(); it != set.end(); ++it) {
+      const std::string key = r.key(it->first, "set");
+      s.sets.push_back(key + "=" + yaml_text(it->second));
+      fixed.emplace_back("set." + key, it->second);
+    }
+  }
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+  std::vector<YAML::Node> axis_nodes;
+  if (const YAML::Node a = root["axes"]) {
+    if (!a.IsMap()) r.fail(a, "axes", "expected a mapping of scenario key: values");
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string key = r.key(it->first, "axes");
+      if (key == "seed") r.fail(it->first, "axes.seed", "give the seeds as seeds: [...] (or seeds: N)");
+      axes.emplace_back(key, axis_values(r, it->second, "axes." + key));
+      axis_nodes.push_back(it->second);
+    }
+  }
+  if (const YAML::Node seeds = root["seeds"]) {
+    std::vector<std::string> values;
+    if (seeds.IsScalar()) {
+      const auto n = r.checked(seeds, "seeds", 1.0, 10000.0);
+      if (n != std::floor(n)) r.fail(seeds, "seeds", "expected a count of seeds or a list of them");
+      for (int i = 1; i <= static_cast<int>(n); ++i) values.push_back(std::to_string(i));
+    } else if (seeds.IsSequence() && seeds.size() > 0) {
+      for (const auto& v : seeds) values.push_back(std::to_string(r.scalar<std::uint64_t>(v, "seeds", "a seed")));
+    } else {
+      r.fail(seeds, "seeds", "expected a count of seeds or a list of them");
+    }
+    axes.emplace_back("seed", values);
+    axis_nodes.push_back(seeds);
+  }
+  if (axes.empty()) r.fail(root, "axes", "a sweep needs axes (scenario keys with lists or ranges) or seeds");
+  size_t count = 1;
+  for (const auto& [k, v] : axes) {
+    count *= v.size();
+    if (count > 100000) r.fail(root["axes"], "axes", "more than 100000 points");
+    s.axes.push_back(k);
+  }
+  // The points: the product of the axes, the last axis fastest.
+  const size_t width = std::max<size_t>(3, std::to_string(count - 1).size());
+  for (size_t i = 0; i < count; ++i) {
+    SweepPoint p;
+    p.index = static_cast<int>(i);
+    const std::string digits = std::to_string(i);
+    p.name = "p" + std::string(width - std::min<size_t>(width, digits.size()), '0') + digits;
+    size_t rest = i;
+    for (size_t a = axes.size(); a-- > 0;) {
+      const auto& values = axes[a].second;
+      p.values.insert(p.values.begin(), {axes[a].first, values[rest % values.size()]});
+      rest /= values.size();
+    }
+    s.points.push_back(std::move(p));
+  }
+  // Every point must load: an error is the sweep file's, at the axis (or fixed key) that caused it.
+  HeadSpec head;
+  for (const auto& p : s.points) {
+    try {
+      const Scenario sc = load_scenario(s.scenario, s.overrides(p));
+      if (p.index == 0) head = sc.head;
+    } catch (const ConfigError& e) {
+      std::string key = e.key();
+      for (size_t a = 0; a < axes.size(); ++a)
+        if (key == axes[a].first || key.starts_with(axes[a].first + ".") || key.starts_with(axes[a].first + "["))
+          r.fail(axis_nodes[a], "axes." + axes[a].first, p.name + " (" + axes[a].first + " = " +
+                                                             p.values[a].second + "): " + e.what());
+      for (const auto& [k, n] : fixed)
+        if (k == "set." + key || key.starts_with(k.substr(4) + ".")) r.fail(n, k, e.what());
+      throw ConfigError(file.string(), 0, "scenario", "the base scenario (with " + p.name + "'s values): " + e.what());
+    }
+  }
+  if (const YAML::Node f = root["figures"]) {
+    if (!f.IsSequence()) r.fail(f, "figures", "expected a list of figures (metrics.json paths)");
+    for (const auto& n : f) {
+      const auto name = r.scalar<std::string>(n, "figures", "a figure");
+      if (!FigureCatalogue::shipped().provides(name, head))
+        r.fail(n, "figures", "no metric provides '" + name + "' (the figures: " +
+                                 FigureCatalogue::shipped().file().string() + ")");
+      s.figures.push_back(name);
+    }
+  }
+  return s;
+}
+
+fs::path sweep_dir(const Sweep& s, const SweepOptions& o) { return o.out.empty() ? fs::path("runs") / s.name : o.out; }
+
+int run_sweep_point(const Sweep& s, const fs::path& out, int index, const std::atomic<bool>* interrupt) {
+  if (index < 0 || index >= static_cast<int>(s.points.size()))
+    throw ConfigError("--point", 0, "", "the sweep has points 0 to " + std::to_string(s.points.size() - 1));
+  const SweepPoint& p = s.points[index];
+  if (!fs::is_regular_file(out / "points.json"))
+    throw ConfigError(out.string(), 0, "--out", "no sweep here (no points.json): run the sweep first");
+  if (complete(out, p)) return 0;
+  const fs::path dir = point_dir(out, p);
+  fs::remove_all(dir);  // a folder without metrics.json: a run whose report failed, to run again
+  Scenario scenario = load_scenario(s.scenario, s.overrides(p));
+  const Rig rig = load_rig(scenario.rig);
+  const RunSummary summary = run_scenario(
+      scenario, rig, {.out_dir = dir, .report = true, .metrics_only = true, .interrupt = interrupt});
+  if (summary.note == "interrupted") {
+    // A shorter run is no point of the sweep: it runs again when the sweep resumes.
+    fs::remove_all(dir);
+    return 130;
+  }
+  return complete(out, p) ? 0 : 1;
+}
+
+int collect_sweep(const fs::path& out) {
+  if (!fs::is_regular_file(out / "points.json"))
+    throw ConfigError(out.string(), 0, "--out", "no sweep here (no points.json)");
+  const char* env = std::getenv("GAZELAB_PYTHON");
+  const std::string python = env && *env ? env : "/usr/bin/python3";
+  ProcessSpec spec;
+  spec.argv = {python, (data_dir() / "scripts/report/sweep.py").string(), out.string()};
+  return run_process(spec);
+}
+
+int run_sweep(const Sweep& s, const SweepOptions& o, std::ostream& os, const std::atomic<bool>* interrupt) {
+  const fs::path out = sweep_dir(s, o);
+  prepare(s, out);
+  std::vector<int> pending;
+  for (const auto& p : s.points)
+    if (!complete(out, p)) pending.push_back(p.index);
+  const size_t already = s.points.size() - pending.size();
+  if (already > 0)
+    os << "sweep " << s.name << ": " << already << " of " << s.points.size() << " points already complete in "
+       << out.string() << "\n" << std::flush;
+  if (o.slurm && !pending.empty()) return submit(s, o, out, pending, os);
+
+  const int jobs = std::max(1, o.jobs);
+  std::vector<ProcessSpec> specs;
+  for (int i : pending) {
+    const fs::path log = point_dir(out, s.points[i]).string() + ".log";
+    fs::remove(log);
+    specs.push_back({.argv = {self_executable().string(), "sweep", s.file.string(), "--out", out.string(), "--point",
+                              std::to_string(i)},
+                     .env = renderer_threads_env(jobs),
+                     .output = log});
+  }
+  const bool tty = isatty(fileno(stderr));
+  size_t done = 0, running = 0, failed = 0;
+  const auto progress = [&] {
+    std::fprintf(stderr, "%ssweep %s: %zu done, %zu running, %zu left%s%s", tty ? "\r" : "", s.name.c_str(),
+                 already + done, running, pending.size() - done - running,
+                 failed ? (", " + std::to_string(failed) + " failed").c_str() : "", tty ? "  " : "\n");
+    std::fflush(stderr);
+  };
+  std::vector<std::string> failures;
+  run_pool(
+      specs, jobs, interrupt,
+      [&](size_t) {
+        ++running;
+        if (tty) progress();
+      },
+      [&](size_t k, int status) {
+        if (status != -1 && running > 0) --running;
+        ++done;
+        if (status != 0 && !(interrupt && interrupt->load())) {
+          ++failed;
+          failures.push_back(s.points[pending[k]].name + " (exit " + std::to_string(status) + ", see " +
+                             point_dir(out, s.points[pending[k]]).string() + ".log)");
+        }
+        progress();
+      });
+  if (tty && !specs.empty()) std::fprintf(stderr, "\n");
+  if (interrupt && interrupt->load()) {
+    os << "sweep " << s.name << ": interrupted; run it again to complete the missing points\n";
+    return 130;
+  }
+  for (const auto& f : failures) os << "failed: " << f << "\n";
+  os << std::flush;
+  const int collected = collect_sweep(out);
+  return failures.empty() && collected == 0 ? 0 : 1;
+}
+
+}  // namespace gazelab
