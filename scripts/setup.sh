@@ -10,6 +10,8 @@ packages=(
   liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format-14
   python3 python3-numpy python3-matplotlib python3-yaml
+  # The sweep tests start their own one-node Slurm cluster (munged, slurmctld, slurmd) under a temporary directory.
+  slurm-wlm munge
 )
 
 missing=()

@@ -25,6 +25,12 @@ add_test(NAME report.ptz_sweep COMMAND /usr/bin/python3 -m unittest -v test_ptz_
 set_tests_properties(report.metrics report.pages report.ptz_sweep PROPERTIES LABELS report)
 set_tests_properties(report.pages report.ptz_sweep PROPERTIES ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")
 
+# Sweeps on Slurm: a real one-node cluster (own munged, slurmctld, slurmd) under a temporary directory; needs root
+# and Debian's slurm-wlm and munge, and fails (never skips) without them.
+add_test(NAME sweep.slurm_cluster COMMAND /usr/bin/python3 -m unittest -v test_slurm_cluster
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/sweep)
+set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS sweep TIMEOUT 300)
+
 # Every C++ file holds .clang-format (clang-format-14, dry run, any difference fails).
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format.clang_format PROPERTIES LABELS format)
