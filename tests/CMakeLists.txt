@@ -36,3 +36,12 @@ set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS sweep TIMEOUT 300)
 # Every C++ file holds .clang-format (clang-format-14, dry run, any difference fails).
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(format.clang_format PROPERTIES LABELS format)
+
+# gazelab test and gazelab sweep through the binary: the suite's verdicts and JUnit, the local executor, and the
+# Slurm executor on a real one-node cluster that the test starts (root needed; it fails and says why otherwise).
+foreach(t suite_cli sweep_cli slurm_sweep)
+  add_test(NAME sweep.${t} COMMAND /usr/bin/python3 -m unittest -v test_${t}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/sweep)
+  set_tests_properties(sweep.${t} PROPERTIES LABELS sweep TIMEOUT 900
+                       ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")
+endforeach()
