@@ -10,7 +10,7 @@ sweep.csv, sweep.json and sweep.png (the final error against Kc, the bounds draw
 The loop is studied, not the vision: the truth tracker without the image's edge (beyond_image), 160x120 renders,
 a far person and a small step (0.5 deg) so that the type-0 loop's large levels near the lower bound stay in front
 of the cameras.
-This script stands in for `gazelab sweep` until that command exists.
+The grid alone (no bisection) is `sweeps/ptz_gain.yaml`, run by `gazelab sweep` (locally or on Slurm).
 
 Needs Debian's python3-numpy, python3-matplotlib and python3-yaml: run it with /usr/bin/python3.
 """

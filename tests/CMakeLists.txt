@@ -31,7 +31,7 @@ set_tests_properties(report.pages report.ptz_sweep PROPERTIES ENVIRONMENT "GAZEL
 # and Debian's slurm-wlm and munge, and fails (never skips) without them.
 add_test(NAME sweep.slurm_cluster COMMAND /usr/bin/python3 -m unittest -v test_slurm_cluster
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/sweep)
-set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS sweep TIMEOUT 300)
+set_tests_properties(sweep.slurm_cluster PROPERTIES LABELS sweep TIMEOUT 300 RESOURCE_LOCK slurm)
 
 # Every C++ file holds .clang-format (clang-format-14, dry run, any difference fails).
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
@@ -45,3 +45,4 @@ foreach(t suite_cli sweep_cli slurm_sweep)
   set_tests_properties(sweep.${t} PROPERTIES LABELS sweep TIMEOUT 900
                        ENVIRONMENT "GAZELAB_BINARY=$<TARGET_FILE:gazelab>")
 endforeach()
+set_tests_properties(sweep.slurm_sweep PROPERTIES RESOURCE_LOCK slurm)

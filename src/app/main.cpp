@@ -167,6 +167,10 @@ int main(int argc, char** argv) {
       ->excludes(collect_opt)
       ->excludes(slurm);
   collect_opt->excludes(slurm);
+  bool dry_run = false;
+  sweep->add_flag("--dry-run", dry_run, "check the sweep and list its points; run and write nothing")
+      ->excludes(collect_opt)
+      ->excludes(slurm);
 
   CLI::App* list = app.add_subcommand("list",
                                       "the registered trackers, controllers, stimuli, actuator models, "
@@ -189,6 +193,16 @@ int main(int argc, char** argv) {
     if (test->parsed()) return run_suite(suite, std::cout, &interrupted);
     if (sweep->parsed()) {
       const Sweep plan = load_sweep(sweep_file);
+      if (dry_run) {
+        std::cout << sweep_file << ": ok (" << plan.name << ", " << plan.points.size() << " points of "
+                  << plan.scenario.string() << ")\n";
+        for (const auto& p : plan.points) {
+          std::cout << "  " << p.name;
+          for (const auto& [k, v] : p.values) std::cout << "  " << k << "=" << v;
+          std::cout << "\n";
+        }
+        return 0;
+      }
       const fs::path dir = sweep_dir(plan, sweep_opts);
       if (collect) return collect_sweep(dir) == 0 ? 0 : 1;
       if (point >= 0) return run_sweep_point(plan, dir, point, &interrupted);

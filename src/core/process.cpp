@@ -11,9 +11,9 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <thread>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 
 extern char** environ;
 
@@ -47,8 +47,8 @@ pid_t start(const ProcessSpec& spec, int fd, int close_fd) {
   pid_t pid = 0;
   // A bare name (sbatch) is looked up in PATH.
   const bool bare = args[0].find('/') == std::string::npos;
-  const int rc = (bare ? posix_spawnp : posix_spawn)(&pid, args[0].c_str(), &actions, nullptr, argv.data(),
-                                                     envp.data());
+  const int rc =
+      (bare ? posix_spawnp : posix_spawn)(&pid, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
   return pid;

@@ -29,7 +29,9 @@ std::string shown(double v) {
   return s.str();
 }
 
-bool figure_like(const std::string& token) { return !token.empty() && !number(token) && token.find('=') == std::string::npos; }
+bool figure_like(const std::string& token) {
+  return !token.empty() && !number(token) && token.find('=') == std::string::npos;
+}
 
 }  // namespace
 
@@ -37,12 +39,18 @@ std::string Expectation::bound() const {
   using enum Op;
   if (flag) return std::string("== ") + (*flag ? "true" : "false");
   switch (op) {
-    case ge: return ">= " + shown(low);
-    case gt: return "> " + shown(low);
-    case le: return "<= " + shown(high);
-    case lt: return "< " + shown(high);
-    case eq: return "== " + shown(low);
-    case between: return "between " + shown(low) + " and " + shown(high);
+    case ge:
+      return ">= " + shown(low);
+    case gt:
+      return "> " + shown(low);
+    case le:
+      return "<= " + shown(high);
+    case lt:
+      return "< " + shown(high);
+    case eq:
+      return "== " + shown(low);
+    case between:
+      return "between " + shown(low) + " and " + shown(high);
   }
   return "";
 }
@@ -156,8 +164,7 @@ std::string FigureCatalogue::near(const std::string& figure, const HeadSpec& hea
   return list;
 }
 
-std::vector<Verdict> evaluate(const std::vector<Expectation>& expectations,
-                              const std::filesystem::path& metrics_json) {
+std::vector<Verdict> evaluate(const std::vector<Expectation>& expectations, const std::filesystem::path& metrics_json) {
   std::ifstream f(metrics_json);
   if (!f) throw std::runtime_error("cannot read " + metrics_json.string());
   nlohmann::json m;
@@ -194,12 +201,24 @@ std::vector<Verdict> evaluate(const std::vector<Expectation>& expectations,
       using enum Expectation::Op;
       if (!e.flag) {
         switch (e.op) {
-          case ge: v.pass = x >= e.low; break;
-          case gt: v.pass = x > e.low; break;
-          case le: v.pass = x <= e.high; break;
-          case lt: v.pass = x < e.high; break;
-          case eq: v.pass = x == e.low; break;
-          case between: v.pass = x >= e.low && x <= e.high; break;
+          case ge:
+            v.pass = x >= e.low;
+            break;
+          case gt:
+            v.pass = x > e.low;
+            break;
+          case le:
+            v.pass = x <= e.high;
+            break;
+          case lt:
+            v.pass = x < e.high;
+            break;
+          case eq:
+            v.pass = x == e.low;
+            break;
+          case between:
+            v.pass = x >= e.low && x <= e.high;
+            break;
         }
       }
     }

@@ -55,8 +55,8 @@ std::string failure_text(const Case& c) {
   std::string text;
   for (const auto& v : c.verdicts)
     if (!v.pass)
-      text += (text.empty() ? "" : "; ") + v.expectation->figure + " = " + v.value + ", expected " +
-              v.expectation->bound();
+      text +=
+          (text.empty() ? "" : "; ") + v.expectation->figure + " = " + v.value + ", expected " + v.expectation->bound();
   return text;
 }
 
@@ -203,8 +203,11 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
         }
         ++done;
         out << "[" << done << "/" << cases.size() << "] " << c.name << ": "
-            << (c.pass() ? "pass" : c.error.empty() ? "FAIL" : "ERROR") << " (" << c.verdicts.size() << " of "
-            << c.scenario.expect.size() << " expectations evaluated, " << static_cast<int>(c.seconds) << " s)\n"
+            << (c.pass()          ? "pass"
+                : c.error.empty() ? "FAIL"
+                                  : "ERROR")
+            << " (" << c.verdicts.size() << " of " << c.scenario.expect.size() << " expectations evaluated, "
+            << static_cast<int>(c.seconds) << " s)\n"
             << std::flush;
       });
   const double seconds = std::chrono::duration<double>(clock::now() - t0).count();

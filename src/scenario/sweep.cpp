@@ -90,14 +90,18 @@ json plan(const Sweep& s) {
     for (const auto& [k, v] : p.values) values[k] = typed(v);
     points.push_back({{"index", p.index}, {"name", p.name}, {"values", values}, {"sets", s.overrides(p)}});
   }
-  return {{"sweep", s.name},          {"file", fs::absolute(s.file).string()},
+  return {{"sweep", s.name},
+          {"file", fs::absolute(s.file).string()},
           {"scenario", fs::absolute(s.scenario).string()},
-          {"axes", s.axes},           {"figures", s.figures},
+          {"axes", s.axes},
+          {"figures", s.figures},
           {"points", points}};
 }
 
 fs::path point_dir(const fs::path& out, const SweepPoint& p) { return out / "points" / p.name; }
-bool complete(const fs::path& out, const SweepPoint& p) { return fs::is_regular_file(point_dir(out, p) / "metrics.json"); }
+bool complete(const fs::path& out, const SweepPoint& p) {
+  return fs::is_regular_file(point_dir(out, p) / "metrics.json");
+}
 
 void write_file(const fs::path& file, const std::string& text, bool executable = false) {
   const fs::path tmp = file.string() + ".partial";
@@ -106,8 +110,9 @@ void write_file(const fs::path& file, const std::string& text, bool executable =
     f << text;
     if (!f.flush()) throw std::runtime_error("writing " + tmp.string() + " failed");
   }
-  if (executable) fs::permissions(tmp, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                                            fs::perms::others_read | fs::perms::others_exec);
+  if (executable)
+    fs::permissions(tmp, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                             fs::perms::others_exec);
   fs::rename(tmp, file);
 }
 
@@ -166,12 +171,14 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
   write_file(slurm / "task.sh",
              "#!/bin/sh\n# One sweep point per array task: SLURM_ARRAY_TASK_ID is the point's index.\n"
              "export LP_NUM_THREADS=\"${SLURM_CPUS_PER_TASK:-1}\"\n"
-             "exec " + self + " sweep " + sweep + " --out " + shell_quote(dir.string()) +
+             "exec " +
+                 self + " sweep " + sweep + " --out " + shell_quote(dir.string()) +
                  " --point \"$SLURM_ARRAY_TASK_ID\"\n",
              true);
   write_file(slurm / "collect.sh",
              "#!/bin/sh\n# After the array: sweep.csv and the sweep report from whatever finished.\n"
-             "exec " + self + " sweep " + sweep + " --out " + shell_quote(dir.string()) + " --collect\n",
+             "exec " +
+                 self + " sweep " + sweep + " --out " + shell_quote(dir.string()) + " --collect\n",
              true);
   std::vector<std::string> common{"--job-name=gazelab-" + s.name};
   if (!o.partition.empty()) common.push_back("--partition=" + o.partition);
@@ -179,8 +186,8 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
   std::string indices;
   for (int i : pending) indices += (indices.empty() ? "" : ",") + std::to_string(i);
   std::vector<std::string> array = common;
-  array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1",
-                             "--output=" + (slurm / "%A_%a.out").string(), (slurm / "task.sh").string()});
+  array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1", "--output=" + (slurm / "%A_%a.out").string(),
+                             (slurm / "task.sh").string()});
   const std::string array_id = sbatch(array);
   std::vector<std::string> collect = common;
   collect.insert(collect.end(), {"--dependency=afterany:" + array_id, "--kill-on-invalid-dep=yes",
@@ -285,8 +292,8 @@ Sweep load_sweep(const fs::path& file) {
       std::string key = e.key();
       for (size_t a = 0; a < axes.size(); ++a)
         if (key == axes[a].first || key.starts_with(axes[a].first + ".") || key.starts_with(axes[a].first + "["))
-          r.fail(axis_nodes[a], "axes." + axes[a].first, p.name + " (" + axes[a].first + " = " +
-                                                             p.values[a].second + "): " + e.what());
+          r.fail(axis_nodes[a], "axes." + axes[a].first,
+                 p.name + " (" + axes[a].first + " = " + p.values[a].second + "): " + e.what());
       for (const auto& [k, n] : fixed)
         if (k == "set." + key || key.starts_with(k.substr(4) + ".")) r.fail(n, k, e.what());
       throw ConfigError(file.string(), 0, "scenario", "the base scenario (with " + p.name + "'s values): " + e.what());
@@ -297,8 +304,8 @@ Sweep load_sweep(const fs::path& file) {
     for (const auto& n : f) {
       const auto name = r.scalar<std::string>(n, "figures", "a figure");
       if (!FigureCatalogue::shipped().provides(name, head))
-        r.fail(n, "figures", "no metric provides '" + name + "' (the figures: " +
-                                 FigureCatalogue::shipped().file().string() + ")");
+        r.fail(n, "figures",
+               "no metric provides '" + name + "' (the figures: " + FigureCatalogue::shipped().file().string() + ")");
       s.figures.push_back(name);
     }
   }
@@ -318,8 +325,8 @@ int run_sweep_point(const Sweep& s, const fs::path& out, int index, const std::a
   fs::remove_all(dir);  // a folder without metrics.json: a run whose report failed, to run again
   Scenario scenario = load_scenario(s.scenario, s.overrides(p));
   const Rig rig = load_rig(scenario.rig);
-  const RunSummary summary = run_scenario(
-      scenario, rig, {.out_dir = dir, .report = true, .metrics_only = true, .interrupt = interrupt});
+  const RunSummary summary =
+      run_scenario(scenario, rig, {.out_dir = dir, .report = true, .metrics_only = true, .interrupt = interrupt});
   if (summary.note == "interrupted") {
     // A shorter run is no point of the sweep: it runs again when the sweep resumes.
     fs::remove_all(dir);
@@ -347,7 +354,8 @@ int run_sweep(const Sweep& s, const SweepOptions& o, std::ostream& os, const std
   const size_t already = s.points.size() - pending.size();
   if (already > 0)
     os << "sweep " << s.name << ": " << already << " of " << s.points.size() << " points already complete in "
-       << out.string() << "\n" << std::flush;
+       << out.string() << "\n"
+       << std::flush;
   if (o.slurm && !pending.empty()) return submit(s, o, out, pending, os);
 
   const int jobs = std::max(1, o.jobs);

@@ -118,6 +118,18 @@ class LocalSweep(unittest.TestCase):
                 self.assertIn(words, p.stderr)
                 self.assertFalse(os.path.exists(os.path.join(self.tmp, f"o{i}")), "nothing is written")
 
+    def test_every_shipped_sweep_loads(self):
+        root = os.path.join(DATA, "..", "..", "..")
+        counts = {"uc9_face_di": 9, "uc9_pendulum_latency": 6, "ptz_gain": 32}
+        for path in sorted(glob.glob(os.path.join(root, "sweeps", "*.yaml"))):
+            name = os.path.splitext(os.path.basename(path))[0]
+            with self.subTest(sweep=name):
+                p = gazelab("sweep", path, "--dry-run")
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertIn(f"({name}, {counts[name]} points of ", p.stdout)
+                self.assertEqual(p.stdout.count("\n  p"), counts[name])
+        self.assertEqual(len(glob.glob(os.path.join(root, "sweeps", "*.yaml"))), len(counts))
+
     def test_ranges_give_their_values(self):
         path = os.path.join(self.tmp, "range.yaml")
         with open(path, "w") as f:

@@ -93,7 +93,8 @@ TEST(ScenarioExpect, CheckRefusesAFigureNoMetricProvides) {
   const auto dir = test::scratch_dir("expect-check");
   const auto write = [&](const std::string& name, const std::string& expect) {
     std::ofstream(dir / name) << "head: uc9\nduration: 1\nrig: " << (data_dir() / "rigs/sim.yaml").string()
-                              << "\nexpect:\n" << expect;
+                              << "\nexpect:\n"
+                              << expect;
     return (dir / name).string();
   };
   const auto good = test::run_gazelab("check " + write("good.yaml", "  - tracking.precision_5px >= 0.9\n"));

@@ -14,9 +14,9 @@
 namespace gazelab {
 
 struct ProcessSpec {
-  std::vector<std::string> argv;             // argv[0] is the program's path
-  std::map<std::string, std::string> env;    // set in the child on top of this process's environment
-  std::filesystem::path output;              // the child's stdout and stderr, appended; empty: captured (see run)
+  std::vector<std::string> argv;           // argv[0] is the program's path
+  std::map<std::string, std::string> env;  // set in the child on top of this process's environment
+  std::filesystem::path output;            // the child's stdout and stderr, appended; empty: captured (see run)
 };
 
 // Starts the child. Throws std::runtime_error when it cannot be started.
@@ -46,7 +46,6 @@ std::map<std::string, std::string> renderer_threads_env(int jobs);
 // (finished is also told the status of a child that could not start: 127). Once *interrupt is set no more start and
 // the running ones get SIGINT, then are waited for. Returns every child's status, -1 for those never started.
 std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const std::atomic<bool>* interrupt,
-                          const std::function<void(size_t)>& started,
-                          const std::function<void(size_t, int)>& finished);
+                          const std::function<void(size_t)>& started, const std::function<void(size_t, int)>& finished);
 
 }  // namespace gazelab

@@ -22,8 +22,8 @@ struct Expectation {
   std::string text;    // the condition as written
   std::string figure;  // dotted path into metrics.json
   Op op = Op::ge;
-  double low = 0.0;   // the bound (ge, gt, eq, between's lower)
-  double high = 0.0;  // le, lt and between's upper
+  double low = 0.0;          // the bound (ge, gt, eq, between's lower)
+  double high = 0.0;         // le, lt and between's upper
   std::optional<bool> flag;  // == true / == false
   std::string why;           // the bound's reason, when given
   int line = 0;              // in the scenario file
