@@ -64,6 +64,8 @@ def run_point(args, latency, kc):
     ref_col = next(k for k in rows[0] if k.endswith("_ref_pan_deg"))
     last = rows[-1]
     err = float(last[ref_col]) - float(last[f"{pan}_pos"])
+    # metrics.json writes null for a bound that does not exist (no upper bound without a dead time): NaN here.
+    st = {k: math.nan if v is None else v for k, v in st.items()}
     return {"latency": latency, "kc": kc, "converging": bool(st["converging"]),
             "growth_rate_per_s": st["growth_rate_per_s"], "final_error_deg": err, "lower": st["lower"],
             "upper": st["upper"], "lower_sampled": st["lower_sampled"], "upper_sampled": st["upper_sampled"]}
@@ -134,6 +136,8 @@ def main():
                 p["final_error_deg"]) else 1e3 for p in sel], **style)
         for key, ls, label in (("continuous", "--", "continuous-time bound"), ("sampled", "-", "sampled-data bound")):
             for i, side in enumerate(("lower", "upper")):
+                if math.isnan(row[f"{side}_{key}"]):
+                    continue  # no bound (without a dead time the interval is unbounded above)
                 ax.axvline(row[f"{side}_{key}"], color="0.3", ls=ls, lw=1, label=label if i == 0 else None)
         ax.set_yscale("log")
         ax.set_xlabel("Kc")

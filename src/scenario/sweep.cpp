@@ -184,7 +184,10 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
   if (!o.partition.empty()) common.push_back("--partition=" + o.partition);
   if (!o.time.empty()) common.push_back("--time=" + o.time);
   std::string indices;
-  for (int i : pending) indices += (indices.empty() ? "" : ",") + std::to_string(i);
+  for (int i : pending) {
+    if (!indices.empty()) indices += ',';
+    indices += std::to_string(i);
+  }
   std::vector<std::string> array = common;
   array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1", "--output=" + (slurm / "%A_%a.out").string(),
                              (slurm / "task.sh").string()});
@@ -273,7 +276,8 @@ Sweep load_sweep(const fs::path& file) {
     SweepPoint p;
     p.index = static_cast<int>(i);
     const std::string digits = std::to_string(i);
-    p.name = "p" + std::string(width - std::min<size_t>(width, digits.size()), '0') + digits;
+    p.name = "p";
+    p.name.append(width - std::min<size_t>(width, digits.size()), '0').append(digits);
     size_t rest = i;
     for (size_t a = axes.size(); a-- > 0;) {
       const auto& values = axes[a].second;

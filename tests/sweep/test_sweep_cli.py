@@ -68,6 +68,10 @@ class LocalSweep(unittest.TestCase):
         self.assertLess(len(done), 6, "the interrupt came before the end")
         stamps = {d: os.stat(os.path.join(out, "points", d, "metrics.json")).st_mtime_ns for d in done}
         self.assertEqual(glob.glob(os.path.join(out, "points", "*.partial")), [], "no half-written point is left")
+        collected = gazelab("sweep", SIX, "--out", out, "--collect")
+        self.assertEqual(collected.returncode, 0, collected.stderr)
+        self.assertEqual([r["point"] for r in rows(out)], done, "--collect aggregates what has finished")
+        self.assertIn(f"{len(done)} of 6 points finished", collected.stdout)
 
         again = gazelab("sweep", SIX, "--out", out, "-j", "2")
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
