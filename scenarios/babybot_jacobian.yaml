@@ -10,3 +10,8 @@ stimulus: {type: toy, motion: jumps, field_deg: 10, interval: 1000, approach_tim
 tracker: {type: colour}
 controller_start: 1.5
 controller: {type: sensorimotor, preset: paper, saccades: false, second_eye: false}
+# Not expected here: Fig. 8's precise convergence after about 200 steps (the issue: error below 0.1; this preset:
+# 0.174, bounded by the log-polar centroid's bias); babybot_jacobian_best meets it (0.065).
+expect:
+  - that: learning.jacobian_error_at_steps.10 < 0.3
+    why: "Fig. 8: stable values after about ten steps of learning C from 0 (the issue's bound: 0.3)"

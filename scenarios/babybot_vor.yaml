@@ -16,3 +16,11 @@ disturbance:
   joint: torso_yaw
   sines: [{amplitude_deg: 20, freq_hz: 0.5, start: 12, stop: 32}]
   steps: [{t: 33, deg: 15}, {t: 35.5, deg: 0}]
+expect:
+  - that: vor.gain between 0.9 and 1.1
+    why: "the VOR counter-rotates the eyes at the gyro's rate with gain 1 (see the top); the issue's bound: 0.9-1.1"
+  - that: vor.slip_rms_off_deg_s > 20
+    why: "without the VOR the 4/s loop lags far behind the torso's peak rate, 63 deg/s (20 deg at 0.5 Hz;
+      test_babybot.cpp)"
+  - that: vor.slip_rms_on_deg_s <= 7.5
+    why: "the issue: the VOR leaves at most 20% of the slip without it (slip_rms_off: 37.8 deg/s, so 7.6)"

@@ -12,3 +12,10 @@ tracker: {type: truth}
 controller: {type: centring, gain: 6.0}
 rig: rigs/sim.yaml
 record: {video: true}
+expect:
+  - that: step_response.visual_error_px.y_initial between 59 and 61
+    why: "the ball appears 60 px right of the centre (offset_px) and the camera holds still until controller_start"
+  - that: step_response.visual_error_px.y_final between -3 and 3
+    why: "the camera centres it: within 3 px at the end (test_pantilt.cpp; the tilt servo's 0.4 deg tick is 1.8 px)"
+  - that: step_response.eye_deviation_deg.y_final <= -10
+    why: "by turning right (negative pan) by about atan(60 / 257.3 px) = 13 deg (test_pantilt.cpp: beyond -10 deg)"

@@ -15,3 +15,13 @@ seed: 3
 tracker: {type: nose}
 controller: {type: ptz, preset: paper, kc: 0.4, speed_deg_s: 50}
 record: {video: true, frames: false}
+# Not expected here, the issue's bounds that the paper preset misses (it loses the person for good once its tracker
+# misses a profile head): nose in both views on 95% of frames (here 82.7%), nose within 4 px on 90% of frontal
+# frames (63.8%), triangulated within 2% on 90% (86%); the best presets meet the first and the last (test_ptz.cpp).
+expect:
+  - that: stability.saturated == false
+    why: "the controller holds its reference in the experiment's ranges, pan -40..60 deg and tilt -10..45
+      (ptz-rig.md), far from 150 deg"
+  - that: stereo.parallel_within_2pct <= 0.5
+    why: "eqs. 3-6 on the raw pixels take the cameras for parallel, which they are not once they turn to the nose
+      (test_ptz.cpp: below 0.5)"

@@ -15,3 +15,13 @@ seed: 3
 tracker: {type: nose}
 controller: {type: ptz, preset: paper, kc: 0.4, speed_deg_s: 70}
 record: {video: true, frames: false}
+# Not expected here, the issue's bounds that the paper preset misses (it loses the person for good once its tracker
+# misses a profile head): nose in both views on 95% of frames (here 79.3%), nose within 4 px on 90% of frontal
+# frames (67.9%), triangulated within 2% on 90% (82%); the best presets meet them (99.3%, 96%, 98%; README).
+expect:
+  - that: stability.saturated == false
+    why: "the controller holds its reference in the experiment's ranges, pan -40..60 deg and tilt -10..45
+      (ptz-rig.md), far from 150 deg"
+  - that: stereo.parallel_within_2pct <= 0.5
+    why: "eqs. 3-6 on the raw pixels take the cameras for parallel, which they are not once they turn to the nose
+      (test_ptz.cpp: below 0.5)"

@@ -12,3 +12,20 @@ latency: 0.48
 tracker: {type: nose}
 controller: {type: ptz, preset: paper, kc: 0.5}
 record: {video: true, frames: false}
+# Not expected here, the issue's bounds that the paper preset's tracker misses: nose within 4 px on 90% of frontal
+# frames (here 73%), triangulated within 2% on 90% (57%); tracker.preset=best with controller.preset=best meets
+# them (99.7%, 100%; test_ptz.cpp).
+expect:
+  - that: step_response.eye_deviation_deg.y_final between 6.2 and 6.6
+    why: "type 0: the left pan settles at 1.368 Kc / (1 + 1.368 Kc) = 0.406 of the 15.8 deg reference (the nose
+      0.7 m left at 2.42 m), 6.42 deg; +-3% (test_ptz.cpp)"
+  - that: stability.final_ripple_deg <= 0.5
+    why: "settled: still within half a degree over the last 10% (test_ptz.cpp; the report's settled)"
+  - that: stability.growth_rate_per_s < 0
+    why: "Kc = 0.5 lies inside the loop's stable interval (see the top), so the motion dies away"
+  - that: -0.7320 <= stability.lower <= -0.7300
+    why: "the DC condition a0 + k Kc > 0: Kc > -1.74 / 2.38 = -0.7311 (the paper prints -16.4754; ptz-rig.md)"
+  - that: 1.0160 <= stability.upper <= 1.0175
+    why: "the continuous-time upper bound at L = 0.48 s: 1.0168 (ptz-rig.md)"
+  - that: 0.9840 <= stability.upper_sampled <= 0.9850
+    why: "the law acting once a frame at 25 Hz with 12 frames of delay: 0.9845 (ptz-rig.md)"

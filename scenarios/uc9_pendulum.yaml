@@ -21,3 +21,12 @@ controller:
   gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
 record: {video: true, frames: true}
+expect:
+  - that: tracking.frames == 300
+    why: "the head never turns the ball out of the left eye's view: in view on all 300 frames (10 s at 30 Hz;
+      test_uc9_tracking.cpp)"
+  - that: tracking.precision_5px >= 0.95
+    why: "DI holds the ball: on 95% of frames (test_uc9_tracking.cpp) within 5 px, the radius of the 10 px ball"
+  - that: oscillation.rms_retinal_error < 18
+    why: "the eye moves to reduce the visual error (the paper): below a still head's, the swing's RMS
+      (25.5 deg / sqrt(2) = 18 deg)"

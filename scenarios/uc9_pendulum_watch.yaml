@@ -14,3 +14,12 @@ seed: 1
 tracker: {type: truth}
 controller: none
 rig: rigs/sim.yaml
+expect:
+  - that: tracking.frames == 300
+    why: "the +-40 px swing stays inside the 160 px wide image on all 300 frames (10 s at 30 Hz;
+      test_uc9_core_scenarios.cpp)"
+  - that: saccades.count == 0
+    why: "controller none: the head holds still (within one servo tick: test_uc9_core_scenarios.cpp)"
+  - that: tracking.mean <= 0.001
+    why: "the truth tracker without noise or delay reports the true centre (replay's truth baseline scores 0:
+      test_replay.cpp)"

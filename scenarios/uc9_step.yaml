@@ -25,3 +25,16 @@ controller:
   gains: {vergence: [0.15, 0.1]}
 rig: rigs/sim.yaml
 record: {video: true, frames: true}
+expect:
+  - that: step_response.visual_error_px.settling_time <= 1.5
+    why: "the gaze settles within 1.5 s of switch-on (test_uc9_tracking.cpp); the 2% band here (1.5 px, 1 deg) is
+      the tighter test"
+  - that: step_response.visual_error_px.peak >= -5
+    why: "at most 5 px past the centre: the paper tuned its gains to keep the overshoot below +-5 pixels"
+  - that: step_response.eye_deviation_deg.peak <= -10
+    why: "the eye moves first and far toward the ball on the right (negative pan): over 10 deg (test_uc9_tracking.cpp)"
+  - that: step_response.eye_deviation_deg.y_final between -2 and 2
+    why: "then comes back near the centre as the neck takes over: within 20% of that 10 deg (test_uc9_tracking.cpp)"
+  - that: step_response.neck_deviation_deg.y_final <= -30
+    why: "the neck carries at least 80% (test_uc9_tracking.cpp) of the gaze shift onto the ball 75 px right
+      (atan(75 / 83.9 px) = 42 deg from the eye, about 38 deg about the neck's axis)"

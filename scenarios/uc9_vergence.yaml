@@ -21,3 +21,13 @@ controller:
   gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
 record: {video: true}
+# Not expected here: the scenario's point, the right eye converging on the ball within 10 frames
+# (test_uc9_tracking.cpp checks right_gaze_err_deg), has no figure in metrics.json.
+expect:
+  - that: -1.5 <= step_response.visual_error_px.y_initial <= 1.5
+    why: "the left eye already fixates the ball at switch-on: within 1 deg (1.5 px at f = 83.9 px;
+      test_uc9_tracking.cpp)"
+  - that: -1.5 <= step_response.visual_error_px.y_final <= 1.5
+    why: "and keeps it within 1 deg: the dead zone (2 px at 640, 0.5 px here) plus an eye tick (0.37 deg, 0.5 px)"
+  - that: step_response.eye_deviation_deg.peak between -1 and 1
+    why: "the left eye, on the ball already, stays within 1 deg of where it was while the right eye converges"
