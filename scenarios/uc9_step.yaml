@@ -30,7 +30,8 @@ expect:
     why: "the gaze settles within 1.5 s of switch-on (test_uc9_tracking.cpp); the 2% band here (1.5 px, 1 deg) is
       the tighter test"
   - that: step_response.visual_error_px.peak >= -5
-    why: "at most 5 px past the centre: the paper tuned its gains to keep the overshoot below +-5 pixels"
+    why: "at most 5 px past the centre, the bound the paper tuned its eye gains to with the neck off; here the neck's
+      efference copy (neck_compensation, a departure from eq. 7) keeps it; the paper's own controller overshoots"
   - that: step_response.eye_deviation_deg.peak <= -10
     why: "the eye moves first and far toward the ball on the right (negative pan): over 10 deg (test_uc9_tracking.cpp)"
   - that: step_response.eye_deviation_deg.y_final between -2 and 2
