@@ -12,6 +12,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -113,6 +114,8 @@ int run_process(const ProcessSpec& spec, std::string* captured) {
 
 std::filesystem::path self_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
 
+std::filesystem::path self_for_spawn() { return "/proc/self/exe"; }
+
 int usable_cores() {
   cpu_set_t set;
   CPU_ZERO(&set);
@@ -128,33 +131,53 @@ std::map<std::string, std::string> renderer_threads_env(int jobs) {
 std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const std::atomic<bool>* interrupt,
                           const std::function<void(size_t)>& started,
                           const std::function<void(size_t, int)>& finished) {
+  using clock = std::chrono::steady_clock;
   std::vector<int> status(specs.size(), -1);
   std::vector<std::pair<size_t, pid_t>> running;
+  // Whatever happens here (a callback that throws), no child is left running or unreaped.
+  struct Reaper {
+    std::vector<std::pair<size_t, pid_t>>& children;
+    ~Reaper() {
+      for (const auto& c : children) {
+        kill(c.second, SIGKILL);
+        int st = 0;
+        waitpid(c.second, &st, 0);
+      }
+    }
+  } reaper{running};
   size_t next = 0;
-  bool signalled = false;
+  std::optional<clock::time_point> stopping;  // when the interrupt came
+  int sent = 0;                               // signals sent since: SIGINT, then SIGTERM (10 s), SIGKILL (20 s)
   while (next < specs.size() || !running.empty()) {
     const bool stop = interrupt && interrupt->load();
-    if (stop && !signalled) {
-      for (const auto& r : running) kill(r.second, SIGINT);
-      signalled = true;
+    if (stop) {
+      if (!stopping) stopping = clock::now();
+      const double waited = std::chrono::duration<double>(clock::now() - *stopping).count();
+      const int want = waited >= 20.0 ? 3 : waited >= 10.0 ? 2 : 1;
+      if (want > sent) {
+        for (const auto& r : running) kill(r.second, want == 1 ? SIGINT : want == 2 ? SIGTERM : SIGKILL);
+        sent = want;
+      }
+      next = specs.size();
     }
     while (!stop && next < specs.size() && static_cast<int>(running.size()) < std::max(1, jobs)) {
       const size_t i = next++;
       try {
         running.emplace_back(i, spawn(specs[i]));
-        if (started) started(i);
       } catch (const std::runtime_error&) {
         status[i] = 127;
         if (finished) finished(i, 127);
+        continue;
       }
+      if (started) started(i);
     }
-    if (stop) next = specs.size();
     for (auto it = running.begin(); it != running.end();) {
       int st = 0;
       if (poll_exit(it->second, st)) {
-        status[it->first] = st;
-        if (finished) finished(it->first, st);
+        const size_t i = it->first;
         it = running.erase(it);
+        status[i] = st;
+        if (finished) finished(i, st);
       } else {
         ++it;
       }

@@ -50,6 +50,30 @@ std::string last_line(const fs::path& log) {
   return last;
 }
 
+// Text for XML: control characters other than tab and newline are not allowed in XML 1.0, and a log line may hold
+// them (a progress line's \r, colour codes); invalid UTF-8 bytes become '?'.
+std::string xml_text(const std::string& in) {
+  std::string out;
+  for (size_t i = 0; i < in.size(); ++i) {
+    const auto c = static_cast<unsigned char>(in[i]);
+    if (c < 0x20 && c != '\t' && c != '\n') continue;
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+      continue;
+    }
+    const size_t n = c >= 0xF0 && c < 0xF5 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c < 0xE0 ? 2 : 0;
+    bool ok = n > 0 && i + n <= in.size();
+    for (size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(in[i + k]) & 0xC0) == 0x80;
+    if (!ok) {
+      out += '?';
+      continue;
+    }
+    out.append(in, i, n);
+    i += n - 1;
+  }
+  return out;
+}
+
 std::string failure_text(const Case& c) {
   if (!c.error.empty()) return c.error;
   std::string text;
@@ -60,16 +84,19 @@ std::string failure_text(const Case& c) {
   return text;
 }
 
-void write_junit(const fs::path& file, const std::vector<Case>& cases, double seconds) {
+void write_junit(const fs::path& file, const std::vector<Case>& cases, double seconds, const std::string& started) {
   pugi::xml_document doc;
   auto decl = doc.append_child(pugi::node_declaration);
   decl.append_attribute("version") = "1.0";
   decl.append_attribute("encoding") = "UTF-8";
   auto suites = doc.append_child("testsuites");
   auto suite = suites.append_child("testsuite");
-  int failures = 0, errors = 0;
+  int failures = 0, errors = 0, skipped = 0;
   for (const auto& c : cases) {
-    if (c.status < 0) continue;
+    if (c.status < 0) {
+      ++skipped;
+      continue;
+    }
     if (!c.error.empty())
       ++errors;
     else if (!c.pass())
@@ -80,8 +107,13 @@ void write_junit(const fs::path& file, const std::vector<Case>& cases, double se
     node.append_attribute("tests") = static_cast<int>(cases.size());
     node.append_attribute("failures") = failures;
     node.append_attribute("errors") = errors;
+    node.append_attribute("skipped") = skipped;
     node.append_attribute("time") = seconds;
   }
+  char host[256] = "localhost";
+  gethostname(host, sizeof host - 1);
+  suite.append_attribute("hostname") = host;
+  suite.append_attribute("timestamp") = started.c_str();
   for (const auto& c : cases) {
     auto tc = suite.append_child("testcase");
     tc.append_attribute("classname") = ("gazelab." + c.scenario.head.name).c_str();
@@ -96,15 +128,15 @@ void write_junit(const fs::path& file, const std::vector<Case>& cases, double se
       tc.append_child("skipped").append_attribute("message") = "not run: the suite was interrupted";
     } else if (!c.error.empty()) {
       auto e = tc.append_child("error");
-      e.append_attribute("message") = c.error.c_str();
+      e.append_attribute("message") = xml_text(c.error).c_str();
       e.append_attribute("type") = "run";
     } else if (!c.pass()) {
       auto f = tc.append_child("failure");
-      f.append_attribute("message") = failure_text(c).c_str();
+      f.append_attribute("message") = xml_text(failure_text(c)).c_str();
       f.append_attribute("type") = "expectation";
-      f.text().set(detail.str().c_str());
+      f.text().set(xml_text(detail.str()).c_str());
     }
-    tc.append_child("system-out").text().set(detail.str().c_str());
+    tc.append_child("system-out").text().set(xml_text(detail.str()).c_str());
   }
   if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
   const fs::path tmp = file.string() + ".partial";
@@ -112,11 +144,18 @@ void write_junit(const fs::path& file, const std::vector<Case>& cases, double se
   fs::rename(tmp, file);
 }
 
-std::string stamp() {
+std::string stamp(const char* format = "%Y%m%d-%H%M%S") {
   const std::time_t now = std::time(nullptr);
   char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&now));
+  std::strftime(buf, sizeof buf, format, std::localtime(&now));
   return buf;
+}
+
+// What is left of a failed run: its folder, or the partial folder and the log.
+std::string kept_path(const fs::path& dir, const std::string& name) {
+  for (const fs::path p : {dir / name, fs::path((dir / name).string() + ".partial"), dir / (name + ".log")})
+    if (fs::exists(p)) return p.string();
+  return (dir / (name + ".log")).string();
 }
 
 }  // namespace
@@ -165,11 +204,22 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
     names.insert(c.name);
     cases.push_back(std::move(c));
   }
-  const fs::path dir = create_fresh_dir(o.out.empty() ? fs::path("runs") / ("test-" + stamp()) : o.out);
+  // Where the results go is checked before anything runs: an --out in use or an unwritable --junit is bad input.
+  if (!o.out.empty() && fs::exists(o.out) && !(fs::is_directory(o.out) && fs::is_empty(o.out)))
+    throw ConfigError(o.out.string(), 0, "--out", "already exists: give a new folder for the run folders");
+  if (!o.junit.empty()) {
+    if (!o.junit.parent_path().empty()) fs::create_directories(o.junit.parent_path());
+    const fs::path probe = o.junit.string() + ".partial";
+    if (!std::ofstream(probe)) throw ConfigError(o.junit.string(), 0, "--junit", "cannot be written");
+    fs::remove(probe);
+  }
+  const std::string started = stamp("%Y-%m-%dT%H:%M:%S");
+  const fs::path dir = o.out.empty() ? create_fresh_dir(fs::path("runs") / ("test-" + stamp())) : o.out;
+  fs::create_directories(dir);
   const int jobs = std::max(1, o.jobs);
   std::vector<ProcessSpec> specs;
   for (const auto& c : cases) {
-    ProcessSpec p{.argv = {self_executable().string(), "run", c.file.string(), "--out", (dir / c.name).string()},
+    ProcessSpec p{.argv = {self_for_spawn().string(), "run", c.file.string(), "--out", (dir / c.name).string()},
                   .env = renderer_threads_env(jobs),
                   .output = dir / (c.name + ".log")};
     if (!o.rig.empty()) p.argv.insert(p.argv.end(), {"--rig", o.rig});
@@ -246,11 +296,11 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
       fs::remove_all(dir / c.name, ec);
       fs::remove(dir / (c.name + ".log"), ec);
     } else if (!c.pass()) {
-      out << "kept: " << (dir / c.name).string() << " (" << failure_text(c) << ")\n";
+      out << "kept: " << kept_path(dir, c.name) << " (" << failure_text(c) << ")\n";
     }
   }
   if (!o.junit.empty()) {
-    write_junit(o.junit, cases, seconds);
+    write_junit(o.junit, cases, seconds, started);
     out << "junit: " << o.junit.string() << "\n";
   }
   if (fs::is_empty(dir)) fs::remove(dir);

@@ -1,8 +1,10 @@
 #include "gazelab/scenario/sweep.hpp"
 
-#include <sys/stat.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,7 +36,7 @@ std::string yaml_text(const YAML::Node& n) {
 
 std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
+  std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
 
@@ -83,6 +85,16 @@ json typed(const std::string& text) {
   return text;
 }
 
+// FNV-1a of the base scenario's text: a plan is tied to the scenario as it was when the plan was written.
+std::string text_hash(const fs::path& file) {
+  std::ifstream f(file, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c; f.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 json plan(const Sweep& s) {
   json points = json::array();
   for (const auto& p : s.points) {
@@ -93,6 +105,7 @@ json plan(const Sweep& s) {
   return {{"sweep", s.name},
           {"file", fs::absolute(s.file).string()},
           {"scenario", fs::absolute(s.scenario).string()},
+          {"scenario_fnv1a", text_hash(s.scenario)},
           {"axes", s.axes},
           {"figures", s.figures},
           {"points", points}};
@@ -116,26 +129,32 @@ void write_file(const fs::path& file, const std::string& text, bool executable =
   fs::rename(tmp, file);
 }
 
+// Whether OUT's plan is this sweep's: its base scenario (path and text) and every point's overrides. Throws
+// ConfigError when OUT holds another plan; false when it holds none.
+bool same_plan(const Sweep& s, const fs::path& out, const std::string& remedy) {
+  const fs::path file = out / "points.json";
+  if (!fs::is_regular_file(file)) return false;
+  json have;
+  try {
+    std::ifstream f(file);
+    have = json::parse(f);
+  } catch (const json::parse_error&) {
+    throw ConfigError(file.string(), 0, "", "not a sweep plan (malformed JSON): " + remedy);
+  }
+  const json want = plan(s);
+  for (const char* key : {"scenario", "scenario_fnv1a", "points"})
+    if (!have.contains(key) || have[key] != want[key])
+      throw ConfigError(out.string(), 0, "--out",
+                        "holds another sweep's points (its points.json differs in '" + std::string(key) +
+                            "': the sweep file or its scenario changed): " + remedy);
+  return true;
+}
+
 // Creates the sweep folder with its plan, or checks that the folder holds this very sweep (to resume it).
 void prepare(const Sweep& s, const fs::path& out) {
   fs::create_directories(out / "points");
-  const json want = plan(s);
-  const fs::path file = out / "points.json";
-  if (fs::is_regular_file(file)) {
-    json have;
-    try {
-      std::ifstream f(file);
-      have = json::parse(f);
-    } catch (const json::parse_error&) {
-      throw ConfigError(file.string(), 0, "", "not a sweep plan (malformed JSON): remove it or use another --out");
-    }
-    for (const char* key : {"scenario", "points"})
-      if (!have.contains(key) || have[key] != want[key])
-        throw ConfigError(out.string(), 0, "--out",
-                          "holds another sweep's points (its points.json differs in '" + std::string(key) +
-                              "'): use another --out, or remove the folder to start again");
-  }
-  write_file(file, want.dump(2) + "\n");
+  if (!same_plan(s, out, "use another --out, or remove the folder to start again"))
+    write_file(out / "points.json", plan(s).dump(2) + "\n");
 }
 
 std::string shell_quote(const std::string& s) {
@@ -157,8 +176,12 @@ std::string sbatch(std::vector<std::string> args) {
   }
   while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
   if (status != 0) throw std::runtime_error("sbatch failed: " + output);
-  const std::string id = output.substr(output.rfind('\n') == std::string::npos ? 0 : output.rfind('\n') + 1);
-  return id.substr(0, id.find(';'));
+  // --parsable prints "ID" or "ID;CLUSTER" on its last line (warnings, if any, come before).
+  std::string id = output.substr(output.rfind('\n') == std::string::npos ? 0 : output.rfind('\n') + 1);
+  id = id.substr(0, id.find(';'));
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    throw std::runtime_error("sbatch gave no job id: " + output);
+  return id;
 }
 
 int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std::vector<int>& pending,
@@ -168,39 +191,56 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
   fs::create_directories(slurm);
   const std::string self = shell_quote(self_executable().string());
   const std::string sweep = shell_quote(fs::absolute(s.file).string());
+  // A task's point is its array's first index (the script's argument) plus SLURM_ARRAY_TASK_ID: Slurm caps array
+  // indices (MaxArraySize, 1001 by default), so a large sweep goes as several arrays of at most 1000 tasks.
   write_file(slurm / "task.sh",
-             "#!/bin/sh\n# One sweep point per array task: SLURM_ARRAY_TASK_ID is the point's index.\n"
+             "#!/bin/sh\n# One sweep point per array task: point = $1 + SLURM_ARRAY_TASK_ID.\n"
              "export LP_NUM_THREADS=\"${SLURM_CPUS_PER_TASK:-1}\"\n"
              "exec " +
                  self + " sweep " + sweep + " --out " + shell_quote(dir.string()) +
-                 " --point \"$SLURM_ARRAY_TASK_ID\"\n",
+                 " --point \"$(( $1 + SLURM_ARRAY_TASK_ID ))\"\n",
              true);
   write_file(slurm / "collect.sh",
-             "#!/bin/sh\n# After the array: sweep.csv and the sweep report from whatever finished.\n"
+             "#!/bin/sh\n# After the arrays: sweep.csv and the sweep report from whatever finished.\n"
              "exec " +
                  self + " sweep " + sweep + " --out " + shell_quote(dir.string()) + " --collect\n",
              true);
   std::vector<std::string> common{"--job-name=gazelab-" + s.name};
   if (!o.partition.empty()) common.push_back("--partition=" + o.partition);
   if (!o.time.empty()) common.push_back("--time=" + o.time);
-  std::string indices;
-  for (int i : pending) {
-    if (!indices.empty()) indices += ',';
-    indices += std::to_string(i);
+  constexpr int kChunk = 1000;
+  std::vector<std::string> arrays;
+  for (size_t k = 0; k < pending.size();) {
+    const int base = pending[k] / kChunk * kChunk;
+    // This chunk's indices, relative to base, runs of consecutive ones as ranges (0-5,7,9-12).
+    std::string indices;
+    while (k < pending.size() && pending[k] < base + kChunk) {
+      size_t e = k;
+      while (e + 1 < pending.size() && pending[e + 1] == pending[e] + 1 && pending[e + 1] < base + kChunk) ++e;
+      if (!indices.empty()) indices += ',';
+      indices += std::to_string(pending[k] - base);
+      if (e > k) indices.append("-").append(std::to_string(pending[e] - base));
+      k = e + 1;
+    }
+    std::vector<std::string> array = common;
+    array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1", "--output=" + (slurm / "%A_%a.out").string(),
+                               (slurm / "task.sh").string(), std::to_string(base)});
+    arrays.push_back(sbatch(array));
   }
-  std::vector<std::string> array = common;
-  array.insert(array.end(), {"--array=" + indices, "--cpus-per-task=1", "--output=" + (slurm / "%A_%a.out").string(),
-                             (slurm / "task.sh").string()});
-  const std::string array_id = sbatch(array);
+  std::string after;
+  for (const auto& id : arrays) after.append(":").append(id);
   std::vector<std::string> collect = common;
-  collect.insert(collect.end(), {"--dependency=afterany:" + array_id, "--kill-on-invalid-dep=yes",
+  collect.insert(collect.end(), {"--dependency=afterany" + after, "--kill-on-invalid-dep=yes",
                                  "--output=" + (slurm / "collect_%j.out").string(), (slurm / "collect.sh").string()});
   const std::string collect_id = sbatch(collect);
   write_file(slurm / "jobs.json",
-             json{{"array", array_id}, {"collect", collect_id}, {"points", pending}}.dump(2) + "\n");
-  os << "sweep " << s.name << ": submitted job array " << array_id << " (" << pending.size() << " of "
-     << s.points.size() << " points) and job " << collect_id << " to aggregate them after it\n"
-     << "  watch: squeue -j " << array_id << "," << collect_id << "\n"
+             json{{"arrays", arrays}, {"collect", collect_id}, {"points", pending}}.dump(2) + "\n");
+  std::string ids;
+  for (const auto& id : arrays) ids.append(ids.empty() ? "" : ",").append(id);
+  os << "sweep " << s.name << ": submitted job array" << (arrays.size() > 1 ? "s " : " ") << ids << " ("
+     << pending.size() << " of " << s.points.size() << " points) and job " << collect_id
+     << " to aggregate them after it\n"
+     << "  watch: squeue -j " << ids << "," << collect_id << "\n"
      << "  results: " << (dir / "sweep.csv").string() << " and " << (dir / "sweep.html").string()
      << " once both are done; gazelab sweep " << s.file.string() << " --out " << out.string()
      << " --collect aggregates what has finished\n";
@@ -245,18 +285,32 @@ Sweep load_sweep(const fs::path& file) {
     for (auto it = a.begin(); it != a.end(); ++it) {
       const std::string key = r.key(it->first, "axes");
       if (key == "seed") r.fail(it->first, "axes.seed", "give the seeds as seeds: [...] (or seeds: N)");
-      axes.emplace_back(key, axis_values(r, it->second, "axes." + key));
+      auto values = axis_values(r, it->second, "axes." + key);
+      for (size_t i = 0; i < values.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+          if (values[i] == values[j] || (typed(values[i]).is_number() && typed(values[i]) == typed(values[j])))
+            r.fail(it->second, "axes." + key, "the value " + values[i] + " comes twice: two points would be one");
+      for (const auto& set : s.sets)
+        if (set.substr(0, set.find('=')) == key) r.fail(it->first, "axes." + key, "also set under set:");
+      axes.emplace_back(key, std::move(values));
       axis_nodes.push_back(it->second);
     }
   }
   if (const YAML::Node seeds = root["seeds"]) {
+    for (const auto& set : s.sets)
+      if (set.rfind("seed=", 0) == 0) r.fail(seeds, "seeds", "the seed is also set under set:");
     std::vector<std::string> values;
     if (seeds.IsScalar()) {
       const auto n = r.checked(seeds, "seeds", 1.0, 10000.0);
       if (n != std::floor(n)) r.fail(seeds, "seeds", "expected a count of seeds or a list of them");
       for (int i = 1; i <= static_cast<int>(n); ++i) values.push_back(std::to_string(i));
     } else if (seeds.IsSequence() && seeds.size() > 0) {
-      for (const auto& v : seeds) values.push_back(std::to_string(r.scalar<std::uint64_t>(v, "seeds", "a seed")));
+      for (const auto& v : seeds) {
+        const std::string seed = std::to_string(r.scalar<std::uint64_t>(v, "seeds", "a seed"));
+        if (std::find(values.begin(), values.end(), seed) != values.end())
+          r.fail(v, "seeds", "seed " + seed + " comes twice");
+        values.push_back(seed);
+      }
     } else {
       r.fail(seeds, "seeds", "expected a count of seeds or a list of them");
     }
@@ -322,19 +376,40 @@ int run_sweep_point(const Sweep& s, const fs::path& out, int index, const std::a
   if (index < 0 || index >= static_cast<int>(s.points.size()))
     throw ConfigError("--point", 0, "", "the sweep has points 0 to " + std::to_string(s.points.size() - 1));
   const SweepPoint& p = s.points[index];
-  if (!fs::is_regular_file(out / "points.json"))
+  // The task runs the point its plan names: a sweep file or scenario edited since then is refused.
+  if (!same_plan(s, out, "run the sweep into another --out"))
     throw ConfigError(out.string(), 0, "--out", "no sweep here (no points.json): run the sweep first");
+  // One process per point at a time (a sweep resubmitted while its array still runs, two local sweeps).
+  const fs::path lock_file = point_dir(out, p).string() + ".lock";
+  const int lock = open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock < 0) throw std::runtime_error("cannot create " + lock_file.string());
+  struct Unlock {
+    int fd;
+    ~Unlock() { close(fd); }
+  } unlock{lock};
+  if (flock(lock, LOCK_EX | LOCK_NB) != 0) {
+    std::fprintf(stderr, "%s: already running in another process\n", p.name.c_str());
+    return 0;
+  }
   if (complete(out, p)) return 0;
   const fs::path dir = point_dir(out, p);
   fs::remove_all(dir);  // a folder without metrics.json: a run whose report failed, to run again
   Scenario scenario = load_scenario(s.scenario, s.overrides(p));
   const Rig rig = load_rig(scenario.rig);
-  const RunSummary summary =
-      run_scenario(scenario, rig, {.out_dir = dir, .report = true, .metrics_only = true, .interrupt = interrupt});
-  if (summary.note == "interrupted") {
-    // A shorter run is no point of the sweep: it runs again when the sweep resumes.
+  RunSummary summary;
+  try {
+    summary =
+        run_scenario(scenario, rig, {.out_dir = dir, .report = true, .metrics_only = true, .interrupt = interrupt});
+  } catch (...) {
+    // A run that stopped early (its folder complete, its note "stopped: ...") is no point of the sweep.
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    throw;
+  }
+  if (!summary.note.empty()) {
+    // Interrupted (or any shorter run): it runs again when the sweep resumes.
     fs::remove_all(dir);
-    return 130;
+    return summary.note == "interrupted" ? 130 : 1;
   }
   return complete(out, p) ? 0 : 1;
 }
@@ -367,7 +442,7 @@ int run_sweep(const Sweep& s, const SweepOptions& o, std::ostream& os, const std
   for (int i : pending) {
     const fs::path log = point_dir(out, s.points[i]).string() + ".log";
     fs::remove(log);
-    specs.push_back({.argv = {self_executable().string(), "sweep", s.file.string(), "--out", out.string(), "--point",
+    specs.push_back({.argv = {self_for_spawn().string(), "sweep", s.file.string(), "--out", out.string(), "--point",
                               std::to_string(i)},
                      .env = renderer_threads_env(jobs),
                      .output = log});
@@ -381,14 +456,16 @@ int run_sweep(const Sweep& s, const SweepOptions& o, std::ostream& os, const std
     std::fflush(stderr);
   };
   std::vector<std::string> failures;
+  std::vector<bool> began(specs.size(), false);
   run_pool(
       specs, jobs, interrupt,
-      [&](size_t) {
+      [&](size_t k) {
+        began[k] = true;
         ++running;
         if (tty) progress();
       },
       [&](size_t k, int status) {
-        if (status != -1 && running > 0) --running;
+        if (began[k]) --running;
         ++done;
         if (status != 0 && !(interrupt && interrupt->load())) {
           ++failed;

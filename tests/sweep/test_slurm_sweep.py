@@ -34,10 +34,12 @@ class SlurmSweep(unittest.TestCase):
                 self.assertEqual(jobs["points"], list(range(6)))
                 self.assertFalse(os.path.exists(os.path.join(out, "sweep.csv")), "the aggregation waits for the array")
                 cluster.wait_idle(400)
-                self.assertEqual(cluster.job_state(jobs["array"]), "COMPLETED")
+                self.assertEqual(len(jobs["arrays"]), 1)
+                array = jobs["arrays"][0]
+                self.assertEqual(cluster.job_state(array), "COMPLETED")
                 self.assertEqual(cluster.job_state(jobs["collect"]), "COMPLETED")
                 for i in range(6):
-                    self.assertTrue(os.path.isfile(os.path.join(out, "slurm", f"{jobs['array']}_{i}.out")))
+                    self.assertTrue(os.path.isfile(os.path.join(out, "slurm", f"{array}_{i}.out")))
             local = os.path.join(tmp, "local")
             p = subprocess.run([BINARY, "sweep", SIX, "--out", local, "-j", "2"], capture_output=True, text=True)
             self.assertEqual(p.returncode, 0, p.stdout + p.stderr)

@@ -81,6 +81,8 @@ class LocalSweep(unittest.TestCase):
             self.assertEqual(os.stat(os.path.join(out, "points", d, "metrics.json")).st_mtime_ns, stamp,
                              f"{d} was complete and must not run again")
         self.assertEqual(len(rows(out)), 6)
+        # Every point is a whole run (1.5 s at 30 Hz: 45 frames), none the shorter run an interrupt leaves.
+        self.assertEqual({r["tracking.frames"] for r in rows(out)}, {"45"})
 
     def test_twin_a_point_without_metrics_runs_again(self):
         out = os.path.join(self.tmp, "six")
@@ -110,7 +112,10 @@ class LocalSweep(unittest.TestCase):
                  ("axes:\n  tracker.nois_px: [1]\n", 3, "axes.tracker.nois_px", "unknown key"),
                  ("axes:\n  latency: {from: 0, to: 0.1}\n", 3, "axes.latency", "one of steps or step"),
                  ("axes:\n  latency: [0]\nfigures: [tracking.meen]\n", 4, "figures", "no metric provides"),
-                 ("seeds: -2\n", 2, "seeds", "at least 1")]
+                 ("seeds: -2\n", 2, "seeds", "at least 1"),
+                 ("axes:\n  latency: [0.1, 0.10]\n", 3, "axes.latency", "the value 0.10 comes twice"),
+                 ("set: {latency: 0.1}\naxes:\n  latency: [0, 0.1]\n", 4, "axes.latency", "also set under set:"),
+                 ("seeds: [1, 2, 1]\n", 2, "seeds", "seed 1 comes twice")]
         for i, (body, line, key, words) in enumerate(cases):
             with self.subTest(body=body):
                 path = os.path.join(self.tmp, f"bad{i}.yaml")

@@ -32,8 +32,11 @@ bool poll_exit(pid_t pid, int& status);
 // captured into captured.
 int run_process(const ProcessSpec& spec, std::string* captured = nullptr);
 
-// This program's own executable (to start more of itself).
+// This program's own executable, by its path (for scripts that start it later, such as Slurm jobs).
 std::filesystem::path self_executable();
+// The same for a child started now: /proc/self/exe, which still starts this very binary when a rebuild has
+// replaced the file during a long suite or sweep.
+std::filesystem::path self_for_spawn();
 
 // The cores this process may use (its CPU affinity).
 int usable_cores();
@@ -44,7 +47,8 @@ std::map<std::string, std::string> renderer_threads_env(int jobs);
 
 // Runs the children, at most `jobs` at a time, in their order. started(i) and finished(i, status) report each
 // (finished is also told the status of a child that could not start: 127). Once *interrupt is set no more start and
-// the running ones get SIGINT, then are waited for. Returns every child's status, -1 for those never started.
+// the running ones get SIGINT (SIGTERM 10 s later, SIGKILL 20 s later), and are waited for. Returns every child's
+// status, -1 for those never started.
 std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const std::atomic<bool>* interrupt,
                           const std::function<void(size_t)>& started, const std::function<void(size_t, int)>& finished);
 
