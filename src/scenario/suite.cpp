@@ -153,7 +153,7 @@ std::string stamp(const char* format = "%Y%m%d-%H%M%S") {
 
 // What is left of a failed run: its folder, or the partial folder and the log.
 std::string kept_path(const fs::path& dir, const std::string& name) {
-  for (const fs::path p : {dir / name, fs::path((dir / name).string() + ".partial"), dir / (name + ".log")})
+  for (const fs::path& p : {dir / name, fs::path((dir / name).string() + ".partial"), dir / (name + ".log")})
     if (fs::exists(p)) return p.string();
   return (dir / (name + ".log")).string();
 }
