@@ -38,7 +38,8 @@ class Run:
 
     def __init__(self, path):
         self.path = path
-        self.name = os.path.basename(os.path.normpath(path))
+        # The run's own name: report.py runs on RUN.partial before the run folder is renamed to RUN.
+        self.name = os.path.basename(os.path.normpath(path)).removesuffix(".partial")
         with open(os.path.join(path, "scenario.yaml")) as f:
             self.scenario = yaml.safe_load(f)
         with open(os.path.join(path, "log.csv"), newline="") as f:

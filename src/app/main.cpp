@@ -33,13 +33,20 @@ constexpr int kBadInput = 2;
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted = true; }
 
+// The default run folder, runs/NAME-DATE-TIME (-2, -3, ... when taken), reserved by creating it empty: the
+// creation is atomic, so two runs started in the same second never share a folder (nor its NAME.partial). The
+// run renames its complete NAME.partial over the empty reservation.
 std::string default_run_dir(const std::string& name) {
   const std::time_t now = std::time(nullptr);
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  fs::path dir = fs::path("runs") / (name + "-" + stamp);
-  for (int i = 2; fs::exists(dir); ++i) dir = fs::path("runs") / (name + "-" + stamp + "-" + std::to_string(i));
-  return dir.string();
+  return create_fresh_dir(fs::path("runs") / (name + "-" + stamp)).string();
+}
+
+// A reserved run folder that no run filled (the run failed before its loop): removed again.
+void release(const std::string& reserved) {
+  std::error_code ec;
+  if (!reserved.empty() && fs::is_directory(reserved, ec) && fs::is_empty(reserved, ec)) fs::remove(reserved, ec);
 }
 
 struct Inputs {
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
 
   Inputs in;
   std::string out;
+  std::string reserved;  // the default run folder, created empty before the run
   auto add_inputs = [&](CLI::App* cmd) {
     cmd->add_option("scenario", in.scenario, "scenario YAML file")->required();
     cmd->add_option("--rig", in.rig, "rig file (default: the scenario's rig, else rigs/sim.yaml)");
@@ -141,6 +149,8 @@ int main(int argc, char** argv) {
   test->add_option("scenarios", suite.inputs, "scenario files, or folders of them")->required();
   test->add_option("--junit", suite.junit, "write JUnit XML here (one testcase per scenario)");
   test->add_option("-j,--jobs", suite.jobs, "scenarios run side by side (default 1)")->check(CLI::Range(1, 256));
+  test->add_option("--timeout", suite.timeout_s, "seconds (wall clock) a scenario may run before it is stopped")
+      ->check(CLI::PositiveNumber);
   test->add_option("--out", suite.out, "folder for the run folders (default: runs/test-DATE-TIME)");
   test->add_flag("--keep", suite.keep, "keep the run folders of passing scenarios too (failures' are always kept)");
   test->add_option("--rig", suite.rig, "rig file for every scenario (default: each scenario's)");
@@ -242,8 +252,8 @@ int main(int argc, char** argv) {
         std::cout << "  " << note << "\n";
       return 0;
     }
-    if (out.empty()) out = default_run_dir(scenario.name);
-    if (fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
+    if (!out.empty() && fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
+    if (out.empty()) reserved = out = default_run_dir(scenario.name);
     const RunSummary summary = run_scenario(
         scenario, rig, {.out_dir = out, .progress = true, .report = !no_report, .interrupt = &interrupted});
     std::fprintf(stderr, "%ld frames, %.2f s simulated in %.2f s (%.1fx real time)\n", summary.frames,
@@ -255,9 +265,11 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const ConfigError& e) {
+    release(reserved);
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
+    release(reserved);
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }

@@ -129,11 +129,13 @@ std::map<std::string, std::string> renderer_threads_env(int jobs) {
 }
 
 std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const std::atomic<bool>* interrupt,
-                          const std::function<void(size_t)>& started,
-                          const std::function<void(size_t, int)>& finished) {
+                          const std::function<void(size_t)>& started, const std::function<void(size_t, int)>& finished,
+                          double timeout_s) {
   using clock = std::chrono::steady_clock;
   std::vector<int> status(specs.size(), -1);
   std::vector<std::pair<size_t, pid_t>> running;
+  std::vector<clock::time_point> began(specs.size());
+  std::vector<int> overdue(specs.size(), 0);  // signals sent for the time limit: SIGINT, then SIGKILL (10 s)
   // Whatever happens here (a callback that throws), no child is left running or unreaped.
   struct Reaper {
     std::vector<std::pair<size_t, pid_t>>& children;
@@ -164,6 +166,7 @@ std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const
       const size_t i = next++;
       try {
         running.emplace_back(i, spawn(specs[i]));
+        began[i] = clock::now();
       } catch (const std::runtime_error&) {
         status[i] = 127;
         if (finished) finished(i, 127);
@@ -171,11 +174,21 @@ std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const
       }
       if (started) started(i);
     }
+    if (timeout_s > 0)
+      for (const auto& [i, pid] : running) {
+        const double age = std::chrono::duration<double>(clock::now() - began[i]).count();
+        const int want = age >= timeout_s + 10.0 ? 2 : age >= timeout_s ? 1 : 0;
+        if (want > overdue[i]) {
+          kill(pid, want == 1 ? SIGINT : SIGKILL);
+          overdue[i] = want;
+        }
+      }
     for (auto it = running.begin(); it != running.end();) {
       int st = 0;
       if (poll_exit(it->second, st)) {
         const size_t i = it->first;
         it = running.erase(it);
+        if (overdue[i]) st = kTimedOut;
         status[i] = st;
         if (finished) finished(i, st);
       } else {

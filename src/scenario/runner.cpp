@@ -680,7 +680,10 @@ void check_rig(const Scenario& s, const Rig& rig) {
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
   check_rig(scenario, rig);
   const fs::path out = options.out_dir;
-  if (fs::exists(out)) throw std::invalid_argument("run folder already exists: " + out.string());
+  // It must be new, or an empty folder reserved for it (gazelab run's default name); the complete OUT.partial is
+  // renamed over it.
+  if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
+    throw std::invalid_argument("run folder already exists: " + out.string());
   const fs::path partial = out.string() + ".partial";
   fs::remove_all(partial);
   fs::create_directories(partial);

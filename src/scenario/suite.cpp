@@ -240,7 +240,10 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
         c.status = status;
         c.seconds = std::chrono::duration<double>(clock::now() - began[i]).count();
         const fs::path metrics = dir / c.name / "metrics.json";
-        if (status != 0) {
+        if (status == kTimedOut) {
+          c.error = "the run took longer than --timeout " + std::to_string(static_cast<int>(o.timeout_s)) +
+                    " s and was stopped";
+        } else if (status != 0) {
           c.error = "the run failed (exit " + std::to_string(status) + "): " + last_line(dir / (c.name + ".log"));
         } else if (!fs::is_regular_file(metrics)) {
           c.error = "the run wrote no metrics.json";
@@ -259,7 +262,8 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
             << " (" << c.verdicts.size() << " of " << c.scenario.expect.size() << " expectations evaluated, "
             << static_cast<int>(c.seconds) << " s)\n"
             << std::flush;
-      });
+      },
+      o.timeout_s);
   const double seconds = std::chrono::duration<double>(clock::now() - t0).count();
   const bool stopped = interrupt && interrupt->load();
 

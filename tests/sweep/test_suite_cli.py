@@ -80,6 +80,20 @@ class Suite(unittest.TestCase):
         self.assertIsNotNone(error)
         self.assertIn("report failed", error.get("message"))
 
+    def test_a_run_past_its_timeout_is_stopped_and_an_error(self):
+        # 600 s simulated cannot finish within 20 s of wall clock here (it runs at about 8x real time); the same
+        # scenario at 1.5 s does, even on a loaded machine (the twin).
+        self.write("long.yaml", self.base.replace("duration: 1.5", "duration: 600"))
+        self.write("short.yaml", self.base)
+        junit = os.path.join(self.tmp, "junit.xml")
+        p = gazelab("test", self.scenarios, "--timeout", "20", "--junit", junit, "--out", os.path.join(self.tmp, "r"),
+                    "-j", "2")
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        cases = {c.get("name"): c for c in ET.parse(junit).getroot().iter("testcase")}
+        self.assertIn("longer than --timeout 20 s", cases["long"].find("error").get("message"))
+        self.assertIsNone(cases["short"].find("error"))
+        self.assertIsNone(cases["short"].find("failure"))
+
     def test_bad_input_exits_2_naming_file_line_and_key_before_anything_runs(self):
         self.write("good.yaml", self.base)
         self.write("bad.yaml", self.base + "  - tracking.precison_5px >= 0.9\n")

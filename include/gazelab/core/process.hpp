@@ -49,7 +49,10 @@ std::map<std::string, std::string> renderer_threads_env(int jobs);
 // (finished is also told the status of a child that could not start: 127). Once *interrupt is set no more start and
 // the running ones get SIGINT (SIGTERM 10 s later, SIGKILL 20 s later), and are waited for. Returns every child's
 // status, -1 for those never started.
+// timeout_s > 0: a child running longer gets SIGINT (SIGKILL 10 s later), and its status is kTimedOut.
+constexpr int kTimedOut = 124;
 std::vector<int> run_pool(const std::vector<ProcessSpec>& specs, int jobs, const std::atomic<bool>* interrupt,
-                          const std::function<void(size_t)>& started, const std::function<void(size_t, int)>& finished);
+                          const std::function<void(size_t)>& started, const std::function<void(size_t, int)>& finished,
+                          double timeout_s = 0.0);
 
 }  // namespace gazelab

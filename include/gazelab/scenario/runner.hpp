@@ -26,10 +26,11 @@ struct FrameRecord {
 };
 
 struct RunOptions {
-  std::filesystem::path out_dir;  // must not exist yet; written as OUT.partial and renamed when complete
-  bool progress = false;          // a progress line on stderr
-  bool report = false;            // build metrics.json, pictures and report.html at the end
-  bool metrics_only = false;      // with report: metrics.json alone (sweep points)
+  std::filesystem::path
+      out_dir;                // new (or an empty folder reserved for it); written as OUT.partial, renamed when complete
+  bool progress = false;      // a progress line on stderr
+  bool report = false;        // build metrics.json, pictures and report.html at the end
+  bool metrics_only = false;  // with report: metrics.json alone (sweep points)
   std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
   const std::atomic<bool>* interrupt = nullptr;  // set (Ctrl-C): rest pose, then a complete, shorter run folder
   // Fault injection for tests: at this simulated time an emulated board's line is cut (its pty end closes).

@@ -18,7 +18,8 @@ struct SuiteOptions {
   std::filesystem::path junit;  // empty: none
   std::filesystem::path out;    // where the run folders go (empty: runs/test-DATE-TIME)
   int jobs = 1;
-  bool keep = false;  // keep the run folders of passing scenarios too
+  double timeout_s = 0.0;  // > 0: a scenario whose run takes longer (wall clock) is stopped and counts as an error
+  bool keep = false;       // keep the run folders of passing scenarios too
 };
 
 // The scenario files the inputs name. Throws ConfigError for an input that is neither a file nor a folder, or a
