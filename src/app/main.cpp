@@ -5,7 +5,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,10 +36,7 @@ extern "C" void on_interrupt(int) { interrupted = true; }
 // creation is atomic, so two runs started in the same second never share a folder (nor its NAME.partial). The
 // run renames its complete NAME.partial over the empty reservation.
 std::string default_run_dir(const std::string& name) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return create_fresh_dir(fs::path("runs") / (name + "-" + stamp)).string();
+  return create_fresh_dir(fs::path("runs") / (name + "-" + time_stamp())).string();
 }
 
 // A reserved run folder that no run filled (the run failed before its loop): removed again.
@@ -202,7 +198,8 @@ int main(int argc, char** argv) {
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);
     if (test->parsed()) return run_suite(suite, std::cout, &interrupted);
     if (sweep->parsed()) {
-      const Sweep plan = load_sweep(sweep_file);
+      // A task (--point) or an aggregation (--collect) works on a sweep checked when it was planned.
+      const Sweep plan = load_sweep(sweep_file, point < 0 && !collect);
       if (dry_run) {
         std::cout << sweep_file << ": ok (" << plan.name << ", " << plan.points.size() << " points of "
                   << plan.scenario.string() << ")\n";

@@ -7,12 +7,16 @@
 
 namespace gazelab {
 
+std::string report_python() {
+  const char* env = std::getenv("GAZELAB_PYTHON");
+  return env && *env ? env : "/usr/bin/python3";
+}
+
 void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,
                   const std::optional<std::filesystem::path>& out, bool metrics_only) {
   if (!std::filesystem::is_regular_file(script))
     throw std::runtime_error("report script not found: " + script.string());
-  const char* env = std::getenv("GAZELAB_PYTHON");
-  const std::string python = env && *env ? env : "/usr/bin/python3";
+  const std::string python = report_python();
   ProcessSpec spec;
   spec.argv = {python, script.string()};
   if (out) {

@@ -144,13 +144,6 @@ void write_junit(const fs::path& file, const std::vector<Case>& cases, double se
   fs::rename(tmp, file);
 }
 
-std::string stamp(const char* format = "%Y%m%d-%H%M%S") {
-  const std::time_t now = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, format, std::localtime(&now));
-  return buf;
-}
-
 // What is left of a failed run: its folder, or the partial folder and the log.
 std::string kept_path(const fs::path& dir, const std::string& name) {
   for (const fs::path& p : {dir / name, fs::path((dir / name).string() + ".partial"), dir / (name + ".log")})
@@ -159,6 +152,13 @@ std::string kept_path(const fs::path& dir, const std::string& name) {
 }
 
 }  // namespace
+
+std::string time_stamp(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, format, std::localtime(&now));
+  return buf;
+}
 
 std::vector<fs::path> scenario_files(const std::vector<std::string>& inputs) {
   std::vector<fs::path> files;
@@ -213,8 +213,8 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
     if (!std::ofstream(probe)) throw ConfigError(o.junit.string(), 0, "--junit", "cannot be written");
     fs::remove(probe);
   }
-  const std::string started = stamp("%Y-%m-%dT%H:%M:%S");
-  const fs::path dir = o.out.empty() ? create_fresh_dir(fs::path("runs") / ("test-" + stamp())) : o.out;
+  const std::string started = time_stamp("%Y-%m-%dT%H:%M:%S");
+  const fs::path dir = o.out.empty() ? create_fresh_dir(fs::path("runs") / ("test-" + time_stamp())) : o.out;
   fs::create_directories(dir);
   const int jobs = std::max(1, o.jobs);
   std::vector<ProcessSpec> specs;

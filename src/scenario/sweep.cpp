@@ -14,6 +14,7 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/process.hpp"
+#include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/expectations.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
@@ -255,7 +256,7 @@ std::vector<std::string> Sweep::overrides(const SweepPoint& p) const {
   return o;
 }
 
-Sweep load_sweep(const fs::path& file) {
+Sweep load_sweep(const fs::path& file, bool every_point) {
   const YamlReader r(file);
   const YAML::Node root = r.load();
   r.allow(root, "", {"name", "scenario", "set", "axes", "seeds", "figures"});
@@ -343,6 +344,7 @@ Sweep load_sweep(const fs::path& file) {
   // Every point must load: an error is the sweep file's, at the axis (or fixed key) that caused it.
   HeadSpec head;
   for (const auto& p : s.points) {
+    if (!every_point && p.index > 0) break;
     try {
       const Scenario sc = load_scenario(s.scenario, s.overrides(p));
       if (p.index == 0) head = sc.head;
@@ -417,10 +419,8 @@ int run_sweep_point(const Sweep& s, const fs::path& out, int index, const std::a
 int collect_sweep(const fs::path& out) {
   if (!fs::is_regular_file(out / "points.json"))
     throw ConfigError(out.string(), 0, "--out", "no sweep here (no points.json)");
-  const char* env = std::getenv("GAZELAB_PYTHON");
-  const std::string python = env && *env ? env : "/usr/bin/python3";
   ProcessSpec spec;
-  spec.argv = {python, (data_dir() / "scripts/report/sweep.py").string(), out.string()};
+  spec.argv = {report_python(), (data_dir() / "scripts/report/sweep.py").string(), out.string()};
   return run_process(spec);
 }
 

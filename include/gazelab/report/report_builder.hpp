@@ -9,6 +9,9 @@
 
 namespace gazelab {
 
+// The Python that runs the report scripts: $GAZELAB_PYTHON, else Debian's /usr/bin/python3.
+std::string report_python();
+
 // One run: the report goes into the run folder. Several: overlaid into out. metrics_only: metrics.json alone, no
 // pictures or page (what a sweep point needs). Throws std::runtime_error with the script's own message when it fails.
 void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,

@@ -26,6 +26,9 @@ struct SuiteOptions {
 // folder without scenarios.
 std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>& inputs);
 
+// The local time in strftime's format (default 20261215-043705, as run folders are named).
+std::string time_stamp(const char* format = "%Y%m%d-%H%M%S");
+
 // Creates a new folder: path itself, or path-2, path-3, ... when taken (decided by the creation, which is atomic).
 std::filesystem::path create_fresh_dir(const std::filesystem::path& path);
 

@@ -38,8 +38,10 @@ struct Sweep {
 };
 
 // Reads and checks a sweep file: every point's scenario must load (an error names the sweep file, the line and the
-// axis key), every figure must be one the report writes. Throws ConfigError.
-Sweep load_sweep(const std::filesystem::path& file);
+// axis key), every figure must be one the report writes. Throws ConfigError. every_point = false loads the first
+// point's scenario only (for the figures' head): what a task running one point of a checked sweep needs, so that N
+// tasks do not each load N scenarios.
+Sweep load_sweep(const std::filesystem::path& file, bool every_point = true);
 
 struct SweepOptions {
   std::filesystem::path out;  // empty: runs/NAME
