@@ -25,6 +25,8 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
+import figures  # noqa: E402
 import matplotlib
 
 matplotlib.use("Agg")
@@ -124,7 +126,7 @@ def main():
         w.writeheader()
         w.writerows(results)
     with open(os.path.join(args.out, "sweep.json"), "w") as f:
-        json.dump({"boundaries": summary, "points": results}, f, indent=2)
+        json.dump(figures.strict({"boundaries": summary, "points": results}), f, indent=2, allow_nan=False)
         f.write("\n")
     fig, axes = plt.subplots(len(latencies), 1, figsize=(8, 3.2 * len(latencies)), squeeze=False)
     for ax, L, row in zip(axes[:, 0], latencies, summary):

@@ -4,17 +4,19 @@
     figure(metrics, path)  one of those values; KeyError when the run does not provide it
 
 Nested objects join their keys with '.'; a list becomes <key>.count, its length; numbers (NaN included), booleans,
-strings and None stay as they are. The top-level `run` and `scenario` name the run and are no figures, and neither
+strings and None stay as they are. The top-level `run` and `scenario` name the run and `incomplete` says what a
+stopped run left out: they are no figures, and neither
 is anything that measures the machine rather than the simulated behaviour (WALL_CLOCK): a sweep's figures must not
 depend on where its points ran.
 """
 
+import math
 import os
 
 import yaml
 
 # The names of the run itself, at the top level only (a nested "scenario" is a figure like any other).
-RUN_NAMES = ("run", "scenario")
+RUN_NAMES = ("run", "scenario", "incomplete")
 
 # Figures measured in wall-clock time, not in simulated time: a key (at any depth) ending in one of these is dropped
 # with everything under it. real_time_factor also matches loop_real_time_factor; *ms_per_frame is the replay's speed;
@@ -25,6 +27,20 @@ WALL_CLOCK = ("real_time_factor", "ms_per_frame", "_wall_s")
 def wall_clock(key):
     """Whether a metrics key measures wall-clock time (see WALL_CLOCK)."""
     return str(key).endswith(WALL_CLOCK)
+
+
+def strict(value):
+    """The value with every NaN or infinity replaced by None: strict JSON (null for a figure that does not exist).
+    NumPy scalars (shape ()) become Python numbers."""
+    if getattr(value, "shape", None) == ():
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict(v) for v in value]
+    return value
 
 
 def flatten(metrics):

@@ -33,6 +33,22 @@ from head import Head  # noqa: E402
 CUES = ("motion", "color", "shape", "prediction")
 
 
+class ReportError(Exception):
+    """A run folder the report cannot read: the message names the file (and line) and what is wrong."""
+
+
+def _complete_row(row, width):
+    """Whether a log row holds one number per column (a row a killed run cut short does not)."""
+    if len(row) != width:
+        return False
+    try:
+        for v in row:
+            float(v)
+    except ValueError:
+        return False
+    return True
+
+
 class Run:
     """One run folder: its resolved scenario, its head, its log columns as float arrays, its summary."""
 
@@ -42,12 +58,29 @@ class Run:
         self.name = os.path.basename(os.path.normpath(path)).removesuffix(".partial")
         with open(os.path.join(path, "scenario.yaml")) as f:
             self.scenario = yaml.safe_load(f)
-        with open(os.path.join(path, "log.csv"), newline="") as f:
+        # What a run stopped before its end (killed, out of power) left out: said in the report, not a crash.
+        self.missing = []
+        log = os.path.join(path, "log.csv")
+        with open(log, newline="") as f:
             rows = list(csv.reader(f))
+        if not rows:
+            raise ReportError(f"{log}: empty (the run was stopped before its first frame)")
         header, body = rows[0], rows[1:]
+        if body and not _complete_row(body[-1], len(header)):
+            # A run killed while it wrote a row leaves it cut short: the rows before it are whole.
+            self.missing.append(f"the last row of log.csv (line {len(rows)}) is cut short and left out")
+            body = body[:-1]
+        for n, r in enumerate(body, start=2):
+            if not _complete_row(r, len(header)):
+                raise ReportError(f"{log}:{n}: expected {len(header)} numbers, as the header names")
+        if not body:
+            raise ReportError(f"{log}: no complete row (the run was stopped before its first frame)")
         self.columns = {h: np.array([float(r[i]) for r in body]) for i, h in enumerate(header)}
         summary = os.path.join(path, "summary.json")
         self.summary = json.load(open(summary)) if os.path.exists(summary) else {}
+        if not self.summary:
+            self.missing.insert(0, f"no summary.json: the run did not finish; the report covers its first "
+                                   f"{self.columns['t'][-1]:.2f} s ({len(body)} rows)")
         self.head = Head.of_run(path)
         cam, cams = self.head.dominant, self.scenario.get("cameras", {})
         self.width = cam.get("width") or cams.get("width", 160)
@@ -103,6 +136,8 @@ def _gaze_label(joints):
 
 def compute_metrics(run):
     m = {"run": run.name, "scenario": run.scenario.get("name", run.name)}
+    if run.missing:
+        m["incomplete"] = run.missing
     t = run.t
     gaze_joints = run.head.pan_chain()
     if run.closed_loop() and run.has(run.cam("truth_x")):
@@ -491,7 +526,12 @@ def write_html(path, runs, all_metrics, pics):
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;"
            "font-size:13px}th{background:#f2f2f2}td.num{text-align:right;font-family:monospace}"
            "img{max-width:100%}figure{margin:1.5em 0}</style></head><body>",
-           f"<h1>{html.escape(title)}</h1>", "<h2>Scenario</h2><table><tr><th></th>"]
+           f"<h1>{html.escape(title)}</h1>"]
+    for r in runs:
+        if r.missing:
+            out.append(f"<p id='incomplete'><b>{html.escape(r.name)} is incomplete:</b> "
+                       + "; ".join(html.escape(w) for w in r.missing) + ".</p>")
+    out.append("<h2>Scenario</h2><table><tr><th></th>")
     out += [f"<th>{html.escape(r.name)}</th>" for r in runs]
     out.append("</tr>")
     for key in ("name", "head", "duration", "controller_start", "latency", "seed"):
@@ -533,23 +573,10 @@ def write_html(path, runs, all_metrics, pics):
     os.replace(tmp, path)
 
 
-def strict(value):
-    """The value with every NaN or infinity replaced by None: strict JSON (null for a figure that does not exist)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: strict(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [strict(v) for v in value]
-    if isinstance(value, np.generic):
-        return strict(value.item())
-    return value
-
-
 def write_json(path, data):
     tmp = path + ".partial"
     with open(tmp, "w") as f:
-        json.dump(strict(data), f, indent=2, allow_nan=False)
+        json.dump(figures.strict(data), f, indent=2, allow_nan=False)
         f.write("\n")
     os.replace(tmp, path)
 
@@ -563,10 +590,16 @@ def main():
     for path in args.runs:
         for needed in ("scenario.yaml", "log.csv"):
             if not os.path.exists(os.path.join(path, needed)):
-                sys.exit(f"{os.path.join(path, needed)}: not a run folder (no {needed})")
+                sys.exit(f"{path}: not a run folder: {needed} is missing")
     if len(args.runs) > 1 and not args.out:
         sys.exit("--out DIR is needed to compare several runs")
-    runs = [Run(p) for p in args.runs]
+    try:
+        runs = [Run(p) for p in args.runs]
+    except ReportError as e:
+        sys.exit(str(e))
+    for r in runs:
+        for what in r.missing:
+            print(f"{r.path}: incomplete: {what}", file=sys.stderr)
     all_metrics = [compute_metrics(r) for r in runs]
     for run, m in zip(runs, all_metrics):
         # A scenario's expect: may name only catalogued figures: a figure written here must be listed there.

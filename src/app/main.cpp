@@ -30,6 +30,15 @@ namespace {
 constexpr int kBadInput = 2;
 
 std::atomic<bool> interrupted{false};
+
+// --seed: a whole number from 0 to 2^63 - 1, said in those words (CLI11's range check prints DBL_MAX in full).
+const CLI::Validator kSeed(
+    [](std::string& v) -> std::string {
+      const bool digits = !v.empty() && v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (v.size() < 19 || v <= "9223372036854775807")) return "";
+      return "expected a whole number from 0 to 9223372036854775807, got '" + v + "'";
+    },
+    "SEED");
 extern "C" void on_interrupt(int) { interrupted = true; }
 
 // The default run folder, runs/NAME-DATE-TIME (-2, -3, ... when taken), reserved by creating it empty: the
@@ -105,7 +114,7 @@ int main(int argc, char** argv) {
     cmd->add_option("scenario", in.scenario, "scenario YAML file")->required();
     cmd->add_option("--rig", in.rig, "rig file (default: the scenario's rig, else rigs/sim.yaml)");
     cmd->add_option("--set", in.sets, "override a scenario key: key.path=value (repeatable)");
-    cmd->add_option("--seed", in.seed, "random seed (overrides the scenario's)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--seed", in.seed, "random seed (overrides the scenario's)")->check(kSeed);
   };
   CLI::App* run = app.add_subcommand("run", "run a scenario headless and write a run folder");
   add_inputs(run);
@@ -151,7 +160,7 @@ int main(int argc, char** argv) {
   test->add_flag("--keep", suite.keep, "keep the run folders of passing scenarios too (failures' are always kept)");
   test->add_option("--rig", suite.rig, "rig file for every scenario (default: each scenario's)");
   test->add_option("--set", suite.sets, "override a key of every scenario: key.path=value (repeatable)");
-  test->add_option("--seed", suite.seed, "random seed for every scenario")->check(CLI::NonNegativeNumber);
+  test->add_option("--seed", suite.seed, "random seed for every scenario")->check(kSeed);
 
   std::string sweep_file;
   SweepOptions sweep_opts;
@@ -169,7 +178,7 @@ int main(int argc, char** argv) {
   CLI::Option* collect_opt =
       sweep->add_flag("--collect", collect, "aggregate the points finished so far into sweep.csv and the report");
   sweep->add_option("--point", point, "run the point with this index in this process (what each task does)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 100000000))
       ->excludes(collect_opt)
       ->excludes(slurm);
   collect_opt->excludes(slurm);
@@ -231,10 +240,13 @@ int main(int argc, char** argv) {
       if (report_runs.size() > 1 && report_out.empty())
         throw ConfigError("--out", 0, "", "needed to compare several runs");
       for (const auto& r : report_runs)
-        if (!fs::is_regular_file(fs::path(r) / "log.csv")) throw ConfigError(r, 0, "", "not a run folder (no log.csv)");
+        for (const char* needed : {"scenario.yaml", "log.csv"})
+          if (!fs::is_regular_file(fs::path(r) / needed))
+            throw ConfigError(r, 0, "", std::string("not a run folder: ") + needed + " is missing");
       std::vector<fs::path> paths(report_runs.begin(), report_runs.end());
-      build_report(data_dir() / "scripts/report/report.py", paths,
-                   report_out.empty() ? std::nullopt : std::optional<fs::path>(report_out));
+      for (const auto& w : build_report(data_dir() / "scripts/report/report.py", paths,
+                                        report_out.empty() ? std::nullopt : std::optional<fs::path>(report_out)))
+        std::cerr << "warning: " << w << "\n";
       std::cout << "report: " << (fs::path(report_out.empty() ? report_runs[0] : report_out) / "report.html").string()
                 << "\n";
       return 0;

@@ -12,8 +12,9 @@ std::string report_python() {
   return env && *env ? env : "/usr/bin/python3";
 }
 
-void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,
-                  const std::optional<std::filesystem::path>& out, bool metrics_only) {
+std::vector<std::string> build_report(const std::filesystem::path& script,
+                                      const std::vector<std::filesystem::path>& runs,
+                                      const std::optional<std::filesystem::path>& out, bool metrics_only) {
   if (!std::filesystem::is_regular_file(script))
     throw std::runtime_error("report script not found: " + script.string());
   const std::string python = report_python();
@@ -39,6 +40,11 @@ void build_report(const std::filesystem::path& script, const std::vector<std::fi
     const auto last = output.rfind('\n');
     throw std::runtime_error("report failed: " + (last == std::string::npos ? output : output.substr(last + 1)));
   }
+  // The last line is the report's path; the lines before it are warnings.
+  std::vector<std::string> warnings;
+  for (size_t at = 0, end; (end = output.find('\n', at)) != std::string::npos; at = end + 1)
+    if (output.find('\n', end + 1) != std::string::npos) warnings.push_back(output.substr(at, end - at));
+  return warnings;
 }
 
 }  // namespace gazelab

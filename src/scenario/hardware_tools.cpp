@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ostream>
 #include <thread>
 
@@ -87,8 +88,11 @@ bool jog_by_rate(SafeActuators& safe, const JointName& joint, double target, dou
 bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out,
                const std::atomic<bool>* interrupt) {
   // A target that is no angle (inf, nan, 1e308) would never be reached: refused before the line opens.
-  if (!std::isfinite(deg) || std::abs(deg) > 360.0)
-    throw ConfigError("--deg", 0, "", "expected an angle within +-360 degrees, got " + std::to_string(deg));
+  if (!std::isfinite(deg) || std::abs(deg) > 360.0) {
+    char got[32];
+    std::snprintf(got, sizeof got, "%g", deg);
+    throw ConfigError("--deg", 0, "", std::string("expected an angle within +-360 degrees, got ") + got);
+  }
   SerialConnection c = connect_rig(rig, urdf);
   const auto limits = read_urdf_limits(urdf);
   const auto start = std::chrono::steady_clock::now();

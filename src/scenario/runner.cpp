@@ -685,8 +685,9 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
     throw std::invalid_argument("run folder already exists: " + out.string());
   const fs::path partial = out.string() + ".partial";
-  fs::remove_all(partial);
-  fs::create_directories(partial);
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  create_output_dir(partial, "--out", out);
   try {
     // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
     Scenario as_run = scenario;

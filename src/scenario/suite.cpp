@@ -180,10 +180,12 @@ std::vector<fs::path> scenario_files(const std::vector<std::string>& inputs) {
 }
 
 fs::path create_fresh_dir(const fs::path& path) {
-  if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
+  if (!path.parent_path().empty()) create_output_dir(path.parent_path(), "--out");
   for (int i = 1;; ++i) {
     const fs::path p = i == 1 ? path : fs::path(path.string() + "-" + std::to_string(i));
-    if (fs::create_directory(p)) return p;
+    std::error_code ec;
+    if (fs::create_directory(p, ec)) return p;
+    if (ec) create_output_dir(p, "--out");  // throws: why it cannot be created
   }
 }
 
@@ -208,14 +210,14 @@ int run_suite(const SuiteOptions& o, std::ostream& out, const std::atomic<bool>*
   if (!o.out.empty() && fs::exists(o.out) && !(fs::is_directory(o.out) && fs::is_empty(o.out)))
     throw ConfigError(o.out.string(), 0, "--out", "already exists: give a new folder for the run folders");
   if (!o.junit.empty()) {
-    if (!o.junit.parent_path().empty()) fs::create_directories(o.junit.parent_path());
+    if (!o.junit.parent_path().empty()) create_output_dir(o.junit.parent_path(), "--junit");
     const fs::path probe = o.junit.string() + ".partial";
     if (!std::ofstream(probe)) throw ConfigError(o.junit.string(), 0, "--junit", "cannot be written");
     fs::remove(probe);
   }
   const std::string started = time_stamp("%Y-%m-%dT%H:%M:%S");
   const fs::path dir = o.out.empty() ? create_fresh_dir(fs::path("runs") / ("test-" + time_stamp())) : o.out;
-  fs::create_directories(dir);
+  create_output_dir(dir, "--out");
   const int jobs = std::max(1, o.jobs);
   std::vector<ProcessSpec> specs;
   for (const auto& c : cases) {

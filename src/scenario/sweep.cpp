@@ -153,7 +153,7 @@ bool same_plan(const Sweep& s, const fs::path& out, const std::string& remedy) {
 
 // Creates the sweep folder with its plan, or checks that the folder holds this very sweep (to resume it).
 void prepare(const Sweep& s, const fs::path& out) {
-  fs::create_directories(out / "points");
+  create_output_dir(out / "points", "--out", out);
   if (!same_plan(s, out, "use another --out, or remove the folder to start again"))
     write_file(out / "points.json", plan(s).dump(2) + "\n");
 }

@@ -21,7 +21,12 @@ class YamlReader {
 
   // Parses the whole file; a syntax error names its line.
   YAML::Node load() const {
-    if (!std::filesystem::is_regular_file(file_)) throw ConfigError(file_.string(), 0, "", "file not found");
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(file_, ec);
+    if (!fs::exists(st)) throw ConfigError(file_.string(), 0, "", "file not found");
+    if (fs::is_directory(st)) throw ConfigError(file_.string(), 0, "", "is a folder: give a YAML file");
+    if (!fs::is_regular_file(st)) throw ConfigError(file_.string(), 0, "", "not a regular file: give a YAML file");
     try {
       YAML::Node root = YAML::LoadFile(file_.string());
       if (!root.IsMap()) throw ConfigError(file_.string(), line(root), "", "expected a mapping of keys at the top");

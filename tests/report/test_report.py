@@ -132,6 +132,39 @@ class Report(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("not a run folder", p.stderr)
 
+    def test_report_of_a_killed_run_says_what_is_missing(self):
+        # What a run killed mid-row leaves: no summary.json, no report, the last log row cut short.
+        folder = os.path.join(self.tmp, "killed")
+        shutil.copytree(self.runs["uc9_step"], folder)
+        for name in ("summary.json", "metrics.json", "report.html"):
+            os.remove(os.path.join(folder, name))
+        with open(os.path.join(folder, "log.csv")) as f:
+            lines = f.read().splitlines()
+        with open(os.path.join(folder, "log.csv"), "w") as f:
+            f.write("\n".join(lines[:-1]) + "\n" + lines[-1][: len(lines[-1]) // 2])
+        p = subprocess.run([BINARY, "report", folder], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("incomplete: no summary.json: the run did not finish", p.stderr)
+        self.assertIn(f"the last row of log.csv (line {len(lines)}) is cut short and left out", p.stderr)
+        metrics = json.load(open(os.path.join(folder, "metrics.json")))
+        self.assertEqual(len(metrics["incomplete"]), 2)
+        self.assertIn(f"({len(lines) - 2} rows)", metrics["incomplete"][0])  # less the header and the cut row
+        self.assertLessEqual(metrics["tracking"]["frames"], len(lines) - 2)
+        with open(os.path.join(folder, "report.html")) as f:
+            self.assertIn("id='incomplete'", f.read())
+        # The twin: the complete run says nothing of the kind.
+        complete = json.load(open(os.path.join(self.runs["uc9_step"], "metrics.json")))
+        self.assertNotIn("incomplete", complete)
+        with open(os.path.join(self.runs["uc9_step"], "report.html")) as f:
+            self.assertNotIn("id='incomplete'", f.read())
+        # A run killed before its first row leaves nothing to report: said, not an IndexError.
+        with open(os.path.join(folder, "log.csv"), "w") as f:
+            f.write(lines[0] + "\n")
+        p = subprocess.run([BINARY, "report", folder], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("log.csv: no complete row (the run was stopped before its first frame)", p.stderr)
+        self.assertNotIn("Error", p.stderr)
+
 
 
 PAN_TILT = {  # a 2-DoF pan-tilt camera on a post: no neck

@@ -1,9 +1,11 @@
 """`gazelab test scenarios/ -j 2 --junit FILE`, as the README and the example CI workflow run it: every shipped
 scenario's expect: list holds on main, and the JUnit XML parses with a strict XML parser, a testcase per scenario
-and no failure. The longest test of the suite: about 13 minutes on these 2-core machines (the PTZ person and zoom
+and no failure; every JSON file of every run folder (summary, metrics, frame index, ...) parses with a strict
+JSON parser. The longest test of the suite: about 13 minutes on these 2-core machines (the PTZ person and zoom
 runs, 30-40 s simulated on two 640x480 cameras, take 5-7 minutes each)."""
 
 import glob
+import json
 import os
 import subprocess
 import tempfile
@@ -14,14 +16,33 @@ BINARY = os.environ["GAZELAB_BINARY"]
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
+def _refuse(word):
+    raise ValueError(f"{word} is not JSON")
+
+
+def strict_json(text):
+    """json.loads as RFC 8259 reads: NaN, Infinity and -Infinity (which Python's json accepts) are refused."""
+    return json.loads(text, parse_constant=_refuse)
+
+
 class ShippedSuite(unittest.TestCase):
     def test_every_expectation_holds_and_junit_is_valid(self):
         files = sorted(glob.glob(os.path.join(ROOT, "scenarios", "*.yaml")))
         with tempfile.TemporaryDirectory(prefix="gazelab-shipped-") as tmp:
             junit = os.path.join(tmp, "junit.xml")
+            runs = os.path.join(tmp, "runs")
             p = subprocess.run([BINARY, "test", os.path.join(ROOT, "scenarios"), "-j", "2", "--junit", junit, "--out",
-                                os.path.join(tmp, "runs")], capture_output=True, text=True)
+                                runs, "--keep"], capture_output=True, text=True)
             self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+            folders = sorted(d for d in glob.glob(os.path.join(runs, "*")) if os.path.isdir(d))
+            self.assertEqual(len(folders), len(files))
+            for folder in folders:
+                found = glob.glob(os.path.join(folder, "**", "*.json"), recursive=True)
+                names = {os.path.relpath(f, folder) for f in found}
+                self.assertTrue({"summary.json", "metrics.json", "head.json"} <= names, (folder, names))
+                for f in found:
+                    with self.subTest(json=os.path.relpath(f, runs)), open(f) as fh:
+                        strict_json(fh.read())
             root = ET.parse(junit).getroot()
             cases = list(root.iter("testcase"))
             self.assertEqual(len(cases), len(files))
@@ -38,6 +59,14 @@ class ShippedSuite(unittest.TestCase):
             with self.subTest(expect=os.path.basename(f)):
                 with open(f) as fh:
                     self.assertIn("\nexpect:\n", fh.read())
+
+    def test_the_strict_parser_refuses_what_python_writes_for_nan(self):
+        # The twin: the check above fails on a figure written as NaN, as metrics.json was before it wrote null.
+        for value in (float("nan"), float("inf"), -float("inf")):
+            with self.subTest(value=value):
+                with self.assertRaises(ValueError):
+                    strict_json(json.dumps({"settling_time": value}))
+        self.assertEqual(strict_json('{"settling_time": null}'), {"settling_time": None})
 
 
 if __name__ == "__main__":

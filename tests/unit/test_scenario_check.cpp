@@ -64,6 +64,43 @@ TEST(BadScenarioRun, LeavesNoRunFolder) {
   EXPECT_FALSE(std::filesystem::exists(out.string() + ".partial"));
 }
 
+// Bad command-line input: one line naming the option or the file, exit 2, no run folder.
+TEST(CommandLine, BadSeedsFilesAndOutputFoldersGetOneClearLine) {
+  const std::string path = data_dir().string() + "/scenarios/uc9_pendulum_watch.yaml";
+  const auto dir = test::scratch_dir("cli");
+  const auto blocker = dir / "file";
+  std::ofstream(blocker) << "x\n";
+  struct Bad {
+    std::string args, words;
+  };
+  for (const Bad& b :
+       std::vector<Bad>{{"check " + path + " --seed abc",
+                         "--seed: expected a whole number from 0 to 9223372036854775807, got 'abc'"},
+                        {"check " + path + " --seed -3", "got '-3'"},
+                        {"check " + path + " --seed 9223372036854775808", "got '9223372036854775808'"},
+                        {"check /dev/null", "/dev/null: not a regular file: give a YAML file"},
+                        {"check " + dir.string(), dir.string() + ": is a folder: give a YAML file"},
+                        {"check " + path + " --rig /dev/null", "/dev/null: not a regular file"},
+                        {"run " + path + " --set duration=0.2 --out " + (blocker / "run").string(),
+                         (blocker / "run").string() + ": --out: cannot create the folder (Not a directory)"},
+                        {"test " + path + " --out " + (blocker / "runs").string(),
+                         (blocker / "runs").string() + ": --out: cannot create the folder (Not a directory)"},
+                        {"test " + path + " --junit " + (blocker / "j.xml").string(),
+                         blocker.string() + ": --junit: cannot create the folder"}}) {
+    const auto p = test::run_gazelab(b.args);
+    EXPECT_EQ(p.exit_code, 2) << b.args << "\n" << p.output;
+    EXPECT_NE(p.output.find(b.words), std::string::npos) << b.args << "\n" << p.output;
+    EXPECT_EQ(p.output.find("filesystem error"), std::string::npos) << p.output;
+    EXPECT_LE(p.output.size(), 300u) << p.output;
+  }
+  // The twin: a good seed and a creatable folder pass the same checks.
+  EXPECT_EQ(test::run_gazelab("check " + path + " --seed 9223372036854775807").exit_code, 0);
+  const auto good = test::run_gazelab(
+      "run " + path + " --set duration=0.2 --set controller_start=0 --no-report --out " + (dir / "new/run").string());
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "new/run/summary.json"));
+}
+
 TEST(Overrides, SetIsCheckedLikeTheFile) {
   const std::string path = data_dir().string() + "/scenarios/uc9_pendulum_watch.yaml";
   auto p = test::run_gazelab("check " + path + " --set duration=-1");

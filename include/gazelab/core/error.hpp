@@ -1,6 +1,7 @@
 #pragma once
 // The one error type for bad input (scenario, rig, model): it names the file, the line and the key.
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -19,5 +20,10 @@ class ConfigError : public std::runtime_error {
   int line_;
   std::string key_;
 };
+
+// Creates dir (and its parents) for an output the user named with option (--out, --junit): a path that cannot be
+// created is bad input, a ConfigError naming the path (shown) and why, not a raw filesystem exception.
+void create_output_dir(const std::filesystem::path& dir, const std::string& option,
+                       const std::filesystem::path& shown = {});
 
 }  // namespace gazelab

@@ -14,7 +14,10 @@ std::string report_python();
 
 // One run: the report goes into the run folder. Several: overlaid into out. metrics_only: metrics.json alone, no
 // pictures or page (what a sweep point needs). Throws std::runtime_error with the script's own message when it fails.
-void build_report(const std::filesystem::path& script, const std::vector<std::filesystem::path>& runs,
-                  const std::optional<std::filesystem::path>& out = std::nullopt, bool metrics_only = false);
+// Returns the script's warnings (what an incomplete run folder lacks), one a line.
+std::vector<std::string> build_report(const std::filesystem::path& script,
+                                      const std::vector<std::filesystem::path>& runs,
+                                      const std::optional<std::filesystem::path>& out = std::nullopt,
+                                      bool metrics_only = false);
 
 }  // namespace gazelab
