@@ -11,7 +11,9 @@ function(gazelab_test name label)
 endfunction()
 
 add_subdirectory(unit)
-add_subdirectory(scenario)
+if(GAZELAB_BUILD_SCENARIO_TESTS)
+  add_subdirectory(scenario)
+endif()
 add_subdirectory(hw)
 add_subdirectory(fuzz)
 

@@ -225,8 +225,7 @@ std::vector<dynamixel::Packet> DynamixelBackend::transact(const dynamixel::Bytes
   const size_t packet_bytes = 11 + data_bytes;  // unstuffed: the least each answer takes on the wire
   const auto deadline = std::chrono::steady_clock::now() + reply_timeout_;
   while (got.size() < ids.size()) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     const size_t want = (ids.size() - got.size()) * packet_bytes;
     const size_t need = want > decoder.pending() ? want - decoder.pending() : 1;
     const auto bytes = left.count() > 0 ? transport_->read(need, left) : std::vector<std::uint8_t>{};
@@ -476,8 +475,7 @@ Reply ViscaBackend::exchange(const visca::Bytes& packet, int address, Reply::Kin
   bytes_sent_ += static_cast<long>(packet.size());
   const auto deadline = std::chrono::steady_clock::now() + reply_timeout_;
   for (;;) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0)
       throw TransportError(transport_->describe() + ": " + (address ? who(address) + ": " : "") + what +
                            ": no answer within " + std::to_string(reply_timeout_.count()) + " ms");

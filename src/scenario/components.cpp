@@ -353,12 +353,13 @@ Schema<PtzChoice> ptz_schema() {
                                             range("zoom_range", &PtzOptions::zoom_range, 0, 1)})
     s.custom(
         key,
-        [member, lo, hi](const ReadContext& c, const YAML::Node& n, const std::string& k, PtzChoice& o) {
+        [member = member, lo = lo, hi = hi](const ReadContext& c, const YAML::Node& n, const std::string& k,
+                                            PtzChoice& o) {
           if (!n.IsSequence() || n.size() != 2) c.r.fail(n, k, "expected [low, high]");
           for (int i = 0; i < 2; ++i) (o.o.*member)[i] = c.r.checked(n[i], k, lo, hi);
           if ((o.o.*member)[0] >= (o.o.*member)[1]) c.r.fail(n, k, "low must be below high");
         },
-        [member](YAML::Emitter& out, const PtzChoice& o) {
+        [member = member](YAML::Emitter& out, const PtzChoice& o) {
           out << YAML::Flow << YAML::BeginSeq << (o.o.*member)[0] << (o.o.*member)[1] << YAML::EndSeq;
         });
   return s;
@@ -526,7 +527,7 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
               const auto beside = c.r.file().parent_path() / file;
               file = std::filesystem::exists(beside) ? beside : data_dir() / file;
             }
-            if (!std::filesystem::is_regular_file(file)) c.r.fail(n, k, "learned state not found: " + file.string());
+            if (!detail::is_file(file)) c.r.fail(n, k, "learned state not found: " + file.string());
             o.o.load = file.string();
           },
           [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.o.load; });
@@ -560,11 +561,11 @@ ControllerRegistry build_controllers() {
   for (const auto& [key, m] : gain_keys)
     gain_schema.custom(
         key,
-        [m](const ReadContext& c, const YAML::Node& n, const std::string& k, PartitionedOptions& o) {
+        [m = m](const ReadContext& c, const YAML::Node& n, const std::string& k, PartitionedOptions& o) {
           const Eigen::Vector2d v = c.r.pair(n, k);
           o.*m = {v.x(), v.y()};
         },
-        [m](YAML::Emitter& out, const PartitionedOptions& o) {
+        [m = m](YAML::Emitter& out, const PartitionedOptions& o) {
           out << YAML::Flow << YAML::BeginSeq << (o.*m).kp << (o.*m).kd << YAML::EndSeq;
         });
   using B = PartitionedOptions::Binocular;
@@ -893,12 +894,12 @@ StimulusRegistry build_stimuli() {
        {triple("from", &PersonSpec::from), triple("to", &PersonSpec::to), triple("centre", &PersonSpec::centre)})
     person.custom(
         key,
-        [member](const ReadContext& c, const YAML::Node& n, const std::string& k, PersonSpec& o) {
+        [member = member](const ReadContext& c, const YAML::Node& n, const std::string& k, PersonSpec& o) {
           if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [x, y, z] in metres (rig frame)");
           for (int i = 0; i < 3; ++i) (o.*member)[i] = c.r.checked(n[i], k, -20.0, 20.0);
           if ((o.*member).z() <= 0.2) c.r.fail(n[2], k, "z is the distance in front of the rig: more than 0.2 m");
         },
-        [member](YAML::Emitter& out, const PersonSpec& o) {
+        [member = member](YAML::Emitter& out, const PersonSpec& o) {
           out << YAML::Flow << YAML::BeginSeq << (o.*member)[0] << (o.*member)[1] << (o.*member)[2] << YAML::EndSeq;
         });
   person

@@ -110,7 +110,9 @@ FigureCatalogue::FigureCatalogue(const std::filesystem::path& file) : file_(file
       const std::string name = r.key(it->first, "placeholders");
       if (!it->second.IsSequence()) r.fail(it->second, "placeholders." + name, "expected a list");
       std::vector<std::string> values;
-      for (const auto& v : it->second) values.push_back(r.scalar<std::string>(v, "placeholders." + name, "a word"));
+      // A copy: it->second is a proxy's member, gone before a range-for over it would end (yaml-cpp 0.7).
+      const YAML::Node list = it->second;
+      for (const auto& v : list) values.push_back(r.scalar<std::string>(v, "placeholders." + name, "a word"));
       placeholders_.emplace_back("<" + name + ">", values);
     }
   }

@@ -18,12 +18,12 @@ fs::path head_description(const std::string& value, const fs::path& relative_to)
   const bool bare_name = p.filename() == p && p.extension().empty();
   if (bare_name) {
     const fs::path beside = relative_to.empty() ? fs::path() : relative_to.parent_path() / "models/heads" / value;
-    p = fs::is_directory(beside) ? beside : data_dir() / "models/heads" / value;
+    p = detail::is_folder(beside) ? beside : data_dir() / "models/heads" / value;
   } else if (p.is_relative()) {
     const fs::path beside = relative_to.parent_path() / p;
-    p = fs::exists(beside) ? beside : data_dir() / p;
+    p = detail::exists(beside) ? beside : data_dir() / p;
   }
-  if (fs::is_directory(p)) p /= "head.yaml";
+  if (detail::is_folder(p)) p /= "head.yaml";
   return p.lexically_normal();
 }
 
@@ -73,7 +73,7 @@ HeadSpec load_head(const std::string& value, const fs::path& relative_to) {
     const YAML::Node n = root[key];
     if (!n) r.fail(root, key, "missing");
     const fs::path file = h.folder / r.scalar<std::string>(n, key, "a file beside head.yaml");
-    if (!fs::is_regular_file(file)) r.fail(n, key, "file not found: " + file.string());
+    if (!detail::is_file(file)) r.fail(n, key, "file not found: " + file.string());
     (std::string(key) == "mjcf" ? h.mjcf : h.urdf) = file;
   }
   const MjcfFacts mjcf = World::describe_head(h.mjcf);

@@ -22,7 +22,7 @@ using detail::YamlReader;
 fs::path resolve(const fs::path& value, const fs::path& scenario_file) {
   if (value.is_absolute()) return value;
   const fs::path beside = scenario_file.parent_path() / value;
-  if (fs::exists(beside)) return beside;
+  if (detail::exists(beside)) return beside;
   return data_dir() / value;
 }
 
@@ -160,7 +160,7 @@ Schema<Scenario> scenario_schema() {
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             const auto value = c.r.scalar<std::string>(n, k, "a head name or folder");
             const fs::path description = head_description(value, c.r.file());
-            if (!fs::is_regular_file(description)) c.r.fail(n, k, "head model not found: " + description.string());
+            if (!detail::is_file(description)) c.r.fail(n, k, "head model not found: " + description.string());
             s.head = load_head(value, c.r.file());
             if (s.head.cameras.empty()) c.r.fail(n, k, "head " + s.head.name + " has no camera to run a scenario on");
             const auto& dom = s.head.dominant();
@@ -422,8 +422,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       fail_controller("mode", std::string("sends ") + mode_name(mode) + " commands; joint " + j + " of head " +
                                   s.head.name + " takes " + takes);
     }
-  if (!fs::is_regular_file(s.rig))
-    r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());
+  if (!detail::is_file(s.rig)) r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());
   return s;
 }
 

@@ -266,10 +266,10 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
   if (!root["scenario"]) r.fail(root, "scenario", "a sweep needs scenario: the base scenario file");
   const fs::path scen = r.scalar<std::string>(root["scenario"], "scenario", "a scenario file");
   // Beside the sweep file first, then in the data folder.
-  s.scenario = scen.is_absolute()                      ? scen
-               : fs::exists(file.parent_path() / scen) ? file.parent_path() / scen
-                                                       : data_dir() / scen;
-  if (!fs::is_regular_file(s.scenario)) r.fail(root["scenario"], "scenario", "not found: " + s.scenario.string());
+  s.scenario = scen.is_absolute()                          ? scen
+               : detail::exists(file.parent_path() / scen) ? file.parent_path() / scen
+                                                           : data_dir() / scen;
+  if (!detail::is_file(s.scenario)) r.fail(root["scenario"], "scenario", "not found: " + s.scenario.string());
   std::vector<std::pair<std::string, YAML::Node>> fixed;
   if (const YAML::Node set = root["set"]) {
     if (!set.IsMap()) r.fail(set, "set", "expected a mapping of scenario key: value");

@@ -15,6 +15,21 @@
 
 namespace gazelab::detail {
 
+// What a path names, asked without throwing: a path the system cannot even look up (too long, a file where a folder
+// should be) names nothing, so that input files report "not found" with file and key, never a filesystem_error.
+inline bool is_file(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec);
+}
+inline bool is_folder(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_directory(p, ec);
+}
+inline bool exists(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::exists(p, ec);
+}
+
 class YamlReader {
  public:
   explicit YamlReader(std::filesystem::path file) : file_(std::move(file)) {}

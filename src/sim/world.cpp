@@ -27,7 +27,8 @@ ConfigError model_error(const std::filesystem::path& file, const std::string& te
 }
 
 mjModel* load_file(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw ConfigError(file.string(), 0, "", "model file not found");
+  std::error_code ec;  // a path too long to look up is not found either
+  if (!std::filesystem::is_regular_file(file, ec)) throw ConfigError(file.string(), 0, "", "model file not found");
   char err[2048] = "";
   mjModel* m = mj_loadXML(file.c_str(), nullptr, err, sizeof err);
   if (!m) throw model_error(file, err);

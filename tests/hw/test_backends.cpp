@@ -109,7 +109,9 @@ TEST(Conformance, SimulatedServos) {
   auto world = test::empty_world();
   auto drives = test::drives(*world);
   SimActuators& servos = *drives;
-  for (const auto& [role, deg] : kSequence) {
+  for (const auto& [role_, deg_] : kSequence) {
+    const JointName role = role_;  // copies: clang 14 cannot capture a structured binding
+    const double deg = deg_;
     servos.write({{role, CommandMode::position, deg2rad(deg)}});
     const double until = world->time() + 1.0;
     while (world->time() < until) {
@@ -128,7 +130,9 @@ TEST(Conformance, MiniSscOverPty) {
   const auto cal = mini_ssc_calibration();
   MiniSscBackend backend(std::move(pty.host), cal, urdf_caps());
   long sent = 0;
-  for (const auto& [role, deg] : kSequence) {
+  for (const auto& [role_, deg_] : kSequence) {
+    const JointName role = role_;  // copies: clang 14 cannot capture a structured binding
+    const double deg = deg_;
     backend.write({{role, CommandMode::position, deg2rad(deg)}});
     ++sent;
     ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
@@ -143,7 +147,9 @@ TEST(Conformance, MaestroOverPty) {
   EmulatorThread board(EmulatorThread::Kind::maestro, std::move(pty.device));
   const auto cal = maestro_calibration();
   MaestroBackend backend(std::move(pty.host), cal, urdf_caps());
-  for (const auto& [role, deg] : kSequence) {
+  for (const auto& [role_, deg_] : kSequence) {
+    const JointName role = role_;  // copies: clang 14 cannot capture a structured binding
+    const double deg = deg_;
     backend.write({{role, CommandMode::position, deg2rad(deg)}});
     const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == role; });
     // A quarter-microsecond is the Maestro's resolution; the emulator takes a moment to read the line.
@@ -213,7 +219,8 @@ TEST(Conformance, DynamixelOverPty) {
   board.report_state(calibration_of(cal, "pitch"), deg2rad(12.34), deg2rad(-5.5));
   const auto states = backend.read();
   ASSERT_EQ(states.size(), 2u);
-  for (const auto& [joint, q, qd] : {std::tuple{"yaw", -33.3, 17.0}, std::tuple{"pitch", 12.34, -5.5}}) {
+  for (const auto& [joint_, q, qd] : {std::tuple{"yaw", -33.3, 17.0}, std::tuple{"pitch", 12.34, -5.5}}) {
+    const std::string joint = joint_;  // a copy: clang 14 cannot capture a structured binding
     const auto it = std::find_if(states.begin(), states.end(), [&](const auto& s) { return s.joint == joint; });
     ASSERT_NE(it, states.end());
     const auto& c = calibration_of(cal, joint);

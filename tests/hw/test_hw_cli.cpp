@@ -1,10 +1,15 @@
 // gazelab hw probe and jog against the emulated boards, and their errors.
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <chrono>
+#include <fstream>
 #include <regex>
+#include <sstream>
+#include <thread>
 
+#include "gazelab/core/process.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {
@@ -74,6 +79,40 @@ TEST(HwCli, AJogToNoAngleIsRefusedAtOnce) {
     EXPECT_NE(p.output.find("--deg: expected an angle within +-360 degrees"), std::string::npos) << p.output;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   }
+}
+
+// A jog on its way, interrupted (SIGINT, then the same with SIGTERM): it returns within a second, exit 130, the
+// joint stopped short of the target. The twin: the same jog left alone reaches its angle and exits 0.
+TEST(HwCli, AnInterruptedJogStopsTheJointWithinASecond) {
+  const std::string rig = std::string(GAZELAB_TEST_DATA) + "/dynamixel_dc_head.yaml";
+  const auto dir = test::scratch_dir("jog-interrupt");
+  auto jog = [&](int signal, const std::string& name) {
+    const auto log = dir / name;
+    const pid_t pid =
+        spawn({.argv = {GAZELAB_BINARY, "hw", "jog", "--rig", rig, "--joint", "yaw", "--deg", "110"}, .output = log});
+    // From -92 deg to 110 at 90 deg/s at most: over two seconds. After 0.7 s it is on its way.
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    int status = -1;
+    EXPECT_FALSE(poll_exit(pid, status)) << "the jog ended before it could be interrupted";
+    const auto sent = std::chrono::steady_clock::now();
+    if (signal) kill(pid, signal);
+    status = wait_for(pid);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+    std::stringstream out;
+    out << std::ifstream(log).rdbuf();
+    return std::tuple{status, took, out.str()};
+  };
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const auto [status, took, out] = jog(signal, "interrupted-" + std::to_string(signal) + ".log");
+    EXPECT_EQ(status, 130) << out;
+    EXPECT_LT(took, 1.0) << out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(yaw: stopped at (-?[0-9.]+) deg \(interrupted\))"))) << out;
+    EXPECT_LT(std::stod(m[1]), 100.0) << out;  // short of the target: it stopped where it was
+  }
+  const auto [status, took, out] = jog(0, "left-alone.log");
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(yaw: 1(09|10)(\.[0-9]+)? deg after)"))) << out;
 }
 
 }  // namespace

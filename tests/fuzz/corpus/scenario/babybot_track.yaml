@@ -1,0 +1,21 @@
+# Babybot with everything on, from a learned state (models/heads/babybot/learned.json: C and the saccade maps as
+# `gazelab run scenarios/babybot_saccades.yaml --set controller.preset=best --set duration=600` learned them): a red
+# toy wandering in 3-D (a random walk across, 0.6-1.0 m in depth), followed by the eyes' closed loop and saccades,
+# the neck following the eyes (eqs. 11 and 14) and the VOR counter-rotating the eyes as the neck turns.
+name: babybot_track
+head: babybot
+duration: 30.0
+latency: 0.02
+stimulus: {type: toy, motion: wander, field_deg: 20, speed_deg_s: 10, distance: 0.8, depth_range: 0.2, approach_time: 1.0}
+tracker: {type: colour, eyes: both, lost_frames: 0}
+controller_start: 1.0
+controller: {type: sensorimotor, preset: best, learn_jacobian: false, learn_saccades: false, neck: true, vor: true,
+             load: models/heads/babybot/learned.json}
+# Not expected here: the issue's gaze within 2 deg on 90% of frames (99% by left_gaze_err_deg, which
+# test_babybot.cpp checks) has no figure in metrics.json.
+expect:
+  - that: -7.7 <= step_response.visual_error_px.y_final <= 7.7
+    why: "the left eye ends on the toy: its mean horizontal offset over the last 3 s within the issue's 2 deg
+      (7.7 px at f = 221.7 px)"
+  - that: step_response.neck_deviation_deg.peak >= 3
+    why: "the neck follows the eyes (eqs. 11 and 14) by several degrees (test_babybot.cpp: over 3 deg)"

@@ -1,0 +1,2 @@
+head: ./bad_head
+duration: 1

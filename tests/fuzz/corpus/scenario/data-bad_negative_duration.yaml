@@ -1,0 +1,3 @@
+head: uc9
+stimulus: {type: pendulum}
+duration: -5

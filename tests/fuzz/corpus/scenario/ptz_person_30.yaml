@@ -1,0 +1,27 @@
+# Fig. 6 of the PTZ nose-tracking paper at a camera speed of 30 deg/s: a person walks about the room in front of the
+# rig in no set pattern (a random walk at 0.6 m/s rms within 1.2 m of a point 2.2 m away), turning between frontal and profile every
+# 12 s. The cameras are what a real EVI-D70 does (the visca actuator model: absolute moves at 30 deg/s, one VISCA
+# round trip late); the processing latency is 0.08 s (two frames: face, nose and triangulation). A position camera
+# has no plant input to set, so the paper preset's P law moves it by Kc of the error from where it is (law: auto
+# -> increment). The report draws the reference (the nose's direction) against pan and tilt (Fig. 6) and gives
+# the share of frames with the nose in view and each camera's lag.
+name: ptz_person_30
+head: ptz_stereo
+actuator_override: {axes: [pan, tilt], model: visca, speed_deg_s: 30}
+stimulus: {type: person, motion: walk, centre: [0.2, -0.35, 2.2], radius: 1.2, speed: 0.6, turn_deg: 90, turn_period: 12}
+duration: 40.0
+latency: 0.08
+seed: 3
+tracker: {type: nose}
+controller: {type: ptz, preset: paper, kc: 0.4, speed_deg_s: 30}
+record: {video: true, frames: false}
+# Not expected here, the issue's bounds that the paper preset misses (it loses the person for good once its tracker
+# misses a profile head): nose in both views on 95% of frames (here 91.9%), nose within 4 px on 90% of frontal
+# frames (63.7%), triangulated within 2% on 90% (75%); the best presets meet them (99.7%, 97%, 99%; README).
+expect:
+  - that: stability.saturated == false
+    why: "the controller holds its reference in the experiment's ranges, pan -40..60 deg and tilt -10..45
+      (ptz-rig.md), far from 150 deg"
+  - that: stereo.parallel_within_2pct <= 0.5
+    why: "eqs. 3-6 on the raw pixels take the cameras for parallel, which they are not once they turn to the nose
+      (test_ptz.cpp: below 0.5)"

@@ -1,0 +1,33 @@
+# Vergence (Sec. 4.2, Fig. 5 of Kim, Lau & Triesch): a ball 0.4 m in front of the left eye, which already fixates it
+# when the loop is switched on; the right eye starts parallel, 9 deg off the ball, and the Gabor-jet disparity
+# steers it onto the left eye's target.
+head: uc9
+stimulus:
+  type: step
+  distance: 0.4
+  offset_px: [0, 0]
+  approach_px: [-20, 0]   # slides in over 0.6 s so the tracker can bootstrap on its motion
+  approach_time: 0.6
+cameras: {width: 160, height: 120, fps: 30}
+physics: {timestep: 0.001}
+latency: 0.02
+duration: 2.5
+controller_start: 1.0
+seed: 1
+tracker: {type: democratic, target: ball}
+controller:
+  type: partitioned
+  binocular: vergence
+  gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
+rig: rigs/sim.yaml
+record: {video: true}
+# Not expected here: the scenario's point, the right eye converging on the ball within 10 frames
+# (test_uc9_tracking.cpp checks right_gaze_err_deg), has no figure in metrics.json.
+expect:
+  - that: -1.5 <= step_response.visual_error_px.y_initial <= 1.5
+    why: "the left eye already fixates the ball at switch-on: within 1 deg (1.5 px at f = 83.9 px;
+      test_uc9_tracking.cpp)"
+  - that: -1.5 <= step_response.visual_error_px.y_final <= 1.5
+    why: "and keeps it within 1 deg: the dead zone (2 px at 640, 0.5 px here) plus an eye tick (0.37 deg, 0.5 px)"
+  - that: step_response.eye_deviation_deg.peak between -1 and 1
+    why: "the left eye, on the ball already, stays within 1 deg of where it was while the right eye converges"
