@@ -1,7 +1,7 @@
 // The emulators' command parsers, fed any bytes in pieces, time passing between them (the first byte picks the
-// board): the Mini SSC II keeps positions 0..254, the Maestro 14-bit targets and positions and replies of two bytes at most, and what the
-// Dynamixel bus and the VISCA chain answer is always well formed (every reply decodes, none is discarded, malformed
-// or fails its CRC).
+// board): the Mini SSC II keeps positions 0..254, the Maestro 14-bit targets and positions and replies of two bytes at
+// most, and what the Dynamixel bus and the VISCA chain answer is always well formed (every reply decodes, none is
+// discarded, malformed or fails its CRC).
 
 #include <cmath>
 
@@ -88,10 +88,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   if (size == 0) return 0;
   const std::span<const std::uint8_t> rest(data + 1, size - 1);
   switch (data[0] % 4) {
-    case 0: mini_ssc(rest); break;
-    case 1: maestro_board(rest); break;
-    case 2: bus(rest); break;
-    default: chain(rest); break;
+    case 0:
+      mini_ssc(rest);
+      break;
+    case 1:
+      maestro_board(rest);
+      break;
+    case 2:
+      bus(rest);
+      break;
+    default:
+      chain(rest);
+      break;
   }
   return 0;
 }

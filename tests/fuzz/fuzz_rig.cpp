@@ -10,7 +10,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   Rig rig;
   if (!fuzz::only_config_errors([&] { rig = load_rig(file); }, "load_rig")) return 0;
   const std::string text = to_yaml(rig);
-  const auto back = fuzz::write_input("rigs/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  const auto back =
+      fuzz::write_input("rigs/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
   try {
     fuzz::check(to_yaml(load_rig(back)) == text, "a loaded rig does not write back to itself:\n" + text);
   } catch (const std::exception& e) {

@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   Scenario s;
   if (!fuzz::only_config_errors([&] { s = load_scenario(file); }, "load_scenario")) return 0;
   const std::string text = to_yaml(s);
-  const auto back = fuzz::write_input("scenarios/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()),
-                                      text.size());
+  const auto back =
+      fuzz::write_input("scenarios/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
   try {
     fuzz::check(to_yaml(load_scenario(back)) == text, "a loaded scenario does not write back to itself:\n" + text);
   } catch (const std::exception& e) {
