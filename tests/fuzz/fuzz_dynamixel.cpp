@@ -50,9 +50,7 @@ void backend(std::span<const std::uint8_t> data) {
         std::vector<JointCommand> turn;
         for (const auto& j : a.joints) turn.push_back({j.joint, CommandMode::velocity, 0.1});
         while (!l.gone()) {
-          for (const auto& s : b.read())
-            fuzz::check(std::isfinite(s.position) && std::isfinite(s.velocity),
-                        "Dynamixel: " + s.joint + " read as no number");
+          fuzz::read_finite(b, "Dynamixel");
           b.write(turn);
         }
       },
@@ -62,11 +60,5 @@ void backend(std::span<const std::uint8_t> data) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
-  if (size == 0) return 0;
-  const std::span<const std::uint8_t> rest(data + 1, size - 1);
-  if (data[0] & 1)
-    backend(rest);
-  else
-    decoder(rest);
-  return 0;
+  return fuzz::decoder_or_backend(data, size, decoder, backend);
 }

@@ -9,13 +9,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const auto file = fuzz::write_input("rigs/fuzz.yaml", data, size);
   Rig rig;
   if (!fuzz::only_config_errors([&] { rig = load_rig(file); }, "load_rig")) return 0;
-  const std::string text = to_yaml(rig);
-  const auto back =
-      fuzz::write_input("rigs/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
-  try {
-    fuzz::check(to_yaml(load_rig(back)) == text, "a loaded rig does not write back to itself:\n" + text);
-  } catch (const std::exception& e) {
-    fuzz::finding(std::string("a loaded rig, written back, does not load: ") + e.what() + "\n" + text);
-  }
+  fuzz::writes_back(
+      to_yaml(rig), "rigs/back.yaml", [](const auto& f) { return load_rig(f); },
+      [](const Rig& x) { return to_yaml(x); }, "rig");
   return 0;
 }

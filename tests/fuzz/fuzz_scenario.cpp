@@ -11,13 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const auto file = fuzz::write_input("scenarios/fuzz.yaml", data, size);
   Scenario s;
   if (!fuzz::only_config_errors([&] { s = load_scenario(file); }, "load_scenario")) return 0;
-  const std::string text = to_yaml(s);
-  const auto back =
-      fuzz::write_input("scenarios/back.yaml", reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
-  try {
-    fuzz::check(to_yaml(load_scenario(back)) == text, "a loaded scenario does not write back to itself:\n" + text);
-  } catch (const std::exception& e) {
-    fuzz::finding(std::string("a loaded scenario, written back, does not load: ") + e.what() + "\n" + text);
-  }
+  fuzz::writes_back(
+      to_yaml(s), "scenarios/back.yaml", [](const auto& f) { return load_scenario(f); },
+      [](const Scenario& x) { return to_yaml(x); }, "scenario");
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -136,6 +137,38 @@ void only_transport_errors(F&& f, const char* what) {
   } catch (const TransportError&) {
   } catch (const std::exception& e) {
     finding(std::string(what) + ": a bad reply raised something other than a TransportError: " + e.what());
+  }
+}
+
+// The backend's reads after each round: finite positions and velocities, or a finding naming the protocol.
+template <class Backend>
+void read_finite(Backend& b, const char* protocol) {
+  for (const auto& s : b.read())
+    check(std::isfinite(s.position) && std::isfinite(s.velocity),
+          std::string(protocol) + ": " + s.joint + " read as no number");
+}
+
+// A target with two halves, the first byte's lowest bit picking one: to_decoder or to_backend gets the rest.
+template <class Decoder, class Backend>
+int decoder_or_backend(const std::uint8_t* data, size_t size, Decoder to_decoder, Backend to_backend) {
+  if (size == 0) return 0;
+  const std::span<const std::uint8_t> rest(data + 1, size - 1);
+  if (data[0] & 1)
+    to_backend(rest);
+  else
+    to_decoder(rest);
+  return 0;
+}
+
+// A file that loaded (text: what to_yaml wrote of it) loads again from scratch()/name and writes the same text.
+template <class Load, class Write>
+void writes_back(const std::string& text, const std::filesystem::path& name, Load load, Write to_yaml,
+                 const char* what) {
+  const auto back = write_input(name, reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+  try {
+    check(to_yaml(load(back)) == text, std::string("a loaded ") + what + " does not write back to itself:\n" + text);
+  } catch (const std::exception& e) {
+    finding(std::string("a loaded ") + what + ", written back, does not load: " + e.what() + "\n" + text);
   }
 }
 

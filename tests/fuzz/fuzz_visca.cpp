@@ -45,9 +45,7 @@ void backend(std::span<const std::uint8_t> data) {
         std::vector<JointCommand> move;
         for (const auto& j : a.joints) move.push_back({j.joint, CommandMode::position, 0.05});
         for (int round = 0; !l.gone(); ++round) {
-          for (const auto& s : b.read())
-            fuzz::check(std::isfinite(s.position) && std::isfinite(s.velocity),
-                        "VISCA: " + s.joint + " read as no number");
+          fuzz::read_finite(b, "VISCA");
           b.write(move);
           if (round % 3 == 2) b.stop();
         }
@@ -58,11 +56,5 @@ void backend(std::span<const std::uint8_t> data) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
-  if (size == 0) return 0;
-  const std::span<const std::uint8_t> rest(data + 1, size - 1);
-  if (data[0] & 1)
-    backend(rest);
-  else
-    decoder(rest);
-  return 0;
+  return fuzz::decoder_or_backend(data, size, decoder, backend);
 }
