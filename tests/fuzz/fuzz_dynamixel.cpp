@@ -19,8 +19,7 @@ bool same(const dxl::Packet& a, const dxl::Packet& b) {
 }
 
 void decoder(std::span<const std::uint8_t> data) {
-  dxl::Decoder whole, pieces;
-  const auto all = whole.feed(data);
+  dxl::Decoder pieces;
   std::vector<dxl::Packet> got;
   for (auto c : fuzz::chunks(data)) {
     for (auto& p : pieces.feed(c)) got.push_back(std::move(p));
@@ -31,7 +30,7 @@ void decoder(std::span<const std::uint8_t> data) {
   fuzz::check(got.size() == want.size(), "Dynamixel: split reads change the number of packets decoded");
   for (size_t i = 0; i < got.size(); ++i) fuzz::check(same(got[i], want[i]), "Dynamixel: split reads change a packet");
   fuzz::check(pieces.crc_errors() == rest.crc_errors(), "Dynamixel: split reads change the CRC errors counted");
-  for (const auto& p : all) {
+  for (const auto& p : want) {
     dxl::Decoder again;
     const auto back = again.feed(dxl::packet(p.id, p.instruction, p.params));
     fuzz::check(back.size() == 1 && same(back[0], p) && again.pending() == 0,
