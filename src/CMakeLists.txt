@@ -21,7 +21,7 @@ add_library(gazelab_control control/script_controller.cpp control/partitioned_co
 target_link_libraries(gazelab_control PUBLIC gazelab_core gazelab_vision nlohmann_json::nlohmann_json)
 
 add_library(gazelab_hw hw/urdf_limits.cpp hw/byte_transport.cpp hw/servo_protocols.cpp hw/dynamixel.cpp hw/visca.cpp hw/serial_backends.cpp
-  hw/safe_actuators.cpp hw/video_cameras.cpp)
+  hw/safe_actuators.cpp hw/video_cameras.cpp hw/line_faults.cpp)
 target_link_libraries(gazelab_hw PUBLIC gazelab_core Threads::Threads PRIVATE urdfdom::urdfdom_model PkgConfig::SERIALPORT util
   opencv_videoio opencv_imgproc)
 

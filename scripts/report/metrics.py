@@ -77,6 +77,8 @@ def fit_sine(t, x, f0):
     x = np.asarray(x, float)
     ok = ~np.isnan(x)
     t, x = t[ok], x[ok]
+    if len(t) < 2:  # nothing to fit (a run too short, or no value logged)
+        return {}
     cycles = math.floor((t[-1] - t[0]) * f0 + 1e-9)
     if cycles < 1:
         return {}

@@ -81,6 +81,7 @@ void PtyTransport::write(std::span<const std::uint8_t> bytes) {
       throw TransportError(name_ + ": write failed: " + std::strerror(errno));
     }
     done += static_cast<size_t>(n);
+    written_ += n;
   }
 }
 

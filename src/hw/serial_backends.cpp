@@ -140,17 +140,41 @@ void MaestroBackend::write(const std::vector<JointCommand>& commands) {
 std::vector<JointState> MaestroBackend::read() {
   std::vector<JointState> out;
   for (const auto& j : joints_) {
-    transport_->write(maestro::get_position(j.cal.channel, device_));
-    const auto reply = transport_->read(2, std::chrono::milliseconds(200));
-    if (reply.size() != 2) throw TransportError(transport_->describe() + ": no answer to Get Position");
-    const int quarter = reply[0] | (reply[1] << 8);
-    out.push_back({j.cal.joint, quarter == 0 ? j.commanded : j.cal.to_joint(quarter / 4.0), 0.0});
+    // An answer carries no checksum: one lost, or one outside the board's range, is asked for again.
+    for (int attempt = 0;; ++attempt) {
+      drain();
+      transport_->write(maestro::get_position(j.cal.channel, device_));
+      const auto reply = transport_->read(2, std::chrono::milliseconds(200));
+      const int quarter = reply.size() == 2 ? reply[0] | (reply[1] << 8) : -1;
+      const bool plausible = quarter == 0 || (quarter >= 4 * device_min_ && quarter <= 4 * device_max_);
+      if (reply.size() == 2 && plausible) {
+        out.push_back({j.cal.joint, quarter == 0 ? j.commanded : j.cal.to_joint(quarter / 4.0), 0.0});
+        break;
+      }
+      count(reply.size() == 2 ? "implausible_replies" : "reply_timeouts");
+      if (attempt >= retries_)
+        throw TransportError(transport_->describe() + ": " +
+                             (reply.size() == 2 ? "Get Position answered " + std::to_string(quarter) +
+                                                      " quarter-microseconds, outside the board's range"
+                                                : std::string("no answer to Get Position")) +
+                             " (channel " + std::to_string(j.cal.channel) + ", " + std::to_string(attempt + 1) +
+                             " tries)");
+      count("retries");
+    }
   }
   return out;
 }
 
 void MaestroBackend::set_speed(const JointName& role, int speed) {
   transport_->write(maestro::set_speed(joint(role).cal.channel, speed, device_));
+}
+
+void SerialServoBackend::drain() {
+  for (int i = 0; i < 64; ++i) {
+    const auto stale = transport_->read(4096, std::chrono::milliseconds(0));
+    if (stale.empty()) return;
+    count("stray_bytes", static_cast<long>(stale.size()));
+  }
 }
 
 std::uint16_t MaestroBackend::errors() {
@@ -215,15 +239,44 @@ DynamixelBackend::~DynamixelBackend() {
   }
 }
 
+namespace {
+
+// An answer lost or garbled on its way: worth asking again, unlike a line that is gone or a servo that refuses.
+struct LineGlitch : TransportError {
+  using TransportError::TransportError;
+};
+
+}  // namespace
+
 std::vector<dynamixel::Packet> DynamixelBackend::transact(const dynamixel::Bytes& request,
                                                           const std::vector<std::uint8_t>& ids, size_t data_bytes,
                                                           const char* what) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      drain();  // late or doubled answers to earlier requests
+      // Each try waits twice as long as the one before: a line that holds bytes up a while is ridden out.
+      return transact_once(request, ids, data_bytes, what, reply_timeout_ * (1 << std::min(attempt, 4)));
+    } catch (const LineGlitch& e) {
+      if (attempt >= retries_)
+        throw TransportError(std::string(e.what()) + " (" + std::to_string(attempt + 1) + " tries)");
+      count("retries");
+    }
+  }
+}
+
+std::vector<dynamixel::Packet> DynamixelBackend::transact_once(const dynamixel::Bytes& request,
+                                                               const std::vector<std::uint8_t>& ids, size_t data_bytes,
+                                                               const char* what, std::chrono::milliseconds timeout) {
   using namespace dynamixel;
   transport_->write(request);
   Decoder decoder;
   std::vector<Packet> got;
   const size_t packet_bytes = 11 + data_bytes;  // unstuffed: the least each answer takes on the wire
-  const auto deadline = std::chrono::steady_clock::now() + reply_timeout_;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto glitch = [&](const char* counter, const std::string& why) {
+    count(counter);
+    return LineGlitch(transport_->describe() + ": " + what + ": " + why);
+  };
   while (got.size() < ids.size()) {
     const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     const size_t want = (ids.size() - got.size()) * packet_bytes;
@@ -233,25 +286,26 @@ std::vector<dynamixel::Packet> DynamixelBackend::transact(const dynamixel::Bytes
     for (auto& p : decoder.feed(bytes))
       if (p.is_status()) got.push_back(std::move(p));  // (not our own request echoed on a half-duplex line)
     crc_errors_ += decoder.crc_errors() - crc_before;
-    if (decoder.crc_errors() > crc_before)
-      throw TransportError(transport_->describe() + ": " + what + ": a status packet with a bad CRC");
-    if (bytes.empty() && std::chrono::steady_clock::now() >= deadline) {
-      const std::uint8_t missing = ids[got.size()];
-      throw TransportError(transport_->describe() + ": " + what + ": no answer from " + id_text(missing) + " within " +
-                           std::to_string(reply_timeout_.count()) + " ms");
-    }
+    if (decoder.crc_errors() > crc_before) throw glitch("crc_errors", "a status packet with a bad CRC");
+    if (bytes.empty() && std::chrono::steady_clock::now() >= deadline)
+      throw glitch("reply_timeouts",
+                   "no answer from " + id_text(ids[got.size()]) + " within " + std::to_string(timeout.count()) + " ms");
   }
   for (size_t i = 0; i < ids.size(); ++i) {
     const Packet& p = got[i];
     std::string where = transport_->describe() + ": " + what + ": " + id_text(ids[i]);
-    if (p.id != ids[i]) throw TransportError(where + ": the answer came from " + id_text(p.id));
-    if (p.params.empty()) throw TransportError(where + ": a status packet without its error byte");
+    if (p.id != ids[i]) throw glitch("unexpected_answers", id_text(ids[i]) + ": the answer came from " + id_text(p.id));
+    if (p.params.empty())
+      throw glitch("unexpected_answers", id_text(ids[i]) + ": a status packet without its error byte");
+    // The servo found our request garbled: it did nothing, and may be asked again.
+    if ((p.error() & 0x7F) == kCrcError)
+      throw glitch("crc_errors_reported", id_text(ids[i]) + " answered " + error_name(p.error()));
     if (p.error() & 0x7F) throw TransportError(where + " answered " + error_name(p.error()));
     if (p.error() & kAlert)
       throw TransportError(where + " raised its hardware alert (see Hardware Error Status, address 70)");
     if (p.data().size() != data_bytes)
-      throw TransportError(where + ": " + std::to_string(p.data().size()) + " data bytes instead of " +
-                           std::to_string(data_bytes));
+      throw glitch("unexpected_answers", id_text(ids[i]) + ": " + std::to_string(p.data().size()) +
+                                             " data bytes instead of " + std::to_string(data_bytes));
   }
   return got;
 }
@@ -447,13 +501,20 @@ void ViscaBackend::dispatch(const Reply& r, const visca::Bytes& sent) {
   switch (r.kind) {
     case Reply::Kind::completion:
       for (auto& c : cameras_)
-        if (c.address == r.camera && r.socket >= 1) c.socket[static_cast<size_t>(r.socket)] = 0;
+        if (c.address == r.camera && r.socket >= 1) {
+          // A socket that holds nothing cannot complete: a reply doubled on the line (or a garbled one).
+          if (!c.socket[static_cast<size_t>(r.socket)]) count("unexpected_replies");
+          c.socket[static_cast<size_t>(r.socket)] = 0;
+        }
       return;
     case Reply::Kind::ack:
-      // A late ACK (its exchange timed out): the socket is busy until its Completion, whatever it holds.
+      // A late ACK (its exchange timed out): the socket is busy until its Completion, whatever it holds. An ACK
+      // for a socket already busy was doubled on the line.
       for (auto& c : cameras_)
-        if (c.address == r.camera && !c.socket[static_cast<size_t>(r.socket)])
-          c.socket[static_cast<size_t>(r.socket)] = kPanTiltUse;
+        if (c.address == r.camera) {
+          if (c.socket[static_cast<size_t>(r.socket)]) count("unexpected_replies");
+          if (!c.socket[static_cast<size_t>(r.socket)]) c.socket[static_cast<size_t>(r.socket)] = kPanTiltUse;
+        }
       return;
     case Reply::Kind::error:  // never taken for anything but an error, even when nothing waits for it
       fail(r.camera, "an error reply to no command waiting for one", r);
@@ -470,15 +531,19 @@ void ViscaBackend::dispatch(const Reply& r, const visca::Bytes& sent) {
 }
 
 Reply ViscaBackend::exchange(const visca::Bytes& packet, int address, Reply::Kind want, const std::string& what) {
+  // What has come in meanwhile is not this packet's answer (a Completion, or a reply doubled on the line).
+  for (const auto& r : decoder_.feed(transport_->read(64, std::chrono::milliseconds(0)))) dispatch(r, {});
   transport_->write(packet);
   ++packets_sent_;
   bytes_sent_ += static_cast<long>(packet.size());
   const auto deadline = std::chrono::steady_clock::now() + reply_timeout_;
   for (;;) {
     const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0)
-      throw TransportError(transport_->describe() + ": " + (address ? who(address) + ": " : "") + what +
-                           ": no answer within " + std::to_string(reply_timeout_.count()) + " ms");
+    if (left.count() <= 0) {
+      count("reply_timeouts");
+      throw LineGlitch(transport_->describe() + ": " + (address ? who(address) + ": " : "") + what +
+                       ": no answer within " + std::to_string(reply_timeout_.count()) + " ms");
+    }
     // No more than the shortest reply (3 bytes) at a time: a short one is never waited past.
     const size_t need = decoder_.pending() < 3 ? 3 - decoder_.pending() : 1;
     std::optional<Reply> got;
@@ -495,10 +560,51 @@ Reply ViscaBackend::exchange(const visca::Bytes& packet, int address, Reply::Kin
 }
 
 void ViscaBackend::command(Camera& c, const visca::Bytes& packet, int use, const std::string& what) {
-  const Reply r = exchange(packet, c.address, Reply::Kind::ack, what);
-  if (r.kind == Reply::Kind::error) fail(c.address, what, r);
-  c.socket[static_cast<size_t>(r.socket)] = use;
-  ++commands_sent_;
+  bool afresh = false;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      if (afresh) resync(c);
+      const Reply r = exchange(packet, c.address, Reply::Kind::ack, what);
+      if (r.kind == Reply::Kind::error) {
+        // Garbled on its way (a syntax error), or no socket free where the count said one was: the line, not the
+        // command, is at fault.
+        const bool line = r.error == visca::kSyntaxError || r.error == visca::kBufferFull;
+        if (!line || attempt >= retries_) fail(c.address, what, r);
+        ++error_replies_;
+        count("retries");
+        afresh = true;
+        continue;
+      }
+      c.socket[static_cast<size_t>(r.socket)] = use;
+      ++commands_sent_;
+      return;
+    } catch (const LineGlitch& e) {
+      if (attempt >= retries_)
+        throw TransportError(std::string(e.what()) + " (" + std::to_string(attempt + 1) + " tries)");
+      count("retries");
+      afresh = true;
+    }
+  }
+}
+
+void ViscaBackend::resync(Camera& c) {
+  count("resyncs");
+  decoder_.clear();
+  drain();
+  const Reply r =
+      exchange(visca::if_clear(c.address), c.address, Reply::Kind::completion, "IF_Clear (resynchronising)");
+  if (r.kind == Reply::Kind::error) fail(c.address, "IF_Clear (resynchronising)", r);
+  c.socket.fill(0);
+  c.sent.reset();
+  c.sent_zoom.reset();
+}
+
+std::map<std::string, long> ViscaBackend::line_errors() const {
+  auto e = line_errors_;
+  if (decoder_.malformed()) e["malformed_replies"] += decoder_.malformed();
+  if (decoder_.discarded()) e["stray_bytes"] += decoder_.discarded();
+  if (error_replies_) e["error_replies"] = error_replies_;
+  return e;
 }
 
 void ViscaBackend::poll() {
@@ -513,6 +619,15 @@ void ViscaBackend::flush() {
   poll();
   auto free_socket = [](const Camera& c) { return std::count(c.socket.begin() + 1, c.socket.end(), 0) > 0; };
   for (Camera& c : cameras_) {
+    if (!waiting(c.address) || free_socket(c)) {
+      c.blocked_since.reset();
+    } else if (!c.blocked_since) {
+      c.blocked_since = std::chrono::steady_clock::now();
+    } else if (std::chrono::steady_clock::now() - *c.blocked_since > kStuck) {
+      count("stuck_sockets");
+      c.blocked_since.reset();
+      resync(c);
+    }
     if (c.want && c.want != c.sent && free_socket(c)) {
       const PanTilt w = *c.want;
       command(c, visca::pan_tilt_absolute(c.address, w.pan_speed, w.tilt_speed, w.pan, w.tilt), kPanTiltUse,
@@ -667,6 +782,7 @@ void EmulatorThread::loop() {
       maestro_.advance(std::chrono::duration<double>(now - last).count());
       dynamixel_.advance(std::chrono::duration<double>(now - last).count());
       last = now;
+      bytes_taken_ += static_cast<long>(bytes.size());
       if (kind_ == Kind::dynamixel) {
         reply = dynamixel_.feed(bytes);
       } else {
@@ -735,6 +851,7 @@ void EmulatorThread::visca_loop() {
       replies = visca_.advance(std::chrono::duration<double>(now - last).count());
       last = now;
       const auto r = visca_.feed(arrived);
+      bytes_taken_ += static_cast<long>(arrived.size());
       replies.insert(replies.end(), r.begin(), r.end());
     }
     for (auto it = replies.begin(); it != replies.end();) {  // one packet at a time on the line back
@@ -766,6 +883,37 @@ int EmulatorThread::maestro_position(int channel) const {
   std::lock_guard lock(mutex_);
   return maestro_.position(channel);
 }
+long EmulatorThread::bytes_taken() const {
+  std::lock_guard lock(mutex_);
+  return bytes_taken_;
+}
+
+std::map<std::string, long> EmulatorThread::line_errors() const {
+  std::lock_guard lock(mutex_);
+  std::map<std::string, long> e;
+  auto put = [&](const char* what, long n) {
+    if (n) e[what] = n;
+  };
+  switch (kind_) {
+    case Kind::mini_ssc:
+      put("broken_packets", mini_ssc_.broken());
+      put("stray_bytes", mini_ssc_.stray());
+      break;
+    case Kind::maestro:
+      put("protocol_errors", maestro_.protocol_errors());
+      break;
+    case Kind::dynamixel:
+      put("crc_errors", dynamixel_.crc_errors());
+      put("stray_bytes", dynamixel_.discarded());
+      break;
+    case Kind::visca:
+      put("syntax_errors", visca_.errors_sent(visca::kSyntaxError));
+      put("buffer_full_errors", visca_.errors_sent(visca::kBufferFull));
+      break;
+  }
+  return e;
+}
+
 long EmulatorThread::packets() const {
   std::lock_guard lock(mutex_);
   switch (kind_) {

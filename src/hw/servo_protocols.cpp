@@ -14,11 +14,13 @@ std::array<std::uint8_t, 3> mini_ssc_packet(int servo, int position) {
 
 void MiniSscDecoder::feed(std::uint8_t byte) {
   if (byte == 0xFF) {
+    if (state_ != State::sync) ++broken_;
     state_ = State::servo;
     return;
   }
   switch (state_) {
     case State::sync:
+      ++stray_;
       break;  // data outside a packet: ignored until the next sync
     case State::servo:
       servo_ = byte;
@@ -111,7 +113,7 @@ MaestroEmulator::MaestroEmulator(int channels, int device)
 std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
   if (pololu_ && pololu_stage_ == 1) {
     if (byte & 0x80) {
-      errors_ |= maestro::kErrorProtocol;
+      protocol_error();
       pololu_ = false;
     } else {
       for_us_ = byte == device_;
@@ -122,13 +124,13 @@ std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
   if (pololu_ && pololu_stage_ == 2) {
     pololu_stage_ = 0;
     if (byte & 0x80) {
-      errors_ |= maestro::kErrorProtocol;
+      protocol_error();
       pololu_ = false;
     } else {
       byte |= 0x80;  // the Pololu form drops the command's top bit
       packet_ = {byte};
       if (data_bytes(byte) < 0) {
-        errors_ |= maestro::kErrorProtocol;
+        protocol_error();
         packet_.clear();
         pololu_ = false;
         return {};
@@ -139,7 +141,7 @@ std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
   }
   if (byte & 0x80) {
     // A command byte: one still waiting for its data was malformed.
-    if (!packet_.empty()) errors_ |= maestro::kErrorProtocol;
+    if (!packet_.empty()) protocol_error();
     packet_.clear();
     if (byte == maestro::kPololu) {
       pololu_ = true;
@@ -149,7 +151,7 @@ std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
     pololu_ = false;
     for_us_ = true;
     if (data_bytes(byte) < 0) {
-      errors_ |= maestro::kErrorProtocol;
+      protocol_error();
       return {};
     }
     packet_ = {byte};
@@ -158,7 +160,7 @@ std::vector<std::uint8_t> MaestroEmulator::feed(std::uint8_t byte) {
   }
   // A data byte.
   if (packet_.empty()) {
-    errors_ |= maestro::kErrorProtocol;
+    protocol_error();
     return {};
   }
   packet_.push_back(byte);
@@ -175,7 +177,7 @@ std::vector<std::uint8_t> MaestroEmulator::execute() {
   if (!mine) return {};
   auto channel = [&]() -> Channel* {
     if (p[1] >= channels_.size()) {
-      errors_ |= maestro::kErrorProtocol;
+      protocol_error();
       return nullptr;
     }
     return &channels_[p[1]];

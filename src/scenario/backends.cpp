@@ -5,14 +5,17 @@
 #include <stdexcept>
 
 #include "gazelab/hw/byte_transport.hpp"
+#include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
 
 namespace gazelab::detail {
 namespace {
 
-std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, EmulatorThread::Kind kind) {
+std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, EmulatorThread::Kind kind,
+                                         std::uint64_t seed) {
   if (!rig.actuators.emulated()) return open_serial_port(rig.actuators.port, rig.actuators.baud);
   auto pty = PtyPair::open();
+  c.line = pty.host.get();
   if (kind == EmulatorThread::Kind::dynamixel) {
     std::vector<int> ids;  // a bus of exactly the servos the rig maps
     for (const auto& j : rig.actuators.joints) ids.push_back(j.channel);
@@ -24,15 +27,19 @@ std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, Em
   } else {
     c.board = std::make_unique<EmulatorThread>(kind, std::move(pty.device), rig.actuators.device.value_or(12));
   }
-  return std::move(pty.host);
+  if (rig.actuators.faults.empty()) return std::move(pty.host);
+  auto faulty = std::make_unique<FaultyTransport>(std::move(pty.host), rig.actuators.faults, seed);
+  c.faults = faulty.get();
+  return faulty;
 }
 
 // Opens the board's line and puts the backend make_backend builds on it.
 template <class Make>
 auto on_line(EmulatorThread::Kind kind, Make make_backend) {
-  return [kind, make_backend](const Rig& rig, const std::vector<JointCapabilities>& limits) {
+  return [kind, make_backend](const Rig& rig, const std::vector<JointCapabilities>& limits, std::uint64_t seed) {
     SerialConnection c;
-    c.backend = make_backend(open_line(rig, c, kind), rig, limits);
+    c.backend = make_backend(open_line(rig, c, kind, seed), rig, limits);
+    c.backend->set_retries(rig.actuators.retries);
     return c;
   };
 }
@@ -60,6 +67,7 @@ std::vector<ActuatorBackend> build_backends() {
                .neutral = 1500,
                .per_degree = 10.0,
                .device_numbers = true,
+               .drives_simulation = true,
                .connect = on_line(EmulatorThread::Kind::maestro, [](auto line, const Rig& rig, const auto& limits) {
                  return std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
                                                          rig.actuators.device);

@@ -2,6 +2,7 @@
 // The backends a rig file can name, each registered once: actuator backends (the simulator's drives, serial servo
 // boards) with what their values mean and how a line to them is opened, and camera sources.
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,8 +31,10 @@ struct ActuatorBackend {
   bool device_numbers = false;
   // Its emulator's decoded positions can drive the simulated head (hardware in the loop).
   bool drives_simulation = false;
-  // Opens the line (a real port, or the emulator on a pty) and the backend on it.
-  std::function<SerialConnection(const Rig&, const std::vector<JointCapabilities>& limits)> connect = nullptr;
+  // Opens the line (a real port, or the emulator on a pty, through the rig's faults if it has any: seed picks the
+  // bits they flip) and the backend on it.
+  std::function<SerialConnection(const Rig&, const std::vector<JointCapabilities>& limits, std::uint64_t seed)>
+      connect = nullptr;
 };
 
 struct CameraSource {

@@ -15,9 +15,9 @@
 #include "gazelab/hw/urdf_limits.hpp"
 
 namespace gazelab {
-SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf) {
+SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, std::uint64_t seed) {
   if (rig.actuators.simulated()) throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
-  return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)));
+  return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)), seed);
 }
 
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out) {

@@ -1,6 +1,7 @@
 #include "gazelab/scenario/rig.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "backends.hpp"
 #include "schema.hpp"
@@ -56,6 +57,38 @@ Schema<JointCalibration> calibration_schema(const detail::ActuatorBackend& b) {
           });
 }
 
+// One fault on the line. `on` means nothing to a stall or a close (both cut both ways), so a rig that gives one is
+// told; `times` counts transfers, `seconds` is a delay's lateness or a stall's length.
+Schema<LineFault> fault_schema() {
+  using K = LineFault::Kind;
+  Schema<LineFault> s;
+  s.choice(
+       "fault", [](auto& f) -> K& { return f.kind; },
+       std::vector<std::pair<std::string, K>>{{"drop", K::drop},
+                                              {"corrupt", K::corrupt},
+                                              {"duplicate", K::duplicate},
+                                              {"delay", K::delay},
+                                              {"stall", K::stall},
+                                              {"close", K::close}})
+      .choice(
+          "on", [](auto& f) -> LineFault::Direction& { return f.on; },
+          std::vector<std::pair<std::string, LineFault::Direction>>{{"commands", LineFault::Direction::commands},
+                                                                    {"replies", LineFault::Direction::replies}})
+      .number(
+          "at", [](auto& f) -> double& { return f.at; }, 0.0, 1e6)
+      .custom(
+          "times",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, LineFault& f) {
+            const double v = c.r.checked(n, k, 1, 1000000);
+            if (v != std::floor(v)) c.r.fail(n, k, "a whole number of transfers");
+            f.times = static_cast<int>(v);
+          },
+          [](YAML::Emitter& out, const LineFault& f) { out << f.times; })
+      .number(
+          "seconds", [](auto& f) -> double& { return f.seconds; }, 0.0, 3600.0, true);
+  return s;
+}
+
 // A serial board's line and its joints' calibrations.
 Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
   auto calibration = std::make_shared<Schema<JointCalibration>>(calibration_schema(b));
@@ -87,6 +120,15 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
         });
   s.number(
        "update_period", [](auto& a) -> double& { return a.update_period; }, 0.0, 1.0, true)
+      .custom(
+          "retries",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
+            const double v = c.r.checked(n, k, 0, 10);
+            if (v != std::floor(v)) c.r.fail(n, k, "a whole number");
+            a.retries = static_cast<int>(v);
+          },
+          [](YAML::Emitter& out, const ActuatorRig& a) { out << a.retries; })
+      .list("faults", [](auto& a) -> std::vector<LineFault>& { return a.faults; }, fault_schema(), {"fault", "at"})
       .custom(
           "joints",
           [calibration, b](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
@@ -187,6 +229,19 @@ Rig load_rig(const std::filesystem::path& file) {
       for (const char* key : {"port", "joints"})
         if (!n[key]) r.fail(n, std::string("actuators.") + key, "missing");
       serial_schema(b).read(ctx, n, "actuators", a, {"type"});
+      if (const YAML::Node faults = n["faults"]) {
+        if (!a.faults.empty() && !a.emulated())
+          r.fail(faults, "actuators.faults",
+                 "faults are injected on an emulated line only (port: emulated): on a real head a corrupted command "
+                 "moves it");
+        for (size_t i = 0; i < a.faults.size(); ++i) {
+          a.faults[i].line = YamlReader::line(faults[i]);
+          // (on: commands, the default, is what a stall or close is written back with)
+          if (a.faults[i].both_ways() && a.faults[i].on == LineFault::Direction::replies)
+            r.fail(faults[i]["on"], "actuators.faults[" + std::to_string(i) + "].on",
+                   "a " + fault_name(a.faults[i].kind) + " cuts the line both ways");
+        }
+      }
     } else if (n.IsMap()) {
       Schema<ActuatorRig>().read(ctx, n, "actuators", a, {"type"});
     }

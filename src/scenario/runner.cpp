@@ -322,7 +322,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   Actuators* backend = sim ? static_cast<Actuators*>(sim->drives.get()) : nullptr;
   double tick_period = sim ? sim->drives->update_period() : 0.0;
   if (!rig.actuators.simulated()) {
-    connection = connect_rig(rig, head.urdf);
+    connection = connect_rig(rig, head.urdf, s.seed);
+    if (connection.faults) connection.faults->set_clock(now);  // faults at times on the run's clock
     backend = connection.backend.get();
     tick_period = rig.actuators.update_period;
   }
@@ -356,22 +357,24 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(), now,
                           safety, serial ? std::optional(assumed) : std::nullopt);
 
-  long packets_seen = 0;
+  long bytes_seen = 0;
   auto follow_board = [&] {
     if (!board || !sim) return;
     // The simulated head's encoders, for a board that reports them (what its next read answers).
     for (const auto& st : sim->drives->read())
       for (const auto& c : rig.actuators.joints)
         if (c.joint == st.joint) board->report_state(c, st.position, st.velocity);
-    const long sent = serial->packets_sent();
+    // Every byte on the line decoded before the head moves on (counted in bytes: a fault may drop or garble
+    // packets).
+    const long sent = connection.line->bytes_written();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-    while (board->packets() < sent) {
+    while (board->bytes_taken() < sent) {
       if (std::chrono::steady_clock::now() > deadline)
         throw TransportError(serial->transport().describe() + ": the board stopped reading");
       std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
-    if (sent == packets_seen) return;
-    packets_seen = sent;
+    if (sent == bytes_seen) return;
+    bytes_seen = sent;
     std::vector<JointCommand> decoded;  // positions or rates, as the board's protocol carries them
     for (const auto& c : rig.actuators.joints)
       if (auto command = board->decoded_command(c)) decoded.push_back(*command);
@@ -611,10 +614,14 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     // Whatever failed, the head goes to rest (where the line still carries it), and what ran is kept.
     note = std::string("stopped: ") + e.what();
   }
+  std::string rest = "sent";
   try {
     actuators.rest();
     follow_board();
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    // The line is gone: what the board last took holds (a servo board its positions); in simulation the drives are
+    // stopped.
+    rest = std::string("not sent: ") + e.what();
     if (sim) sim->drives->stop();
   }
   if (options.progress) std::fprintf(stderr, "\n");
@@ -636,7 +643,44 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = sim ? sim->cameras->context_description() : rig.cameras.type + ": " + rig.cameras.sources[0];
   summary.stage_seconds = clock.totals();
+  if (connection.faults) write_text(dir / "line_sent.txt", connection.faults->sent_text());
+  if (serial) {
+    RunSummary::Line& line = summary.line.emplace();
+    line.rest = rest;
+    line.host = serial->line_errors();
+    if (board) line.device = board->line_errors();
+    if (connection.faults)
+      for (size_t i = 0; i < connection.faults->faults().size(); ++i)
+        line.faults.emplace_back(connection.faults->faults()[i], connection.faults->hits()[i]);
+  }
   return summary;
+}
+
+// The line of a serial board: the faults injected and what each did, what the backend and the device noticed, and
+// how the run came out.
+nlohmann::ordered_json line_json(const RunSummary::Line& line, const std::string& note) {
+  nlohmann::ordered_json j;
+  j["faults"] = nlohmann::ordered_json::array();
+  for (const auto& [f, hits] : line.faults) {
+    nlohmann::ordered_json e;
+    e["fault"] = fault_name(f.kind);
+    if (!f.both_ways()) e["on"] = direction_name(f.on);
+    e["at"] = f.at;
+    if (!f.both_ways()) e["times"] = f.times;
+    if (f.kind == LineFault::Kind::delay || f.kind == LineFault::Kind::stall) e["seconds"] = f.seconds;
+    e["what"] = describe(f);
+    e["transfers_hit"] = hits.transfers;
+    e["bytes_hit"] = hits.bytes;
+    j["faults"].push_back(e);
+  }
+  j["host_detected"] = nlohmann::ordered_json::object();
+  for (const auto& [what, n] : line.host) j["host_detected"][what] = n;
+  j["device_detected"] = nlohmann::ordered_json::object();
+  for (const auto& [what, n] : line.device) j["device_detected"][what] = n;
+  const bool stopped = note.rfind("stopped: ", 0) == 0;
+  j["outcome"] = stopped ? "stopped" : "ran to the end";
+  j["rest"] = line.rest;
+  return j;
 }
 
 }  // namespace
@@ -715,6 +759,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["rig"] = rig.file.string();
     j["actuators"] = rig.actuators.type + (rig.actuators.emulated() ? " (emulated)" : "");
     if (!summary.note.empty()) j["note"] = summary.note;
+    if (summary.line) j["line"] = line_json(*summary.line, summary.note);
     write_text(partial / "summary.json", j.dump(2) + "\n");
     // The data are complete here; a failed report must not cost them, so it is reported after the rename.
     std::string report_error;

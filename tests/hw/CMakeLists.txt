@@ -12,3 +12,4 @@ target_include_directories(test_visca PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_visca PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
                                               GAZELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(test_visca DISCOVERY_TIMEOUT 60 TEST_PREFIX visca. PROPERTIES LABELS hw)
+gazelab_test(test_line_faults hw)

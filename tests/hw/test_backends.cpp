@@ -248,14 +248,15 @@ TEST(Conformance, DynamixelEmulatorTurnsAtTheRateWhereNothingReportsItsEncoders)
 
 TEST(SerialBackends, DynamixelSilenceAndAPulledLineNameThePort) {
   {
-    // A line that nobody answers: the first setup Write times out.
+    // A line that nobody answers: the first setup Write times out, three times (30, 60 and 120 ms).
     auto pty = PtyPair::open();
     try {
       DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000, 30ms);
       FAIL() << "expected a TransportError";
     } catch (const TransportError& e) {
       EXPECT_NE(std::string(e.what()).find(pty.host_name), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("no answer from ID 1 within 30 ms"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("no answer from ID 1 within 120 ms (3 tries)"), std::string::npos)
+          << e.what();
     }
   }
   auto pty = PtyPair::open();

@@ -197,6 +197,7 @@ class BusLine : public ByteTransport {
       corrupt(r);
       corrupt = nullptr;
     }
+    if (corrupt_every && !r.empty()) corrupt_every(r);
     pending_.insert(pending_.end(), r.begin(), r.end());
   }
   std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds) override {
@@ -209,7 +210,8 @@ class BusLine : public ByteTransport {
   }
   std::string describe() const override { return "/dev/ttyTEST"; }
   std::vector<Bytes> written;
-  std::function<void(Bytes&)> corrupt;
+  std::function<void(Bytes&)> corrupt;        // the next answer
+  std::function<void(Bytes&)> corrupt_every;  // every answer
 
  private:
   dxl::Bus& bus_;
@@ -281,16 +283,22 @@ TEST(DynamixelBackend, ReadIsOneSyncReadConvertedThroughTheCalibration) {
   EXPECT_NEAR(rad2deg(s[0].velocity), -15 * 0.229 * 6, 1e-9);
   EXPECT_NEAR(rad2deg(s[1].position), 50 * 360.0 / 4096, 1e-9);
   EXPECT_NEAR(rad2deg(s[1].velocity), -7 * 0.229 * 6, 1e-9);
-  // A corrupted answer is refused, naming the port.
+  // One corrupted answer is refused and asked for again: the read comes through.
   l.corrupt = [](Bytes& r) { r[12] ^= 0x10; };
+  EXPECT_NEAR(rad2deg(backend.read()[0].position), 301 * 360.0 / 4096, 1e-9);
+  EXPECT_EQ(backend.crc_errors(), 1);
+  EXPECT_EQ(backend.line_errors().at("retries"), 1);
+  // Every answer corrupted: refused after the third try, naming the port.
+  l.corrupt_every = [](Bytes& r) { r[12] ^= 0x10; };
   try {
     backend.read();
     FAIL() << "expected a TransportError";
   } catch (const TransportError& e) {
     EXPECT_NE(std::string(e.what()).find("/dev/ttyTEST"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("CRC"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(3 tries)"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(backend.crc_errors(), 1);
+  EXPECT_EQ(backend.crc_errors(), 4);
 }
 
 TEST(DynamixelBackend, ServoErrorsAndMissingServosAreTransportErrors) {

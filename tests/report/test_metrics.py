@@ -75,6 +75,15 @@ class SineFit(unittest.TestCase):
         self.assertEqual(got["cycles"], 9)
         self.assertGreater(got["rms_retinal_error"], 0)
 
+    def test_a_trace_with_no_value_or_no_whole_cycle_has_no_fit(self):
+        # A run stopped early (a pulled line, a short duration): nothing to fit, and no error either.
+        t = np.arange(0, 1.5, 1 / 30)
+        nothing = np.full(t.size, np.nan)
+        self.assertEqual(metrics.fit_sine(t, nothing, 0.5), {})
+        self.assertEqual(metrics.oscillation(t, nothing, nothing, 0.5), {})
+        self.assertEqual(metrics.fit_sine(t, np.sin(math.pi * t), 0.5), {})  # under one cycle of 0.5 Hz
+        self.assertEqual(metrics.fit_sine(t, np.sin(math.pi * t), 1.0)["cycles"], 1)  # the twin: one cycle fits
+
 
 class Saccades(unittest.TestCase):
     def test_synthetic_saccade_found_and_measured_within_one_sample(self):

@@ -40,10 +40,12 @@ class PtyTransport : public ByteTransport {
   std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds timeout) override;
   std::string describe() const override { return name_; }
   void close();
+  long bytes_written() const { return written_; }
 
  private:
   int fd_;
   std::string name_;
+  long written_ = 0;
 };
 
 // A connected pseudo-terminal pair: the device (emulator) side and the host side a backend talks through.

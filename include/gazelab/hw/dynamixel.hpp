@@ -124,6 +124,7 @@ class Bus {
   void set_hardware_error(int id, std::uint8_t bits);  // Hardware Error Status; sets the alert bit in replies
   long sync_writes() const { return sync_writes_; }    // Sync Write packets applied
   long crc_errors() const { return decoder_.crc_errors(); }
+  long discarded() const { return decoder_.discarded(); }  // bytes skipped to the next header
 
  private:
   struct Servo {

@@ -57,6 +57,11 @@ class SerialServoBackend : public Actuators {
   void stop() override;
   ByteTransport& transport() { return *transport_; }
   long packets_sent() const { return packets_sent_; }  // command packets written so far
+  // What went wrong on the line as the backend saw it, by name (crc_errors, reply_timeouts, ...), and what it did
+  // about it (retries, resyncs); a one-way board sees nothing.
+  virtual std::map<std::string, long> line_errors() const { return line_errors_; }
+  // How often a request whose answer was lost or garbled is sent again before the line counts as failed.
+  void set_retries(int retries) { retries_ = retries; }
 
  protected:
   struct Joint {
@@ -68,11 +73,17 @@ class SerialServoBackend : public Actuators {
   // The device value for a joint angle: clamped to the joint's limits first, then to the device's range.
   int device_value(const Joint& j, double angle) const;
   Joint& joint(const JointName& name);
+  void count(const std::string& what, long n = 1) { line_errors_[what] += n; }
+  // Reads and throws away whatever has come in and nothing waits for (late or doubled replies): the next answer
+  // read is the one to the next request. Counted as stray_bytes.
+  void drain();
 
   std::unique_ptr<ByteTransport> transport_;
   std::vector<Joint> joints_;
   double device_min_, device_max_;
   long packets_sent_ = 0;
+  std::map<std::string, long> line_errors_;
+  int retries_ = 2;
 };
 
 // Mini SSC II: one-way, FF servo position. Channels across chained boards are just servo numbers 0..15.
@@ -121,9 +132,15 @@ class DynamixelBackend : public SerialServoBackend {
 
  private:
   void send_goals();
-  // Sends a request and collects one status packet from each of ids, in that order; throws TransportError.
+  // Sends a request and collects one status packet from each of ids, in that order; throws TransportError. An
+  // answer lost or garbled on the line (no answer in time, a bad CRC, a packet from another ID, a servo that saw a
+  // bad CRC) is asked for again, as often as set_retries says (twice by default), after what is left on the line is
+  // drained, each try waiting twice as long as the one before.
   std::vector<dynamixel::Packet> transact(const dynamixel::Bytes& request, const std::vector<std::uint8_t>& ids,
                                           std::size_t data_bytes, const char* what);
+  std::vector<dynamixel::Packet> transact_once(const dynamixel::Bytes& request, const std::vector<std::uint8_t>& ids,
+                                               std::size_t data_bytes, const char* what,
+                                               std::chrono::milliseconds timeout);
   std::vector<std::int32_t> limit_;  // per joint, raw
   std::vector<std::int32_t> goal_;   // per joint, raw, last sent
   std::chrono::milliseconds reply_timeout_;
@@ -159,11 +176,12 @@ class ViscaBackend : public SerialServoBackend {
   std::vector<JointState> read() override;
   void stop() override;
   std::chrono::milliseconds reply_timeout() const { return reply_timeout_; }
-  int cameras_on_line() const { return cameras_on_line_; }  // what Address Set found
-  int busy_sockets(int camera) const;                       // sockets holding a command, as the replies tell
-  bool waiting(int camera) const;                           // a target not sent yet for want of a socket
-  long commands_sent() const { return commands_sent_; }     // commands that took a socket
-  long bytes_sent() const { return bytes_sent_; }           // every byte written, as packets_sent() counts packets
+  std::map<std::string, long> line_errors() const override;  // with malformed_replies and the decoder's stray_bytes
+  int cameras_on_line() const { return cameras_on_line_; }   // what Address Set found
+  int busy_sockets(int camera) const;                        // sockets holding a command, as the replies tell
+  bool waiting(int camera) const;                            // a target not sent yet for want of a socket
+  long commands_sent() const { return commands_sent_; }      // commands that took a socket
+  long bytes_sent() const { return bytes_sent_; }            // every byte written, as packets_sent() counts packets
   long error_replies() const { return error_replies_; }
 
  private:
@@ -179,15 +197,25 @@ class ViscaBackend : public SerialServoBackend {
     PanTilt found;                                  // where it stood at the last read
     std::optional<PanTilt> want, sent;
     std::optional<std::uint16_t> want_zoom, sent_zoom;
+    // Since when a target has waited with no socket free: a Completion lost on the line leaves a socket counted
+    // busy for good, so a wait past kStuck resynchronises the camera.
+    std::optional<std::chrono::steady_clock::time_point> blocked_since;
   };
+  static constexpr std::chrono::seconds kStuck{5};
   Camera& camera(int address);
   const Camera& camera(int address) const;
   std::string who(int camera) const;  // "camera 1 (left_pan, left_tilt)", for messages
   // Writes packet and reads replies until camera's reply of kind want (or an error from it) comes; every other reply
   // on the way is dispatched (a Completion frees its socket). Throws TransportError when none comes in time.
   visca::Reply exchange(const visca::Bytes& packet, int camera, visca::Reply::Kind want, const std::string& what);
-  // A command that takes a socket (holding `use` until its Completion); an error reply throws.
+  // A command that takes a socket (holding `use` until its Completion); an error reply throws. A command whose ACK
+  // was lost or garbled, or that the camera found garbled (a syntax error), or that found no socket free (buffer
+  // full: the count of busy sockets went wrong), resynchronises the camera (resync) and is sent again,
+  // as often as set_retries says (twice by default).
   void command(Camera& c, const visca::Bytes& packet, int use, const std::string& what);
+  // Starts a camera afresh: drains the line, IF_Clear empties both its sockets and stops its moves; its targets
+  // count as not sent. Counted as resyncs.
+  void resync(Camera& c);
   void dispatch(const visca::Reply& r, const visca::Bytes& sent);
   [[noreturn]] void fail(int camera, const std::string& what, const visca::Reply& r);
   void poll();   // the replies that have come in by now
@@ -244,6 +272,12 @@ class EmulatorThread {
   }
   // Command packets decoded: Mini SSC packets, Dynamixel Sync Writes, every VISCA packet (as ViscaBackend counts).
   long packets() const;
+  // Bytes read off the line and fed to the device, every one of them decoded by now.
+  long bytes_taken() const;
+  // What the device noticed on its line, by name: Mini SSC broken_packets (cut short by a sync byte) and
+  // stray_bytes; Maestro protocol_errors; Dynamixel crc_errors (instruction packets thrown away) and stray_bytes;
+  // VISCA syntax_errors and buffer_full_errors (error replies sent).
+  std::map<std::string, long> line_errors() const;
 
  private:
   void loop();
@@ -256,6 +290,7 @@ class EmulatorThread {
   dynamixel::Bus dynamixel_{{}};
   visca::Chain visca_{1};
   int baud_ = 0;
+  long bytes_taken_ = 0;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -18,13 +18,15 @@ class MiniSscDecoder {
   void feed(std::uint8_t byte);
   std::optional<int> position(int servo) const;  // last position received, none before the first
   long packets() const { return packets_; }
+  long broken() const { return broken_; }  // packets cut short by a sync byte (the board starts again)
+  long stray() const { return stray_; }    // data bytes outside a packet, ignored
 
  private:
   enum class State { sync, servo, position } state_ = State::sync;
   int servo_ = 0;
   std::array<int, 255> positions_{};
   std::array<bool, 255> seen_{};
-  long packets_ = 0;
+  long packets_ = 0, broken_ = 0, stray_ = 0;
 };
 
 namespace maestro {
@@ -51,6 +53,7 @@ class MaestroEmulator {
   int target(int channel) const { return channels_.at(channel).target; }
   int position(int channel) const { return static_cast<int>(channels_.at(channel).position); }
   std::uint16_t errors() const { return errors_; }
+  long protocol_errors() const { return protocol_errors_; }  // malformed input seen (each sets the error bit)
 
  private:
   struct Channel {
@@ -60,10 +63,15 @@ class MaestroEmulator {
     int accel = 0;
   };
   std::vector<std::uint8_t> execute();
+  void protocol_error() {
+    errors_ |= maestro::kErrorProtocol;
+    ++protocol_errors_;
+  }
 
   std::vector<Channel> channels_;
   int device_;
   std::uint16_t errors_ = 0;
+  long protocol_errors_ = 0;
   std::vector<std::uint8_t> packet_;  // command byte then data bytes
   bool pololu_ = false;               // inside AA device ...
   int pololu_stage_ = 0;              // 1: device expected, 2: command expected

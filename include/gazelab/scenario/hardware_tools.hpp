@@ -2,6 +2,7 @@
 // gazelab hw: probe a rig's board without moving anything, and jog one joint through the safety layer.
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -15,9 +16,12 @@ namespace gazelab {
 struct SerialConnection {
   std::unique_ptr<EmulatorThread> board;
   std::unique_ptr<SerialServoBackend> backend;
+  const PtyTransport* line = nullptr;  // an emulated line's host end (the backend owns it)
+  FaultyTransport* faults = nullptr;   // the rig's injected faults, between the backend and the line, if any
 };
-// Limits come from the head's URDF. Throws ConfigError for the sim rig, TransportError for a port that fails.
-SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf);
+// Limits come from the head's URDF. Throws ConfigError for the sim rig, TransportError for a port that fails. seed:
+// which bits the rig's injected faults flip.
+SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, std::uint64_t seed = 1);
 
 // Opens the rig's port and asks the board what it can tell (Maestro: errors and positions; the Mini SSC II never
 // answers). Writes a report to out; throws TransportError or ConfigError.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
 
 namespace gazelab {
@@ -19,8 +20,10 @@ struct ActuatorRig {
   std::optional<int> device;      // Maestro: the Pololu-protocol device number (none: compact protocol)
   double update_period = 0.0225;  // s between command rounds on the line (9 servos at 9600 baud)
   std::vector<JointCalibration> joints;
-  int line = 0;         // where the file names the backend
-  int joints_line = 0;  // where it maps the joints
+  std::vector<LineFault> faults;  // injected between the backend and an emulated line (tests of what goes wrong)
+  int retries = 2;                // a request whose answer was lost or garbled is sent again this often
+  int line = 0;                   // where the file names the backend
+  int joints_line = 0;            // where it maps the joints
   bool emulated() const { return port == "emulated"; }
 };
 

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,6 +50,14 @@ struct RunSummary {
   std::string renderer;
   std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
   std::string note;  // "interrupted", or "stopped: <why>" when the loop failed (the head was sent to rest)
+  // A serial board's line: the faults injected (with what each hit), what the backend (host) and the emulated board
+  // (device) noticed, by name, and whether the rest pose went out at the end ("sent", or "not sent: <why>").
+  struct Line {
+    std::vector<std::pair<LineFault, FaultyTransport::Hits>> faults;
+    std::map<std::string, long> host, device;
+    std::string rest;
+  };
+  std::optional<Line> line;
 };
 
 // Checks that the rig can drive what the scenario asks: every joint it maps is the head's, every joint the
