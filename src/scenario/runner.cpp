@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "gazelab/core/delay_line.hpp"
 #include "gazelab/core/error.hpp"
@@ -33,6 +34,7 @@
 #include "gazelab/vision/democratic_tracker.hpp"
 #include "gazelab/vision/gabor_vergence.hpp"
 #include "gazelab/vision/nose_tracker.hpp"
+#include "sensing_guard.hpp"
 
 namespace gazelab {
 namespace {
@@ -191,6 +193,7 @@ class Perception {
       if (t) t->set_head_still(still);
   }
   const std::vector<Target>& targets() const { return targets_; }
+  std::vector<Target>& targets() { return targets_; }
   const std::optional<Eigen::Vector2d>& disparity() const { return disparity_; }
 
   // Estimates and this object's columns into a log row (its extra values start here).
@@ -417,19 +420,21 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   const double gyro_noise =
       gyro_spec ? deg2rad(s.gyro.noise_deg_s >= 0 ? s.gyro.noise_deg_s : gyro_spec->noise_deg_s) : 0.0;
   Rng gyro_rng(s.seed, "gyro noise");
-  std::optional<Eigen::Vector3d> gyro_sample;
+  detail::SensingGuard guard(s);
+  std::optional<Eigen::Vector3d> gyro_sample, gyro_reading;  // what the loop uses, and what the sensor said
   double next_gyro = 0.0;
   auto sample_gyro = [&](double t) {
     if (!gyro_spec || t < next_gyro - 1e-9) return;
     next_gyro += 1.0 / gyro_spec->rate;
     const bool stalled = s.gyro.stall_at >= 0 && t >= s.gyro.stall_at;
-    if (stalled && s.gyro.stall == GyroSettings::Stall::drop) return;  // silent: no sample at all
-    if (!stalled || !gyro_sample) {
+    if (stalled && s.gyro.stall == GyroSettings::Stall::drop) return guard.gyro_missing();  // silent: no sample
+    if (!stalled || !gyro_reading) {  // (stalled, it repeats its last reading)
       Eigen::Vector3d w = sim->world.gyro(gyro_spec->site).value_or(Eigen::Vector3d::Zero());
       if (gyro_noise > 0)
         for (int i = 0; i < 3; ++i) w[i] += gyro_rng.normal(0.0, gyro_noise);
-      gyro_sample = w;
+      gyro_reading = w;
     }
+    gyro_sample = guard.gyro(*gyro_reading, t, gyro_spec->rate, gyro_noise);
     auto commands = controller->on_gyro(t, *gyro_sample, sim->drives->read());
     if (!commands.empty()) delay.push(t, std::move(commands));
   };
@@ -510,10 +515,12 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
           break;
         }
       }
+      guard.cameras(images, fresh, now());  // a frozen or stopped camera is not fresh
       clock.lap("render");
       perception.head_still(head_still);
       perception.see(images, fresh, clock);
-      const auto& targets = perception.targets();
+      guard.targets(perception.targets(), now());  // an estimate that is not a number is none
+      const auto& targets = std::as_const(perception).targets();
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
       const double frame_dt = t - last_t;  // since the previous frame (one frame period on the first)
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
@@ -522,7 +529,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       // Still: no joint turning and, with a gyro, the head not turned by anything else (the torso) either.
       head_still = !gyro_sample || gyro_sample->norm() < std::max(kStillRate, 4.0 * std::sqrt(3.0) * gyro_noise);
       for (const auto& st : states) head_still = head_still && std::abs(st.velocity) < kStillRate;
-      if (t >= s.controller_start - 1e-9) {
+      if (guard.hold()) {
+        guard.held();  // nothing new to act on: no command, and the safety layer holds the head once they are stale
+      } else if (t >= s.controller_start - 1e-9) {
         auto commands = controller->update({.t = t,
                                             .dt = frame_dt,
                                             .targets = targets,
@@ -643,6 +652,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = sim ? sim->cameras->context_description() : rig.cameras.type + ": " + rig.cameras.sources[0];
   summary.stage_seconds = clock.totals();
+  summary.sensing = guard.report().dump();
   if (connection.faults) write_text(dir / "line_sent.txt", connection.faults->sent_text());
   if (serial) {
     RunSummary::Line& line = summary.line.emplace();
@@ -759,6 +769,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["rig"] = rig.file.string();
     j["actuators"] = rig.actuators.type + (rig.actuators.emulated() ? " (emulated)" : "");
     if (!summary.note.empty()) j["note"] = summary.note;
+    if (!summary.sensing.empty()) j["sensing"] = nlohmann::ordered_json::parse(summary.sensing);
     if (summary.line) j["line"] = line_json(*summary.line, summary.note);
     write_text(partial / "summary.json", j.dump(2) + "\n");
     // The data are complete here; a failed report must not cost them, so it is reported after the rename.

@@ -144,7 +144,36 @@ Schema<Scenario> scenario_schema() {
       .choice(
           "stall", [](auto& g) -> GyroSettings::Stall& { return g.stall; },
           std::vector<std::pair<std::string, GyroSettings::Stall>>{{"freeze", GyroSettings::Stall::freeze},
-                                                                   {"drop", GyroSettings::Stall::drop}});
+                                                                   {"drop", GyroSettings::Stall::drop}})
+      .number(
+          "spike_at", [](auto& g) -> double& { return g.spike_at; }, -1.0)
+      .number(
+          "spike_deg_s", [](auto& g) -> double& { return g.spike_deg_s; }, -1e5, 1e5)
+      .number(
+          "max_accel_deg_s2", [](auto& g) -> double& { return g.max_accel_deg_s2; }, 0.0, 1e7, true);
+  Schema<SensingFault> fault;
+  fault
+      .choice(
+          "fault", [](auto& f) -> SensingFault::Kind& { return f.kind; },
+          std::vector<std::pair<std::string, SensingFault::Kind>>{{"freeze", SensingFault::Kind::freeze},
+                                                                  {"stop", SensingFault::Kind::stop},
+                                                                  {"nan", SensingFault::Kind::nan}})
+      .custom(
+          "camera",
+          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensingFault& f) {
+            f.camera = c.r.scalar<std::string>(n, k, "a camera name");
+            std::string names;
+            for (const auto& cam : c.head.cameras) {
+              if (cam.name == f.camera) return;
+              names += (names.empty() ? "" : ", ") + cam.name;
+            }
+            c.r.fail(n, k, "head " + c.head.name + " has no camera '" + f.camera + "' (cameras: " + names + ")");
+          },
+          [](YAML::Emitter& out, const SensingFault& f) { out << f.camera; })
+      .number(
+          "at", [](auto& f) -> double& { return f.at; }, 0.0)
+      .number(
+          "seconds", [](auto& f) -> double& { return f.seconds; }, 0.0, 1e6, true);
   Schema<Scenario> physics;
   physics.number(
       "timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true);
@@ -269,10 +298,12 @@ Schema<Scenario> scenario_schema() {
           "gyro",
           [gyro](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             gyro.read(c, n, k, s.gyro);
-            if (!s.head.sensor("gyro") && (s.gyro.stall_at >= 0 || s.gyro.noise_deg_s >= 0))
+            if (!s.head.sensor("gyro") && (s.gyro.stall_at >= 0 || s.gyro.noise_deg_s >= 0 || s.gyro.spike_at >= 0))
               c.r.fail(n, k, "head " + s.head.name + " has no gyro (head.yaml: sensors)");
           },
           [gyro](YAML::Emitter& out, const Scenario& s) { gyro.write(out, s.gyro); })
+      .list("faults", [](auto& s) -> std::vector<SensingFault>& { return s.faults; }, fault, {"fault", "at"})
+      .flag("sensing_guard", [](auto& s) -> bool& { return s.sensing_guard; })
       .nested(
           "cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
       .nested(

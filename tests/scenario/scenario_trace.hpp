@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,9 @@ struct ScenarioTrace {
   }
 };
 
-inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<std::string>& sets = {},
-                               const std::string& rig = "") {
+// Keeps the run's summary.json too when summary is given.
+inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<std::string>& sets,
+                               const std::string& rig, nlohmann::json* summary) {
   ScenarioTrace tr;
   tr.scenario = load_scenario(data_dir() / "scenarios" / scenario, sets);
   if (!rig.empty()) tr.scenario.rig = data_dir() / "rigs" / rig;
@@ -49,8 +51,14 @@ inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<st
     for (size_t i = 0; i < r.extra_names.size(); ++i) tr.columns[r.extra_names[i]].push_back(r.row.extra[i]);
   };
   run_scenario(tr.scenario, load_rig(tr.scenario.rig), options);
+  if (summary) *summary = nlohmann::json::parse(read_file(dir / "run/summary.json"));
   std::filesystem::remove_all(dir);
   return tr;
+}
+
+inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<std::string>& sets = {},
+                               const std::string& rig = "") {
+  return run_trace(scenario, sets, rig, nullptr);
 }
 
 }  // namespace gazelab::test

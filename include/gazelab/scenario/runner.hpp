@@ -58,6 +58,10 @@ struct RunSummary {
     std::string rest;
   };
   std::optional<Line> line;
+  // Faults in sensing (JSON, summary.json's sensing section): those injected and what each hit, what the guard
+  // found (stale and missing frames, estimates that are not numbers, gyro glitches, repeats and gaps) and the
+  // frames the loop held the head for.
+  std::string sensing;
 };
 
 // Checks that the rig can drive what the scenario asks: every joint it maps is the head's, every joint the

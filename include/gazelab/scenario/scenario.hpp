@@ -35,6 +35,20 @@ struct GyroSettings {
   double noise_deg_s = -1.0;                                // white noise std per axis; < 0: the head's own (head.yaml)
   double stall_at = -1.0;                                   // s, when the gyro fails; < 0: never
   enum class Stall { freeze, drop } stall = Stall::freeze;  // freeze: repeats its last reading; drop: goes silent
+  double spike_at = -1.0;      // s, one sample off by spike_deg_s on every axis (a glitch on its bus); < 0: never
+  double spike_deg_s = 500.0;  // how far off
+  // The sensing guard's bound: a sample further from the last one it took than this angular acceleration allows
+  // (over one sample period, plus the noise) is a glitch, and the one before stands in for it.
+  double max_accel_deg_s2 = 20000.0;
+};
+
+// A camera or tracker fault injected into a run: freeze (the camera hands over its last frame again, time stamp
+// and all), stop (it delivers nothing), nan (the tracker's estimate is not a number), for `seconds` from `at`.
+struct SensingFault {
+  enum class Kind { freeze, stop, nan } kind = Kind::freeze;
+  std::string camera;  // a camera of the head; empty: the dominant one
+  double at = 1.0;
+  double seconds = 0.5;
 };
 
 // Another actuator model for every joint of the head on some axes (the identified plant replaced by VISCA cameras,
@@ -55,6 +69,12 @@ struct Scenario {
   DistractorSpec distractor;
   DisturbanceSpec disturbance;  // a world joint moved along a set path (the torso under the head)
   GyroSettings gyro;
+  std::vector<SensingFault> faults;  // injected into the cameras and the tracker
+  // The loop's guard against faults in sensing: a frame no newer than the camera's last one, no frame, or an
+  // estimate that is not a number is not acted on (the head holds: the safety layer stops it once commands are
+  // stale), and a gyro sample past max_accel_deg_s2 is replaced by the last good one. Counted in summary.json either
+  // way; false: the faults reach the trackers and the controller (to see what the guard is for).
+  bool sensing_guard = true;
   CameraSettings cameras;
   double timestep = 0.001;
   double latency = 0.0;
