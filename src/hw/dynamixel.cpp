@@ -245,6 +245,13 @@ void Bus::set_hardware_error(int id, std::uint8_t bits) { servo(id).table[kHardw
 
 void Bus::advance(double seconds) {
   for (auto& [id, s] : servos_) {
+    s.silent += seconds;
+    const std::uint8_t watchdog = s.table[kBusWatchdog];
+    if (watchdog >= 1 && watchdog <= 127 && s.silent > watchdog * 0.020) {
+      s.table[kBusWatchdog] = 0xFF;  // the error: it stops, and takes no new goal until cleared
+      const auto zero = le32(0);
+      std::copy(zero.begin(), zero.end(), s.table.begin() + kGoalVelocity);
+    }
     if (s.external) continue;
     const bool moving = s.table[kTorqueEnable] && s.table[kOperatingMode] == kVelocityMode;
     const std::int32_t v = moving ? int32_at(s.table, kGoalVelocity) : 0;
@@ -270,6 +277,9 @@ std::uint8_t Bus::write_table(Servo& s, std::uint16_t address, std::span<const s
       return kDataRangeError;
   }
   if (covers(kTorqueEnable, 1) && value(kTorqueEnable) > 1) return kDataRangeError;
+  if (covers(kBusWatchdog, 1) && value(kBusWatchdog) > 127) return kDataRangeError;
+  if (overlaps(kGoalVelocity, kGoalVelocity + 4) && s.table[kBusWatchdog] == 0xFF && !covers(kBusWatchdog, 1))
+    return kAccessError;  // read-only while the watchdog's error stands
   if (covers(kGoalVelocity, 4)) {
     const std::int32_t limit =
         covers(kVelocityLimit, 4) ? int32_at(data, kVelocityLimit - address) : int32_at(s.table, kVelocityLimit);
@@ -302,6 +312,8 @@ Bytes Bus::execute(const Packet& p) {
   if (p.is_status()) return {};  // another device's answer on the shared line
   const bool broadcast = p.id == kBroadcast;
   if (!broadcast && !has(p.id)) return {};
+  for (auto& [id, heard] : servos_)
+    if (broadcast || id == p.id) heard.silent = 0;  // heard from the host
   const auto& a = p.params;
   auto u16 = [&](std::size_t i) { return static_cast<std::uint16_t>(a[i] | (a[i + 1] << 8)); };
   Bytes reply;

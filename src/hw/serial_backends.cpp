@@ -192,7 +192,7 @@ std::string id_text(int id) { return "ID " + std::to_string(id); }
 
 DynamixelBackend::DynamixelBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
                                    std::vector<JointCapabilities> limits, int baud,
-                                   std::chrono::milliseconds reply_timeout)
+                                   std::chrono::milliseconds reply_timeout, std::chrono::milliseconds watchdog)
     // Goal Velocity's widest range (Velocity Limit is 0..1023); each servo's own limit is read below.
     : SerialServoBackend(std::move(transport), std::move(joints), std::move(limits), -1023, 1023),
       reply_timeout_(reply_timeout) {
@@ -215,15 +215,23 @@ DynamixelBackend::DynamixelBackend(std::unique_ptr<ByteTransport> transport, std
     j.caps.velocity_mode = true;
     j.caps.speed_mode = false;
   }
-  // Torque off (EEPROM is writable only then), velocity mode, no motion, torque on; then the Velocity Limit.
+  if (watchdog.count() < 0 || watchdog.count() > 127 * 20)
+    throw std::invalid_argument("a Dynamixel Bus Watchdog runs 0 (off) to 2540 ms");
+  watchdog_units_ = static_cast<std::uint8_t>((watchdog.count() + 19) / 20);
+  const std::uint8_t watchdog_units = watchdog_units_;
+  // Torque off (EEPROM is writable only then), velocity mode, no watchdog error, no motion, torque on, the
+  // watchdog; then the Velocity Limit.
   for (const auto& j : joints_) {
     const auto id = static_cast<std::uint8_t>(j.cal.channel);
     const std::uint8_t off = 0, mode = kVelocityMode, on = 1;
     const auto zero = le32(0);
     transact(dynamixel::write(id, kTorqueEnable, std::span(&off, 1)), {id}, 0, "Torque Enable off");
     transact(dynamixel::write(id, kOperatingMode, std::span(&mode, 1)), {id}, 0, "Operating Mode = velocity");
+    transact(dynamixel::write(id, kBusWatchdog, std::span(&off, 1)), {id}, 0, "Bus Watchdog = 0 (clear)");
     transact(dynamixel::write(id, kGoalVelocity, zero), {id}, 0, "Goal Velocity = 0");
     transact(dynamixel::write(id, kTorqueEnable, std::span(&on, 1)), {id}, 0, "Torque Enable on");
+    if (watchdog_units > 0)
+      transact(dynamixel::write(id, kBusWatchdog, std::span(&watchdog_units, 1)), {id}, 0, "Bus Watchdog");
     const auto reply = transact(dynamixel::read(id, kVelocityLimit, 4), {id}, 4, "Read Velocity Limit");
     limit_.push_back(std::clamp(int32_at(reply[0].data(), 0), 0, 1023));
     goal_.push_back(0);
@@ -321,6 +329,17 @@ void DynamixelBackend::send_goals() {
 }
 
 void DynamixelBackend::write(const std::vector<JointCommand>& commands) {
+  if (rearm_ && !commands.empty()) {
+    // After a stop the host may have been silent long enough for the watchdog to bite, and a servo in its error
+    // takes no goal: cleared, and set again, before the next ones.
+    rearm_ = false;
+    const std::uint8_t off = 0;
+    for (const auto& j : joints_) {
+      const auto id = static_cast<std::uint8_t>(j.cal.channel);
+      transact(dynamixel::write(id, dynamixel::kBusWatchdog, std::span(&off, 1)), {id}, 0, "Bus Watchdog = 0 (clear)");
+      transact(dynamixel::write(id, dynamixel::kBusWatchdog, std::span(&watchdog_units_, 1)), {id}, 0, "Bus Watchdog");
+    }
+  }
   for (const auto& c : commands) {
     if (c.mode != CommandMode::velocity)
       throw std::invalid_argument("the Dynamixel backend runs its servos in velocity mode: velocity commands only");
@@ -356,6 +375,7 @@ void DynamixelBackend::stop() {
   for (auto& j : joints_) j.commanded = 0.0;
   std::fill(goal_.begin(), goal_.end(), 0);
   if (!goal_.empty()) send_goals();
+  rearm_ = watchdog_units_ > 0;
 }
 
 std::int32_t DynamixelBackend::velocity_limit(const JointName& name) {
@@ -763,6 +783,7 @@ EmulatorThread::~EmulatorThread() {
 void EmulatorThread::loop() {
   if (kind_ == Kind::visca) return visca_loop();
   auto last = std::chrono::steady_clock::now();
+  double last_clock = -1.0;  // the followed clock's last reading (none yet)
   while (!stop_) {
     std::vector<std::uint8_t> bytes;
     try {
@@ -779,8 +800,14 @@ void EmulatorThread::loop() {
     {
       std::lock_guard lock(mutex_);
       const auto now = std::chrono::steady_clock::now();
-      maestro_.advance(std::chrono::duration<double>(now - last).count());
-      dynamixel_.advance(std::chrono::duration<double>(now - last).count());
+      double dt = std::chrono::duration<double>(now - last).count();
+      if (const std::atomic<double>* clock = clock_.load()) {
+        const double t = clock->load();
+        dt = last_clock < 0 ? 0.0 : std::max(0.0, t - last_clock);
+        last_clock = t;
+      }
+      maestro_.advance(dt);
+      dynamixel_.advance(dt);
       last = now;
       bytes_taken_ += static_cast<long>(bytes.size());
       if (kind_ == Kind::dynamixel) {

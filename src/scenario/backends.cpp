@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "gazelab/hw/byte_transport.hpp"
@@ -83,10 +84,12 @@ std::vector<ActuatorBackend> build_backends() {
                .neutral_key = "offset",
                .tables = false,
                .bauds = {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000},  // Baud Rate (8) 0..7
+               .watchdog = true,
                .drives_simulation = true,
                .connect = on_line(EmulatorThread::Kind::dynamixel, [](auto line, const Rig& rig, const auto& limits) {
-                 return std::make_unique<DynamixelBackend>(std::move(line), rig.actuators.joints, limits,
-                                                           rig.actuators.baud);
+                 return std::make_unique<DynamixelBackend>(
+                     std::move(line), rig.actuators.joints, limits, rig.actuators.baud, std::chrono::milliseconds(0),
+                     std::chrono::milliseconds(std::lround(rig.actuators.watchdog_ms)));
                })});
   b.push_back({.name = "visca",
                .summary = "Sony VISCA PTZ cameras (EVI-D70) daisy-chained on one line: pan-tilt absolute at a speed, "

@@ -29,6 +29,7 @@ struct ActuatorBackend {
   bool axes = false;
   std::vector<int> bauds = {};  // the only rates it runs at (empty: any)
   bool device_numbers = false;
+  bool watchdog = false;  // its servos take a bus watchdog (watchdog_ms)
   // Its emulator's decoded positions can drive the simulated head (hardware in the loop).
   bool drives_simulation = false;
   // Opens the line (a real port, or the emulator on a pty, through the rig's faults if it has any: seed picks the

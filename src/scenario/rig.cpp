@@ -105,6 +105,9 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
             }
           },
           [](YAML::Emitter& out, const ActuatorRig& a) { out << a.baud; });
+  if (b.watchdog)
+    s.number(
+        "watchdog_ms", [](auto& a) -> double& { return a.watchdog_ms; }, 0.0, 2540.0);
   if (b.device_numbers)
     s.custom(
         "device",

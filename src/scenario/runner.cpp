@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -321,12 +322,14 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
 
   // Actuate: the simulated drives, or a serial board (emulated on a pty, or real). In simulation the emulated
   // board's decoded positions drive the simulated servos: hardware in the loop, every command as real bytes.
+  std::atomic<double> sim_clock{0.0};  // the simulated time, for an emulated board's own clock (it outlives it)
   SerialConnection connection;
   Actuators* backend = sim ? static_cast<Actuators*>(sim->drives.get()) : nullptr;
   double tick_period = sim ? sim->drives->update_period() : 0.0;
   if (!rig.actuators.simulated()) {
     connection = connect_rig(rig, head.urdf, s.seed);
     if (connection.faults) connection.faults->set_clock(now);  // faults at times on the run's clock
+    if (connection.board && sim) connection.board->follow_clock(&sim_clock);
     backend = connection.backend.get();
     tick_period = rig.actuators.update_period;
   }
@@ -361,6 +364,12 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                           safety, serial ? std::optional(assumed) : std::nullopt);
 
   long bytes_seen = 0;
+  auto push_decoded = [&] {             // what the board was last told drives the simulated head
+    std::vector<JointCommand> decoded;  // positions or rates, as the board's protocol carries them
+    for (const auto& c : rig.actuators.joints)
+      if (auto command = board->decoded_command(c)) decoded.push_back(*command);
+    sim->drives->write(decoded);
+  };
   auto follow_board = [&] {
     if (!board || !sim) return;
     // The simulated head's encoders, for a board that reports them (what its next read answers).
@@ -378,10 +387,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     }
     if (sent == bytes_seen) return;
     bytes_seen = sent;
-    std::vector<JointCommand> decoded;  // positions or rates, as the board's protocol carries them
-    for (const auto& c : rig.actuators.joints)
-      if (auto command = board->decoded_command(c)) decoded.push_back(*command);
-    sim->drives->write(decoded);
+    push_decoded();
   };
 
   // Commands reach the actuators one processing latency after the frame that caused them.
@@ -488,6 +494,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                        s.disturbance.rate(sim->world.time()));
           sim->drives->advance();
           sim->world.step();
+          sim_clock = sim->world.time();
           ++steps;
           sample_gyro(sim->world.time());
         }
@@ -628,10 +635,24 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     actuators.rest();
     follow_board();
   } catch (const std::exception& e) {
-    // The line is gone: what the board last took holds (a servo board its positions); in simulation the drives are
-    // stopped.
-    rest = std::string("not sent: ") + e.what();
-    if (sim) sim->drives->stop();
+    rest = std::string("not sent: ") + e.what();  // the line is gone: what the board last took holds
+  }
+  // A run the line stopped: the simulated head runs on half a second with what the emulated board makes of it (a
+  // servo board holds its last positions, a Dynamixel bus stops once its watchdog bites, or turns on without one),
+  // to say whether the head came to rest.
+  std::optional<double> top_speed_after;
+  if (sim && board && note.rfind("stopped: ", 0) == 0) {
+    const double until = sim->world.time() + 0.5;
+    while (sim->world.time() < until) {
+      push_decoded();
+      sim->drives->advance();
+      sim->world.step();
+      sim_clock = sim->world.time();
+      std::this_thread::sleep_for(std::chrono::microseconds(100));  // the board's thread runs on this clock
+    }
+    double top = 0.0;
+    for (const auto& st : sim->drives->read()) top = std::max(top, std::abs(st.velocity));
+    top_speed_after = rad2deg(top);
   }
   if (options.progress) std::fprintf(stderr, "\n");
   recorder.finish();
@@ -657,6 +678,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   if (serial) {
     RunSummary::Line& line = summary.line.emplace();
     line.rest = rest;
+    line.top_speed_after_deg_s = top_speed_after;
     line.host = serial->line_errors();
     if (board) line.device = board->line_errors();
     if (connection.faults)
@@ -690,6 +712,8 @@ nlohmann::ordered_json line_json(const RunSummary::Line& line, const std::string
   const bool stopped = note.rfind("stopped: ", 0) == 0;
   j["outcome"] = stopped ? "stopped" : "ran to the end";
   j["rest"] = line.rest;
+  if (line.top_speed_after_deg_s)
+    j["after_stop"] = {{"seconds", 0.5}, {"top_joint_speed_deg_s", *line.top_speed_after_deg_s}};
   return j;
 }
 

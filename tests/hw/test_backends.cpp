@@ -232,7 +232,8 @@ TEST(Conformance, DynamixelOverPty) {
 TEST(Conformance, DynamixelEmulatorTurnsAtTheRateWhereNothingReportsItsEncoders) {
   auto pty = PtyPair::open();
   EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
-  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  // No watchdog: 200 ms without a packet would stop it (below).
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000, 0ms, 0ms);
   const double start = rad2deg(backend.read()[0].position);
   backend.write({{"yaw", CommandMode::velocity, deg2rad(60.0)}});
   const auto t0 = std::chrono::steady_clock::now();
@@ -244,6 +245,26 @@ TEST(Conformance, DynamixelEmulatorTurnsAtTheRateWhereNothingReportsItsEncoders)
   EXPECT_LT(rad2deg(s[0].position) - start, 60.0 * (elapsed + 0.05));
   backend.stop();
   ASSERT_TRUE(eventually([&] { return board.dynamixel_goal_velocity(1) == 0; }));
+}
+
+TEST(Conformance, ADynamixelThatHearsNothingForItsWatchdogStopsByItself) {
+  // The twin of the test above, with the backend's default Bus Watchdog (100 ms): the host falls silent for 300 ms
+  // (a dead program, a pulled cable) and the servo stops by itself after 100 ms, where the one above turns on.
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  DynamixelBackend backend(std::move(pty.host), dynamixel_calibration(), dc_caps(), 1000000);
+  const double start = rad2deg(backend.read()[0].position);
+  backend.write({{"yaw", CommandMode::velocity, deg2rad(60.0)}});
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(board.with_dynamixel([](dynamixel::Bus& bus) { return bus.watchdog_tripped(1); }));
+  const auto s = backend.read();
+  EXPECT_EQ(s[0].velocity, 0.0);
+  EXPECT_LT(rad2deg(s[0].position) - start, 60.0 * 0.2);  // about 0.1 s of turning, not 0.3
+  // A servo in the watchdog's error takes no goal; after a stop the backend clears it before the next one.
+  backend.stop();
+  backend.write({{"yaw", CommandMode::velocity, deg2rad(30.0)}});
+  ASSERT_TRUE(eventually([&] { return board.dynamixel_goal_velocity(1).value_or(0) != 0; }));
+  EXPECT_FALSE(board.with_dynamixel([](dynamixel::Bus& bus) { return bus.watchdog_tripped(1); }));
 }
 
 TEST(SerialBackends, DynamixelSilenceAndAPulledLineNameThePort) {

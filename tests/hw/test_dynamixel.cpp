@@ -234,15 +234,18 @@ TEST(DynamixelBackend, SetupThenOneSyncWritePerRoundWithRoundedUnits) {
   auto line = std::make_unique<BusLine>(bus, 5);  // five bytes a read: every answer split
   BusLine& l = *line;
   DynamixelBackend backend(std::move(line), dc_calibration(), dc_caps());
-  // Per ID: Torque off, Operating Mode 1, Goal Velocity 0, Torque on, then Read Velocity Limit.
-  ASSERT_EQ(l.written.size(), 10u);
-  const std::uint8_t off = 0, mode = 1, on = 1;
+  // Per ID: Torque off, Operating Mode 1, Bus Watchdog 0 (a standing error cleared), Goal Velocity 0, Torque on,
+  // Bus Watchdog 5 (100 ms), then Read Velocity Limit.
+  ASSERT_EQ(l.written.size(), 14u);
+  const std::uint8_t off = 0, mode = 1, on = 1, watchdog = 5;
   EXPECT_EQ(l.written[0], dxl::write(1, 64, std::span(&off, 1)));
   EXPECT_EQ(l.written[1], dxl::write(1, 11, std::span(&mode, 1)));
-  EXPECT_EQ(l.written[2], dxl::write(1, 104, dxl::le32(0)));
-  EXPECT_EQ(l.written[3], dxl::write(1, 64, std::span(&on, 1)));
-  EXPECT_EQ(l.written[4], dxl::read(1, 44, 4));
-  EXPECT_EQ(l.written[9], dxl::read(2, 44, 4));
+  EXPECT_EQ(l.written[2], dxl::write(1, 98, std::span(&off, 1)));
+  EXPECT_EQ(l.written[3], dxl::write(1, 104, dxl::le32(0)));
+  EXPECT_EQ(l.written[4], dxl::write(1, 64, std::span(&on, 1)));
+  EXPECT_EQ(l.written[5], dxl::write(1, 98, std::span(&watchdog, 1)));
+  EXPECT_EQ(l.written[6], dxl::read(1, 44, 4));
+  EXPECT_EQ(l.written[13], dxl::read(2, 44, 4));
   EXPECT_TRUE(bus.torque(1) && bus.torque(2));
   EXPECT_EQ(bus.operating_mode(2), dxl::kVelocityMode);
   EXPECT_EQ(backend.velocity_limit("pitch"), 350);
@@ -252,7 +255,7 @@ TEST(DynamixelBackend, SetupThenOneSyncWritePerRoundWithRoundedUnits) {
   }
   // 20 deg/s = 14.56 units of 0.229 rpm -> 15 (rounded, not cut to 14); 9.5 deg/s the other way = 6.91 -> -7.
   backend.write({{"yaw", CommandMode::velocity, deg2rad(20.0)}, {"pitch", CommandMode::velocity, deg2rad(9.5)}});
-  ASSERT_EQ(l.written.size(), 11u);
+  ASSERT_EQ(l.written.size(), 15u);
   EXPECT_EQ(l.written.back(), (Bytes{0xFF, 0xFF, 0xFD, 0x00, 0xFE, 0x11, 0x00, 0x83, 0x68, 0x00, 0x04, 0x00,
                                      0x01, 0x0F, 0x00, 0x00, 0x00, 0x02, 0xF9, 0xFF, 0xFF, 0xFF, 0xED, 0x08}));
   EXPECT_EQ(backend.packets_sent(), 1);

@@ -176,14 +176,16 @@ struct Outcome {
   Scenario scenario;
 };
 
-Outcome run_with(const Pair& p, const std::vector<LineFault>& faults, int retries, const std::string& tag) {
-  std::vector<std::string> sets = {"duration=1.2", "record.video=false"};
+Outcome run_with(const Pair& p, const std::vector<LineFault>& faults, int retries, const std::string& tag,
+                 double duration = 1.2, double watchdog_ms = 100) {
+  std::vector<std::string> sets = {"duration=" + std::to_string(duration), "record.video=false"};
   sets.insert(sets.end(), p.sets.begin(), p.sets.end());
   Outcome o;
   o.scenario = load_scenario(data_dir() / "scenarios" / p.scenario, sets);
   o.rig = load_rig(data_dir() / "rigs" / p.rig);
   o.rig.actuators.faults = faults;
   o.rig.actuators.retries = retries;
+  o.rig.actuators.watchdog_ms = watchdog_ms;
   const auto dir = test::scratch_dir("line-" + tag);
   try {
     run_scenario(o.scenario, o.rig, {.out_dir = dir / "run"});
@@ -263,11 +265,13 @@ TEST_P(LineFaultsInTheLoop, RecoversOrStopsAtRestSendsNothingPastTheLimitsAndSay
   const long frames = o.summary["frames"].get<long>();
   EXPECT_EQ(std::count(o.log.begin(), o.log.end(), '\n'), frames + 1);
   if (c.fault.kind == Kind::close) {
-    // The line is gone: the run stops at once and says so; the board holds what it last took.
+    // The line is gone: the run stops at once and says so; the board holds what it last took (a Dynamixel bus
+    // stops once its watchdog bites), and half a second on the head is at rest.
     EXPECT_EQ(line["outcome"], "stopped");
     EXPECT_NE(o.summary["note"].get<std::string>().find("injected fault: close"), std::string::npos);
     EXPECT_EQ(line["rest"].get<std::string>().rfind("not sent", 0), 0u);
     EXPECT_LT(frames, o.frames_asked);
+    EXPECT_LT(line["after_stop"]["top_joint_speed_deg_s"].get<double>(), 0.1);
   } else {
     // One transfer lost, garbled, doubled or late, or a short stall: the loop rides it out to the end, the rest
     // pose goes out.
@@ -292,6 +296,19 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryPair, LineFaultsInTheLoop, ::testing::ValuesIn(cases()), case_name);
+
+TEST(LineFaultsInTheLoop, ADynamixelBusWhoseLineDiesWhileTurningStopsByItsWatchdog) {
+  // Closed at 1.5 s, while the Babybot's joints turn at about 10 deg/s: the servos stop 100 ms later by themselves.
+  const LineFault f{.kind = Kind::close, .at = 1.5};
+  const Outcome o = run_with(pair_named("dynamixel"), {f}, 2, "watchdog", 2.0);
+  EXPECT_LT(o.summary["line"]["after_stop"]["top_joint_speed_deg_s"].get<double>(), 0.1);
+}
+
+TEST(LineFaultsInTheLoopTwin, WithoutTheWatchdogADynamixelBusTurnsOnAtItsLastRate) {
+  const LineFault f{.kind = Kind::close, .at = 1.5};
+  const Outcome o = run_with(pair_named("dynamixel"), {f}, 2, "no-watchdog", 2.0, 0);
+  EXPECT_GT(o.summary["line"]["after_stop"]["top_joint_speed_deg_s"].get<double>(), 1.0);
+}
 
 TEST(LineFaultsInTheLoopTwin, WithoutRetriesOneGarbledAnswerStopsTheRun) {
   // The twin of dynamixel_corrupt_replies: the same fault with the retry switched off is the end of the run.

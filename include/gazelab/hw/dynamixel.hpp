@@ -29,8 +29,8 @@ const char* error_name(std::uint8_t error);  // the number's name ("CRC error");
 
 // X-series control table (XM430 and kin). EEPROM (below 64) can be written only with the torque off.
 constexpr std::uint16_t kModelNumber = 0, kFirmwareVersion = 6, kId = 7, kBaudRate = 8, kOperatingMode = 11,
-                        kVelocityLimit = 44, kTorqueEnable = 64, kHardwareErrorStatus = 70, kGoalVelocity = 104,
-                        kGoalPosition = 116, kPresentVelocity = 128, kPresentPosition = 132;
+                        kVelocityLimit = 44, kTorqueEnable = 64, kHardwareErrorStatus = 70, kBusWatchdog = 98,
+                        kGoalVelocity = 104, kGoalPosition = 116, kPresentVelocity = 128, kPresentPosition = 132;
 constexpr std::uint8_t kVelocityMode = 1, kPositionMode = 3, kExtendedPositionMode = 4;
 
 // Units: velocity 0.229 rpm a unit; position 4096 ticks a revolution.
@@ -105,6 +105,8 @@ class Decoder {
 // In velocity mode with the torque on, advance() integrates Present Position from Goal Velocity (at once: the
 // profile acceleration is not modelled), unless set_present() has taken the servo over (hardware in the loop).
 // Only velocity mode moves: the other modes are stored, not modelled.
+// Bus Watchdog (98, RAM, units of 20 ms; 0 off): a servo that gets no instruction packet for longer stops (Goal
+// Velocity 0), Bus Watchdog reads 255 (the error) and Goal Velocity refuses writes until 0 is written to it.
 class Bus {
  public:
   explicit Bus(std::vector<int> ids, std::uint16_t model_number = 1020 /* XM430-W350 */,
@@ -122,7 +124,8 @@ class Bus {
   // Hardware in the loop: what the servo's encoder reads from now on (raw units), instead of integrating.
   void set_present(int id, std::int32_t position, std::int32_t velocity);
   void set_hardware_error(int id, std::uint8_t bits);  // Hardware Error Status; sets the alert bit in replies
-  long sync_writes() const { return sync_writes_; }    // Sync Write packets applied
+  bool watchdog_tripped(int id) const { return servo(id).table[kBusWatchdog] == 0xFF; }
+  long sync_writes() const { return sync_writes_; }  // Sync Write packets applied
   long crc_errors() const { return decoder_.crc_errors(); }
   long discarded() const { return decoder_.discarded(); }  // bytes skipped to the next header
 
@@ -131,6 +134,7 @@ class Bus {
     std::array<std::uint8_t, 256> table{};
     double position = 0;    // ticks, with the fraction the table's integer drops
     bool external = false;  // set_present() drives it
+    double silent = 0;      // s since its last instruction packet (the Bus Watchdog's count)
   };
   Servo& servo(int id);
   const Servo& servo(int id) const;

@@ -118,10 +118,14 @@ class MaestroBackend : public SerialServoBackend {
 // under torque; velocity mode has no position hold.
 class DynamixelBackend : public SerialServoBackend {
  public:
-  // reply_timeout 0: 20 ms plus twice the longest reply's time on the wire at baud.
+  // reply_timeout 0: 20 ms plus twice the longest reply's time on the wire at baud. watchdog: each servo's Bus
+  // Watchdog (address 98, rounded up to 20 ms; 0 off): a servo that hears nothing from the host for that long
+  // stops by itself, so a dead host or a pulled cable cannot leave the head turning at its last rate. The set-up
+  // clears a watchdog error left from before.
   DynamixelBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
                    std::vector<JointCapabilities> limits, int baud = 57600,
-                   std::chrono::milliseconds reply_timeout = std::chrono::milliseconds(0));
+                   std::chrono::milliseconds reply_timeout = std::chrono::milliseconds(0),
+                   std::chrono::milliseconds watchdog = std::chrono::milliseconds(100));
   ~DynamixelBackend() override;
   void write(const std::vector<JointCommand>& commands) override;
   std::vector<JointState> read() override;
@@ -145,6 +149,8 @@ class DynamixelBackend : public SerialServoBackend {
   std::vector<std::int32_t> goal_;   // per joint, raw, last sent
   std::chrono::milliseconds reply_timeout_;
   long crc_errors_ = 0;
+  std::uint8_t watchdog_units_ = 0;  // Bus Watchdog, 20 ms units (0 off)
+  bool rearm_ = false;               // stopped: the bus may have fallen silent past the watchdog since
 };
 
 // Sony VISCA PTZ cameras (EVI-D70) daisy-chained at addresses 1..7 on one RS-232 line at 9600 baud. Each joint is one
@@ -250,6 +256,10 @@ class EmulatorThread {
   // Velocity, a VISCA camera's positions; the others measure nothing of their own and ignore it).
   std::optional<JointCommand> decoded_command(const JointCalibration& joint) const;
   void report_state(const JointCalibration& joint, double position, double velocity);
+  // Hardware in the loop in lockstep: the device's own time (a Maestro's slewing, a Dynamixel's Bus Watchdog) runs
+  // on this clock (s) from now on instead of the steady clock. It must outlive the emulator. (Not the VISCA chain,
+  // whose line timing is the wall clock's.)
+  void follow_clock(const std::atomic<double>* seconds) { clock_ = seconds; }
 
   std::optional<int> mini_ssc_position(int servo) const;
   int maestro_target(int channel) const;
@@ -291,6 +301,7 @@ class EmulatorThread {
   visca::Chain visca_{1};
   int baud_ = 0;
   long bytes_taken_ = 0;
+  std::atomic<const std::atomic<double>*> clock_{nullptr};
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

@@ -22,6 +22,7 @@ struct ActuatorRig {
   std::vector<JointCalibration> joints;
   std::vector<LineFault> faults;  // injected between the backend and an emulated line (tests of what goes wrong)
   int retries = 2;                // a request whose answer was lost or garbled is sent again this often
+  double watchdog_ms = 100;       // a bus whose servos stop by themselves when the host falls silent (0: off)
   int line = 0;                   // where the file names the backend
   int joints_line = 0;            // where it maps the joints
   bool emulated() const { return port == "emulated"; }

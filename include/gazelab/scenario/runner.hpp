@@ -56,6 +56,9 @@ struct RunSummary {
     std::vector<std::pair<LineFault, FaultyTransport::Hits>> faults;
     std::map<std::string, long> host, device;
     std::string rest;
+    // A run the line stopped, in simulation: the head's fastest joint after it ran on for 0.5 s with what the
+    // emulated board made of it (at rest: about 0).
+    std::optional<double> top_speed_after_deg_s;
   };
   std::optional<Line> line;
   // Faults in sensing (JSON, summary.json's sensing section): those injected and what each hit, what the guard
