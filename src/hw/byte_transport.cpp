@@ -44,7 +44,9 @@ class SerialPortTransport : public ByteTransport {
   }
   std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds timeout) override {
     std::vector<std::uint8_t> out(n);
-    const int got = sp_blocking_read(port_, out.data(), n, static_cast<unsigned>(timeout.count()));
+    // (libserialport's blocking read waits for ever on a timeout of 0: a 0 here is "what has come in by now")
+    const int got = timeout.count() > 0 ? sp_blocking_read(port_, out.data(), n, static_cast<unsigned>(timeout.count()))
+                                        : sp_nonblocking_read(port_, out.data(), n);
     if (got < 0) throw TransportError(name_ + ": read failed");
     out.resize(static_cast<size_t>(got));
     return out;

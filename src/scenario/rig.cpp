@@ -1,7 +1,6 @@
 #include "gazelab/scenario/rig.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "backends.hpp"
 #include "schema.hpp"
@@ -76,14 +75,8 @@ Schema<LineFault> fault_schema() {
                                                                     {"replies", LineFault::Direction::replies}})
       .number(
           "at", [](auto& f) -> double& { return f.at; }, 0.0, 1e6)
-      .custom(
-          "times",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, LineFault& f) {
-            const double v = c.r.checked(n, k, 1, 1000000);
-            if (v != std::floor(v)) c.r.fail(n, k, "a whole number of transfers");
-            f.times = static_cast<int>(v);
-          },
-          [](YAML::Emitter& out, const LineFault& f) { out << f.times; })
+      .number(
+          "times", [](auto& f) -> int& { return f.times; }, 1, 1000000)
       .number(
           "seconds", [](auto& f) -> double& { return f.seconds; }, 0.0, 3600.0, true);
   return s;
@@ -123,14 +116,8 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
         });
   s.number(
        "update_period", [](auto& a) -> double& { return a.update_period; }, 0.0, 1.0, true)
-      .custom(
-          "retries",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, ActuatorRig& a) {
-            const double v = c.r.checked(n, k, 0, 10);
-            if (v != std::floor(v)) c.r.fail(n, k, "a whole number");
-            a.retries = static_cast<int>(v);
-          },
-          [](YAML::Emitter& out, const ActuatorRig& a) { out << a.retries; })
+      .number(
+          "retries", [](auto& a) -> int& { return a.retries; }, 0, 10)
       .list("faults", [](auto& a) -> std::vector<LineFault>& { return a.faults; }, fault_schema(), {"fault", "at"})
       .custom(
           "joints",

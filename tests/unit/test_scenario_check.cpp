@@ -133,6 +133,55 @@ TEST(Rig, UnknownBackendIsNamed) {
       << p.output;
 }
 
+TEST(Rig, FaultsAreForAnEmulatedLineAndEachKeyIsChecked) {
+  const auto dir = test::scratch_dir("rig-faults");
+  const std::string path = data_dir().string() + "/scenarios/babybot_track.yaml";
+  auto check = [&](const std::string& port, const std::string& faults) {
+    std::ofstream(dir / "rig.yaml") << "head: babybot\nactuators:\n  type: dynamixel\n  port: " << port
+                                    << "\n  baud: 1000000\n  joints: {neck_pan: {id: 1}}\n  faults: " << faults
+                                    << "\ncameras: sim\n";
+    return test::run_gazelab("check " + path + " --rig " + (dir / "rig.yaml").string());
+  };
+  const std::string file = (dir / "rig.yaml").string();
+  auto p = check("emulated", "[{fault: melt, at: 1}]");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find(file + ":7: actuators.faults[0].fault: expected drop, corrupt"), std::string::npos)
+      << p.output;
+  p = check("/dev/ttyUSB9", "[{fault: drop, at: 1}]");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find(file + ":7: actuators.faults: faults are injected on an emulated line only"),
+            std::string::npos)
+      << p.output;
+  p = check("emulated", "[{fault: stall, on: replies, at: 1}]");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("actuators.faults[0].on: a stall cuts the line both ways"), std::string::npos) << p.output;
+  p = check("emulated", "[{fault: drop, at: 1, times: 1.5}]");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("actuators.faults[0].times: expected a whole number"), std::string::npos) << p.output;
+  // The twin: a good one loads, with its line.
+  const Rig rig = [&] {
+    check("emulated", "[{fault: corrupt, on: replies, at: 2.5, times: 3}]");
+    return load_rig(dir / "rig.yaml");
+  }();
+  ASSERT_EQ(rig.actuators.faults.size(), 1u);
+  EXPECT_EQ(describe(rig.actuators.faults[0]), "corrupt 3 replies from 2.5 s");
+  EXPECT_EQ(rig.actuators.faults[0].line, 7);
+}
+
+TEST(Scenario, SensingFaultsNameACameraOfTheHead) {
+  const std::string path = data_dir().string() + "/scenarios/uc9_pendulum_watch.yaml";
+  const auto p = test::run_gazelab("check " + path + " --set \"faults=[{fault: freeze, camera: nose, at: 1}]\"");
+  EXPECT_EQ(p.exit_code, 2) << p.output;
+  EXPECT_NE(p.output.find("faults[0].camera: head uc9 has no camera 'nose' (cameras: left_eye, right_eye)"),
+            std::string::npos)
+      << p.output;
+  const Scenario s = load_scenario(path, {"faults=[{fault: stop, camera: right_eye, at: 1, seconds: 2}]"});
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].kind, SensingFault::Kind::stop);
+  EXPECT_EQ(s.faults[0].camera, "right_eye");
+  EXPECT_DOUBLE_EQ(s.faults[0].seconds, 2.0);
+}
+
 }  // namespace
 }  // namespace gazelab
 

@@ -22,7 +22,8 @@ class ByteTransport {
   virtual ~ByteTransport() = default;
   // Writes every byte or throws TransportError (a closed or failed line).
   virtual void write(std::span<const std::uint8_t> bytes) = 0;
-  // Reads exactly n bytes, or fewer when timeout passes first; throws TransportError when the line is gone.
+  // Reads exactly n bytes, or fewer when timeout passes first (0: what has come in by now, without waiting); throws
+  // TransportError when the line is gone.
   virtual std::vector<std::uint8_t> read(size_t n, std::chrono::milliseconds timeout) = 0;
   virtual std::string describe() const = 0;
 };
