@@ -12,6 +12,12 @@ std::string seconds_text(double s) {
   return b;
 }
 
+// seconds from now on the steady clock
+std::chrono::steady_clock::time_point later(double seconds) {
+  return std::chrono::steady_clock::now() +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 }  // namespace
 
 std::string fault_name(LineFault::Kind kind) {
@@ -79,9 +85,7 @@ bool FaultyTransport::stalled(double t, size_t bytes) {
     const LineFault& f = faults_[i];
     if (f.kind != LineFault::Kind::stall || t < f.at - 1e-9) continue;
     // Its length is wall time: in lockstep the run's clock stands still while a backend waits out the stall.
-    if (!stall_ends_[i])
-      stall_ends_[i] =
-          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(f.seconds));
+    if (!stall_ends_[i]) stall_ends_[i] = later(f.seconds);
     if (Clock::now() < *stall_ends_[i]) {
       ++hits_[i].transfers;
       hits_[i].bytes += static_cast<long>(bytes);
@@ -115,13 +119,11 @@ void FaultyTransport::pass_down(std::span<const std::uint8_t> bytes) {
     return release_due();
   }
   line_->write(bytes);
-  forwarded_ += static_cast<long>(bytes.size());
 }
 
 void FaultyTransport::release_due() {
   while (!late_out_.empty() && late_out_.front().first <= Clock::now()) {
     line_->write(late_out_.front().second);
-    forwarded_ += static_cast<long>(late_out_.front().second.size());
     late_out_.pop_front();
   }
 }
@@ -165,9 +167,7 @@ void FaultyTransport::write(std::span<const std::uint8_t> bytes) {
       return pass_down(bytes);
     case LineFault::Kind::delay:
       // Held on the way (an adapter's buffer): the writer goes on, the bytes and all behind them arrive late.
-      late_out_.emplace_back(
-          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(f.seconds)),
-          std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+      late_out_.emplace_back(later(f.seconds), std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
       return;
     default:
       return pass_down(bytes);
@@ -218,8 +218,7 @@ std::vector<std::uint8_t> FaultyTransport::read(size_t n, std::chrono::milliseco
         ready_.insert(ready_.end(), chunk.begin(), chunk.end());
         break;
       case LineFault::Kind::delay: {
-        const auto when =
-            Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(f.seconds));
+        const auto when = later(f.seconds);
         for (std::uint8_t b : chunk) late_.emplace_back(when, b);
         break;
       }

@@ -218,7 +218,6 @@ DynamixelBackend::DynamixelBackend(std::unique_ptr<ByteTransport> transport, std
   if (watchdog.count() < 0 || watchdog.count() > 127 * 20)
     throw std::invalid_argument("a Dynamixel Bus Watchdog runs 0 (off) to 2540 ms");
   watchdog_units_ = static_cast<std::uint8_t>((watchdog.count() + 19) / 20);
-  const std::uint8_t watchdog_units = watchdog_units_;
   // Torque off (EEPROM is writable only then), velocity mode, no watchdog error, no motion, torque on, the
   // watchdog; then the Velocity Limit.
   for (const auto& j : joints_) {
@@ -227,11 +226,10 @@ DynamixelBackend::DynamixelBackend(std::unique_ptr<ByteTransport> transport, std
     const auto zero = le32(0);
     transact(dynamixel::write(id, kTorqueEnable, std::span(&off, 1)), {id}, 0, "Torque Enable off");
     transact(dynamixel::write(id, kOperatingMode, std::span(&mode, 1)), {id}, 0, "Operating Mode = velocity");
-    transact(dynamixel::write(id, kBusWatchdog, std::span(&off, 1)), {id}, 0, "Bus Watchdog = 0 (clear)");
+    set_watchdog(id, 0);
     transact(dynamixel::write(id, kGoalVelocity, zero), {id}, 0, "Goal Velocity = 0");
     transact(dynamixel::write(id, kTorqueEnable, std::span(&on, 1)), {id}, 0, "Torque Enable on");
-    if (watchdog_units > 0)
-      transact(dynamixel::write(id, kBusWatchdog, std::span(&watchdog_units, 1)), {id}, 0, "Bus Watchdog");
+    if (watchdog_units_ > 0) set_watchdog(id, watchdog_units_);
     const auto reply = transact(dynamixel::read(id, kVelocityLimit, 4), {id}, 4, "Read Velocity Limit");
     limit_.push_back(std::clamp(int32_at(reply[0].data(), 0), 0, 1023));
     goal_.push_back(0);
@@ -318,6 +316,11 @@ std::vector<dynamixel::Packet> DynamixelBackend::transact_once(const dynamixel::
   return got;
 }
 
+void DynamixelBackend::set_watchdog(std::uint8_t id, std::uint8_t units) {
+  transact(dynamixel::write(id, dynamixel::kBusWatchdog, std::span(&units, 1)), {id}, 0,
+           units ? "Bus Watchdog" : "Bus Watchdog = 0 (clear)");
+}
+
 void DynamixelBackend::send_goals() {
   std::vector<std::pair<std::uint8_t, dynamixel::Bytes>> entries;
   for (size_t i = 0; i < joints_.size(); ++i) {
@@ -333,11 +336,10 @@ void DynamixelBackend::write(const std::vector<JointCommand>& commands) {
     // After a stop the host may have been silent long enough for the watchdog to bite, and a servo in its error
     // takes no goal: cleared, and set again, before the next ones.
     rearm_ = false;
-    const std::uint8_t off = 0;
     for (const auto& j : joints_) {
       const auto id = static_cast<std::uint8_t>(j.cal.channel);
-      transact(dynamixel::write(id, dynamixel::kBusWatchdog, std::span(&off, 1)), {id}, 0, "Bus Watchdog = 0 (clear)");
-      transact(dynamixel::write(id, dynamixel::kBusWatchdog, std::span(&watchdog_units_, 1)), {id}, 0, "Bus Watchdog");
+      set_watchdog(id, 0);
+      set_watchdog(id, watchdog_units_);
     }
   }
   for (const auto& c : commands) {

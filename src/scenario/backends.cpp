@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gazelab/core/error.hpp"
 #include "gazelab/hw/byte_transport.hpp"
 #include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
@@ -12,22 +13,11 @@
 namespace gazelab::detail {
 namespace {
 
-std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, EmulatorThread::Kind kind,
-                                         std::uint64_t seed) {
+std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, std::uint64_t seed) {
   if (!rig.actuators.emulated()) return open_serial_port(rig.actuators.port, rig.actuators.baud);
   auto pty = PtyPair::open();
   c.line = pty.host.get();
-  if (kind == EmulatorThread::Kind::dynamixel) {
-    std::vector<int> ids;  // a bus of exactly the servos the rig maps
-    for (const auto& j : rig.actuators.joints) ids.push_back(j.channel);
-    c.board = std::make_unique<EmulatorThread>(std::move(pty.device), dynamixel::Bus(ids));
-  } else if (kind == EmulatorThread::Kind::visca) {
-    int cameras = 1;  // a daisy chain numbers its cameras 1..n: as many as the highest address the rig maps
-    for (const auto& j : rig.actuators.joints) cameras = std::max(cameras, j.channel);
-    c.board = std::make_unique<EmulatorThread>(std::move(pty.device), visca::Chain(cameras), rig.actuators.baud);
-  } else {
-    c.board = std::make_unique<EmulatorThread>(kind, std::move(pty.device), rig.actuators.device.value_or(12));
-  }
+  c.board = emulate_board(rig, std::move(pty.device), rig.actuators.baud);
   if (rig.actuators.faults.empty()) return std::move(pty.host);
   auto faulty = std::make_unique<FaultyTransport>(std::move(pty.host), rig.actuators.faults, seed);
   c.faults = faulty.get();
@@ -36,10 +26,10 @@ std::unique_ptr<ByteTransport> open_line(const Rig& rig, SerialConnection& c, Em
 
 // Opens the board's line and puts the backend make_backend builds on it.
 template <class Make>
-auto on_line(EmulatorThread::Kind kind, Make make_backend) {
-  return [kind, make_backend](const Rig& rig, const std::vector<JointCapabilities>& limits, std::uint64_t seed) {
+auto on_line(Make make_backend) {
+  return [make_backend](const Rig& rig, const std::vector<JointCapabilities>& limits, std::uint64_t seed) {
     SerialConnection c;
-    c.backend = make_backend(open_line(rig, c, kind, seed), rig, limits);
+    c.backend = make_backend(open_line(rig, c, seed), rig, limits);
     c.backend->set_retries(rig.actuators.retries);
     return c;
   };
@@ -57,7 +47,8 @@ std::vector<ActuatorBackend> build_backends() {
                .per_degree = 1.0 / 0.37,
                .bauds = {2400, 9600},
                .drives_simulation = true,
-               .connect = on_line(EmulatorThread::Kind::mini_ssc, [](auto line, const Rig& rig, const auto& limits) {
+               .emulator = EmulatorThread::Kind::mini_ssc,
+               .connect = on_line([](auto line, const Rig& rig, const auto& limits) {
                  return std::make_unique<MiniSscBackend>(std::move(line), rig.actuators.joints, limits);
                })});
   b.push_back({.name = "maestro",
@@ -69,7 +60,8 @@ std::vector<ActuatorBackend> build_backends() {
                .per_degree = 10.0,
                .device_numbers = true,
                .drives_simulation = true,
-               .connect = on_line(EmulatorThread::Kind::maestro, [](auto line, const Rig& rig, const auto& limits) {
+               .emulator = EmulatorThread::Kind::maestro,
+               .connect = on_line([](auto line, const Rig& rig, const auto& limits) {
                  return std::make_unique<MaestroBackend>(std::move(line), rig.actuators.joints, limits,
                                                          rig.actuators.device);
                })});
@@ -86,7 +78,8 @@ std::vector<ActuatorBackend> build_backends() {
                .bauds = {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000},  // Baud Rate (8) 0..7
                .watchdog = true,
                .drives_simulation = true,
-               .connect = on_line(EmulatorThread::Kind::dynamixel, [](auto line, const Rig& rig, const auto& limits) {
+               .emulator = EmulatorThread::Kind::dynamixel,
+               .connect = on_line([](auto line, const Rig& rig, const auto& limits) {
                  return std::make_unique<DynamixelBackend>(
                      std::move(line), rig.actuators.joints, limits, rig.actuators.baud, std::chrono::milliseconds(0),
                      std::chrono::milliseconds(std::lround(rig.actuators.watchdog_ms)));
@@ -106,7 +99,8 @@ std::vector<ActuatorBackend> build_backends() {
                .axes = true,
                .bauds = {9600},  // the D70's RS-232 rate
                .drives_simulation = true,
-               .connect = on_line(EmulatorThread::Kind::visca, [](auto line, const Rig& rig, const auto& limits) {
+               .emulator = EmulatorThread::Kind::visca,
+               .connect = on_line([](auto line, const Rig& rig, const auto& limits) {
                  // An emulator answers when the scheduler lets it run: on a busy machine that can take longer than
                  // a camera ever does, so an emulated line waits up to 2 s; a real one the line's and the camera's
                  // time.
@@ -137,6 +131,32 @@ const std::vector<CameraSource>& camera_sources() {
       {.name = "video", .summary = "video files or image sequences (%06d.png)", .list_key = "files"}};
   return c;
 }
+
+}  // namespace gazelab::detail
+
+namespace gazelab {
+
+std::unique_ptr<EmulatorThread> emulate_board(const Rig& rig, std::unique_ptr<PtyTransport> device, int visca_baud) {
+  const auto kind = detail::actuator_backend(rig.actuators.type).emulator;
+  if (!kind)
+    throw ConfigError(rig.file.string(), rig.actuators.line, "actuators.type",
+                      "the " + rig.actuators.type + " backend has no emulator");
+  if (*kind == EmulatorThread::Kind::dynamixel) {
+    std::vector<int> ids;  // a bus of exactly the servos the rig maps
+    for (const auto& j : rig.actuators.joints) ids.push_back(j.channel);
+    return std::make_unique<EmulatorThread>(std::move(device), dynamixel::Bus(ids));
+  }
+  if (*kind == EmulatorThread::Kind::visca) {
+    int cameras = 1;  // a daisy chain numbers its cameras 1..n: as many as the highest address the rig maps
+    for (const auto& j : rig.actuators.joints) cameras = std::max(cameras, j.channel);
+    return std::make_unique<EmulatorThread>(std::move(device), visca::Chain(cameras), visca_baud);
+  }
+  return std::make_unique<EmulatorThread>(*kind, std::move(device), rig.actuators.device.value_or(12));
+}
+
+}  // namespace gazelab
+
+namespace gazelab::detail {
 
 const ActuatorBackend& actuator_backend(const std::string& name) {
   return named(actuator_backends(), name, "actuator backend");

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct ActuatorBackend {
   bool watchdog = false;  // its servos take a bus watchdog (watchdog_ms)
   // Its emulator's decoded positions can drive the simulated head (hardware in the loop).
   bool drives_simulation = false;
+  std::optional<EmulatorThread::Kind> emulator = std::nullopt;  // what answers on an emulated port
   // Opens the line (a real port, or the emulator on a pty, through the rig's faults if it has any: seed picks the
   // bits they flip) and the backend on it.
   std::function<SerialConnection(const Rig&, const std::vector<JointCapabilities>& limits, std::uint64_t seed)>

@@ -15,6 +15,7 @@
 #include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
+#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "test_support.hpp"
 
@@ -207,19 +208,7 @@ std::vector<std::string> out_of_limits(const Outcome& o) {
   const auto limits = read_urdf_limits(o.scenario.head.urdf);
   auto pty = PtyPair::open();
   const auto& a = o.rig.actuators;
-  std::unique_ptr<EmulatorThread> board;
-  if (a.type == "dynamixel") {
-    std::vector<int> ids;
-    for (const auto& j : a.joints) ids.push_back(j.channel);
-    board = std::make_unique<EmulatorThread>(std::move(pty.device), dynamixel::Bus(ids));
-  } else if (a.type == "visca") {
-    int cameras = 1;
-    for (const auto& j : a.joints) cameras = std::max(cameras, j.channel);
-    board = std::make_unique<EmulatorThread>(std::move(pty.device), visca::Chain(cameras), 0);
-  } else {
-    board = std::make_unique<EmulatorThread>(
-        a.type == "maestro" ? EmulatorThread::Kind::maestro : EmulatorThread::Kind::mini_ssc, std::move(pty.device));
-  }
+  const auto board = emulate_board(o.rig, std::move(pty.device), 0);  // its replies at once: nobody waits for them
   std::vector<std::string> bad;
   std::istringstream lines(o.sent);
   std::string text;

@@ -67,7 +67,6 @@ class FaultyTransport : public ByteTransport {
   const std::vector<Write>& writes() const { return writes_; }
   // sent() one write a line: the time, then the bytes in hex ("0.5225 FF 00 7F"): the wire as the backend drove it.
   std::string sent_text() const;
-  long forwarded() const { return forwarded_; }  // bytes that went on down the line
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -88,7 +87,6 @@ class FaultyTransport : public ByteTransport {
   Clock::time_point made_ = Clock::now();
   std::vector<std::uint8_t> sent_;
   std::vector<Write> writes_;
-  long forwarded_ = 0;
   std::deque<std::uint8_t> ready_;                                                // brought in, not yet read
   std::deque<std::pair<Clock::time_point, std::uint8_t>> late_;                   // delayed replies, when they arrive
   std::deque<std::pair<Clock::time_point, std::vector<std::uint8_t>>> late_out_;  // delayed commands, and after them

@@ -136,6 +136,7 @@ class DynamixelBackend : public SerialServoBackend {
 
  private:
   void send_goals();
+  void set_watchdog(std::uint8_t id, std::uint8_t units);  // Bus Watchdog, 20 ms units (0: off, and clears an error)
   // Sends a request and collects one status packet from each of ids, in that order; throws TransportError. An
   // answer lost or garbled on the line (no answer in time, a bad CRC, a packet from another ID, a servo that saw a
   // bad CRC) is asked for again, as often as set_retries says (twice by default), after what is left on the line is

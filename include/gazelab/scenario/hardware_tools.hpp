@@ -23,6 +23,11 @@ struct SerialConnection {
 // which bits the rig's injected faults flip.
 SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, std::uint64_t seed = 1);
 
+// The emulator of a rig's board, on the device end of a pty, as a rig with port: emulated gets it: a Dynamixel bus
+// of exactly the servos the rig maps, a VISCA chain of as many cameras as the highest address it maps (its replies
+// as a line at visca_baud brings them; 0: at once), a Mini SSC or a Maestro. ConfigError for a backend without one.
+std::unique_ptr<EmulatorThread> emulate_board(const Rig& rig, std::unique_ptr<PtyTransport> device, int visca_baud);
+
 // Opens the rig's port and asks the board what it can tell (Maestro: errors and positions; the Mini SSC II never
 // answers). Writes a report to out; throws TransportError or ConfigError.
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out);
