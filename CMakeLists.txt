@@ -38,6 +38,18 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+# The viewer (gazelab view) needs a window: GLFW and desktop GL, and libcsv to read a finished run's log. Without
+# them the rest builds as before and `view` says what it lacks.
+find_package(glfw3 3.3 QUIET)
+find_package(OpenGL QUIET COMPONENTS OpenGL)
+find_path(CSV_INCLUDE_DIR csv.h)
+find_library(CSV_LIBRARY csv)
+if(glfw3_FOUND AND TARGET OpenGL::GL AND CSV_INCLUDE_DIR AND CSV_LIBRARY)
+  set(GAZELAB_VIEW ON)
+else()
+  set(GAZELAB_VIEW OFF)
+  message(STATUS "gazelab view: off (needs libglfw3-dev, libgl-dev and libcsv-dev)")
+endif()
 
 # Where models/, scenarios/ and rigs/ live when no GAZELAB_DATA_DIR is set at run time.
 set(GAZELAB_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -7,7 +7,7 @@ target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
 
 add_library(gazelab_sim
   sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp
-  sim/disturbance.cpp sim/kinematics.cpp)
+  sim/disturbance.cpp sim/kinematics.cpp sim/view_canvas.cpp)
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
 add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp
@@ -37,6 +37,15 @@ target_link_libraries(gazelab_scenario
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(gazelab_scenario PUBLIC GAZELAB_DATA_DIR="${GAZELAB_DATA_DIR}")
 
+if(GAZELAB_VIEW)
+  add_library(gazelab_view view/viewer.cpp view/playback.cpp view/view_parts.cpp view/window.cpp)
+  target_include_directories(gazelab_view PRIVATE ${CSV_INCLUDE_DIR})
+  target_link_libraries(gazelab_view PUBLIC gazelab_scenario PRIVATE glfw OpenGL::GL ${CSV_LIBRARY} opencv_imgproc
+    opencv_imgcodecs opencv_videoio Threads::Threads)
+  target_compile_definitions(gazelab_view PUBLIC GAZELAB_VIEW=1)
+endif()
+
 add_executable(gazelab app/main.cpp)
-target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 nlohmann_json::nlohmann_json
+  $<$<BOOL:${GAZELAB_VIEW}>:gazelab_view>)
 set_target_properties(gazelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,6 +21,9 @@
 #include "gazelab/scenario/scenario.hpp"
 #include "gazelab/scenario/suite.hpp"
 #include "gazelab/scenario/sweep.hpp"
+#ifdef GAZELAB_VIEW
+#include "gazelab/view/viewer.hpp"
+#endif
 
 namespace fs = std::filesystem;
 using namespace gazelab;
@@ -121,6 +124,26 @@ int main(int argc, char** argv) {
   run->add_option("--out", out, "run folder to create (default: runs/NAME-DATE-TIME)");
   bool no_report = false;
   run->add_flag("--no-report", no_report, "skip metrics.json, the pictures and report.html");
+  CLI::App* view = app.add_subcommand(
+      "view", "watch a scenario run in a window (the run folder is run's), or play a finished run folder");
+  view->add_option("scenario", in.scenario, "scenario YAML file, or a run folder to play")->required();
+  view->add_option("--rig", in.rig, "rig file (default: the scenario's rig, else rigs/sim.yaml)");
+  view->add_option("--set", in.sets, "override a scenario key: key.path=value (repeatable)");
+  view->add_option("--seed", in.seed, "random seed (overrides the scenario's)")->check(kSeed);
+  view->add_option("--out", out, "run folder to create (default: runs/NAME-DATE-TIME)");
+  view->add_flag("--no-report", no_report, "skip metrics.json, the pictures and report.html");
+  long view_frames = -1;
+  std::string screenshot;
+  CLI::Option* frames_opt = view->add_option("--frames", view_frames,
+                                             "show this many frames (or up to the run's end) as fast as they come, "
+                                             "then exit")
+                                ->check(CLI::Range(0L, 100000000L));
+  view->add_option("--screenshot", screenshot, "with --frames: save the window here (PNG) before exit")
+      ->needs(frames_opt);
+  bool view_maps = false;
+  view->add_flag("--maps", view_maps,
+                 "start with the tracker's inner pictures (saliency maps) in place of the "
+                 "camera images; key m toggles them");
   CLI::App* check = app.add_subcommand("check", "validate a scenario and its rig without running");
   add_inputs(check);
   std::string run_dir;
@@ -251,6 +274,33 @@ int main(int argc, char** argv) {
                 << "\n";
       return 0;
     }
+    if (view->parsed()) {
+#ifdef GAZELAB_VIEW
+      ViewOptions vo{.out_dir = {},
+                     .next_out_dir = {},
+                     .report = !no_report,
+                     .frames = view_frames,
+                     .screenshot = screenshot,
+                     .maps = view_maps,
+                     .interrupt = &interrupted};
+      if (fs::is_directory(in.scenario)) {
+        if (!in.rig.empty() || !in.sets.empty() || in.seed >= 0 || !out.empty())
+          throw ConfigError(in.scenario, 0, "",
+                            "a run folder plays as it was recorded: no --rig, --set, --seed or --out");
+        return view_run(in.scenario, vo);
+      }
+      auto [scenario, rig] = load(in);
+      if (!out.empty() && fs::exists(out)) throw ConfigError(out, 0, "--out", "run folder already exists");
+      if (out.empty()) reserved = out = default_run_dir(scenario.name);
+      vo.out_dir = out;
+      vo.next_out_dir = [&] { return create_fresh_dir(out); };
+      return view_scenario(scenario, rig, vo);
+#else
+      throw ConfigError("view", 0, "",
+                        "this gazelab was built without its viewer (it needs libglfw3-dev, libgl-dev "
+                        "and libcsv-dev when it is configured)");
+#endif
+    }
     auto [scenario, rig] = load(in);
     if (check->parsed()) {
       std::cout << in.scenario << ": ok (" << scenario.name << ", head " << scenario.head.name << ", "
@@ -277,6 +327,12 @@ int main(int argc, char** argv) {
     release(reserved);
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;
+#ifdef GAZELAB_VIEW
+  } catch (const NoDisplay& e) {
+    release(reserved);
+    std::cerr << "gazelab view: " << e.what() << "\n";
+    return kBadInput;
+#endif
   } catch (const std::exception& e) {
     release(reserved);
     std::cerr << "error: " << e.what() << "\n";

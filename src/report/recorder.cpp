@@ -96,25 +96,28 @@ void Recorder::write(const LogRow& row) {
   std::fputs(line_.c_str(), csv_);
 }
 
+cv::Mat marked(const Frame& frame, const Target* estimate) {
+  cv::Mat tile = frame.image.clone();
+  // Markers scale with the image so they read at 160x120 and at 640x480.
+  const int size = std::max(5, tile.cols / 20);
+  const auto& K = frame.K;
+  cv::drawMarker(tile, cv::Point(cvRound(K.cx), cvRound(K.cy)), {255, 0, 0}, cv::MARKER_CROSS, size, 1);
+  if (frame.truth && frame.truth->in_view) {
+    const auto& p = frame.truth->pixel;
+    cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 200, 0}, cv::MARKER_CROSS, size, 1);
+  }
+  if (estimate && estimate->valid) {
+    const auto& p = estimate->pixel;
+    cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 0, 255}, cv::MARKER_TILTED_CROSS, size, 1);
+  }
+  return tile;
+}
+
 void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates) {
   if (!video_ || frames.empty()) return;
   std::vector<cv::Mat> tiles;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    cv::Mat tile = frames[i].image.clone();
-    // Markers scale with the image so they read at 160x120 and at 640x480.
-    const int size = std::max(5, tile.cols / 20);
-    const auto& K = frames[i].K;
-    cv::drawMarker(tile, cv::Point(cvRound(K.cx), cvRound(K.cy)), {255, 0, 0}, cv::MARKER_CROSS, size, 1);
-    if (frames[i].truth && frames[i].truth->in_view) {
-      const auto& p = frames[i].truth->pixel;
-      cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 200, 0}, cv::MARKER_CROSS, size, 1);
-    }
-    if (i < estimates.size() && estimates[i].valid) {
-      const auto& p = estimates[i].pixel;
-      cv::drawMarker(tile, cv::Point(cvRound(p.x()), cvRound(p.y())), {0, 0, 255}, cv::MARKER_TILTED_CROSS, size, 1);
-    }
-    tiles.push_back(tile);
-  }
+  for (size_t i = 0; i < frames.size(); ++i)
+    tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
   cv::Mat side;
   cv::hconcat(tiles, side);
   if (!writer_) {

@@ -456,6 +456,18 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     }
   };
 
+  // The observer's end comes before the world's, however run_in leaves (it is declared after the world).
+  struct EndObserver {
+    const std::function<void()>& on_end;
+    ~EndObserver() {
+      if (!on_end) return;
+      try {
+        on_end();
+      } catch (...) {  // an observer's clean-up does not hide why the run ended
+      }
+    }
+  } end_observer{options.on_end};
+
   const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
   std::string note;
   long steps = 0;
@@ -610,7 +622,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       clock.lap("log");
       recorder.video_frame(images, targets);
       clock.lap("video");
-      if (options.on_frame) options.on_frame({row, joints, images, targets, extra});
+      if (options.on_frame)
+        options.on_frame({row, joints, images, targets, extra, sim ? &sim->world : nullptr, &perception.dominant()});
       if (k == frames / 2) {  // one frame of the dominant tracker's inner pictures, for the report
         const Frame& frame = images[perception.dominant_index()];
         if (auto* di = dynamic_cast<const DemocraticTracker*>(&perception.dominant()))

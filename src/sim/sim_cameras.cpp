@@ -85,6 +85,7 @@ Frame SimCameras::render(size_t index, double t) { return draw(index, t, true); 
 Frame SimCameras::draw(size_t index, double t, bool update_geoms) {
   mjModel* m = world_.model();
   mjData* d = world_.data();
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->context);  // another context's buffer (the viewer's) may be bound
   gl_->camera.fixedcamid = ids_[index];
   if (update_geoms) {
     mjv_updateScene(m, d, &gl_->option, nullptr, &gl_->camera, mjCAT_ALL, &gl_->scene);
@@ -114,6 +115,7 @@ std::vector<Frame> SimCameras::grab(double t) {
   // The eyes side by side in one off-screen buffer and one readback: on a software renderer the wait for the
   // pixels costs about as much as drawing them, so one wait per instant instead of one per eye.
   mjData* d = world_.data();
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->context);
   for (int i = 0; i < n; ++i) {
     gl_->camera.fixedcamid = ids_[i];
     if (i == 0)

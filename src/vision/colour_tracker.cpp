@@ -65,6 +65,17 @@ std::vector<std::string> ColourTracker::diagnostic_names() const {
 
 std::vector<double> ColourTracker::diagnostics() const { return {distance_, double(pixels_), double(state_)}; }
 
+std::vector<std::pair<std::string, cv::Mat>> ColourTracker::maps() const {
+  if (working_.empty()) return {};
+  const cv::Mat mask = segmented_.clone();
+  if (!sampler_) return {{"working", working_.clone()}, {"segmented", mask}};
+  std::vector<std::pair<std::string, cv::Mat>> out{{"cortical", working_.clone()},
+                                                   {"retina", sampler_->to_cartesian(working_)}};
+  if (!mask.empty())
+    out.insert(out.end(), {{"segmented (cortical)", mask}, {"segmented", sampler_->to_cartesian(mask)}});
+  return out;
+}
+
 void ColourTracker::prepare(const cv::Mat& image) {
   if (image.type() != CV_8UC3) throw std::invalid_argument("colour tracker: expected a BGR 8-bit image");
   if (image.size() != frame_size_) {

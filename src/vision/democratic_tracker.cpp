@@ -183,6 +183,19 @@ std::vector<std::string> DemocraticTracker::diagnostic_names() const {
   return {"rel_motion", "rel_color", "rel_shape", "rel_prediction", "result_max"};
 }
 
+std::vector<std::pair<std::string, cv::Mat>> DemocraticTracker::maps() const {
+  std::vector<std::pair<std::string, cv::Mat>> out;
+  auto add = [&](const char* name, const cv::Mat& m) {
+    if (m.empty()) return;
+    cv::Mat m8;
+    m.convertTo(m8, CV_8U, 255.0);
+    out.emplace_back(name, m8);
+  };
+  for (int c = 0; c < 4; ++c) add(kCueNames[c], saliency_[c]);
+  add("result", result_);
+  return out;
+}
+
 std::vector<double> DemocraticTracker::diagnostics() const {
   return {reliability_[motion], reliability_[color], reliability_[shape], reliability_[prediction], result_max_};
 }

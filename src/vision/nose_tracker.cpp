@@ -243,6 +243,12 @@ Target NoseTracker::track(const Frame& frame) {
   return target;
 }
 
+std::vector<std::pair<std::string, cv::Mat>> NoseTracker::maps() const {
+  auto out = stages();
+  std::erase_if(out, [](const auto& stage) { return stage.second.empty(); });
+  return out;
+}
+
 std::vector<std::pair<std::string, cv::Mat>> NoseTracker::stages() const {
   std::vector<std::pair<std::string, cv::Mat>> out;
   cv::Mat window;

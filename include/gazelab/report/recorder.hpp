@@ -31,6 +31,10 @@ struct LogRow {
   std::vector<double> extra;                             // the extra columns, in their order
 };
 
+// A copy of a frame with the video's markers: the image centre (blue cross), the truth (green cross) and the
+// estimate (red tilted cross), where there are ones.
+cv::Mat marked(const Frame& frame, const Target* estimate);
+
 class Recorder {
  public:
   // joints: the logged joints, in column order; cameras: each camera's column prefix (the head's log_prefix:

@@ -18,13 +18,18 @@
 
 namespace gazelab {
 
+class World;
+class Tracker;
+
 // What the loop saw and did at one camera frame, for observers (tests, live metrics).
 struct FrameRecord {
-  const LogRow& row;                    // as written to log.csv (radians and pixels)
+  const LogRow& row;                    // what log.csv is written from (radians and pixels; the file has degrees)
   const std::vector<JointName>& roles;  // the order of row.command and row.position
   const std::vector<Frame>& frames;     // the cameras' images with ground truth
   const std::vector<Target>& targets;
   const std::vector<std::string>& extra_names;  // the names of row.extra
+  World* world = nullptr;            // the simulated world at this frame (none on real cameras), for drawing it
+  const Tracker* tracker = nullptr;  // the dominant camera's tracker, for its inner pictures
 };
 
 struct RunOptions {
@@ -34,6 +39,9 @@ struct RunOptions {
   bool report = false;        // build metrics.json, pictures and report.html at the end
   bool metrics_only = false;  // with report: metrics.json alone (sweep points)
   std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
+  // Called once when the loop is done (or failed), before the world and its renderer go: what an observer drew
+  // with them is freed here.
+  std::function<void()> on_end = nullptr;
   const std::atomic<bool>* interrupt = nullptr;  // set (Ctrl-C): rest pose, then a complete, shorter run folder
   // Fault injection for tests: at this simulated time an emulated board's line is cut (its pty end closes).
   double unplug_at = std::numeric_limits<double>::infinity();

@@ -88,6 +88,8 @@ class ColourTracker : public Tracker {
   // colour_state (0 bootstrapping, 1 tracking).
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics() const override;
+  // The working image and its segmentation (in log-polar mode the cortical ones and both mapped back to the retina).
+  std::vector<std::pair<std::string, cv::Mat>> maps() const override;
 
   // CV_32F hue_bins x sat_bins (rows = hue), normalised to sum 1 (all zero before any data). The object histogram is
   // the object model: the accumulated moving-pixel histogram restricted to its grown region.

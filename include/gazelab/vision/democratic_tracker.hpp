@@ -46,6 +46,8 @@ class DemocraticTracker : public Tracker {
   Target track(const Frame& frame) override;
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics() const override;
+  // The four cues' saliency maps and the result map (1.0 = 255).
+  std::vector<std::pair<std::string, cv::Mat>> maps() const override;
   // Sec. 4.2: a second eye's tracker that shares the dominant eye's object models (colour table, template).
   void share_models_from(const DemocraticTracker& other);
 

@@ -93,6 +93,8 @@ class NoseTracker : public Tracker {
   // nose_contour, nose_tip (Fig. 3). BGR or grey 8-bit; images of stages the frame did not reach are empty. Drawn
   // from the last frame's pixels, which the tracker shares with the caller's frame rather than copies.
   std::vector<std::pair<std::string, cv::Mat>> stages() const;
+  // The stages the last frame reached.
+  std::vector<std::pair<std::string, cv::Mat>> maps() const override;
 
   // The last frame's results.
   bool face_found() const { return face_found_; }

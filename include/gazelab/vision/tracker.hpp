@@ -1,7 +1,9 @@
 #pragma once
 // The interface every tracker implements: one image in, one target estimate out.
 
+#include <opencv2/core.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gazelab/core/camera.hpp"
@@ -19,6 +21,9 @@ class Tracker {
   // The loop tells trackers whether the head is still (no joint moving): motion cues such as temporal differencing
   // hold only then. Trackers that need no such cue ignore it.
   virtual void set_head_still(bool /*still*/) {}
+  // Its inner pictures after the last track(), by name (saliency maps, a segmentation), 8-bit grey or BGR, for
+  // the viewer; none for a tracker that has none.
+  virtual std::vector<std::pair<std::string, cv::Mat>> maps() const { return {}; }
 };
 
 }  // namespace gazelab

@@ -1,0 +1,259 @@
+// gazelab view under a virtual X server (Debian's xvfb-run): the window's own pixels, saved by --screenshot, show
+// the scene and every camera; the run folder it writes is run's, byte for byte; without a display it says so.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "gazelab/core/process.hpp"
+#include "gazelab/view/viewer.hpp"
+
+namespace fs = std::filesystem;
+using namespace gazelab;
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;  // the viewer's picture, and so the window's
+const std::string kPendulum = std::string(GAZELAB_DATA_DIR) + "/scenarios/uc9_pendulum.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gazelab_view_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+// gazelab with these arguments under its own X server: a display number from this test's pid, so that two tests
+// run side by side never meet on one (xvfb-run -a guesses and races).
+int gazelab_in_x(std::vector<std::string> args, std::string* output) {
+  std::vector<std::string> argv{"/usr/bin/xvfb-run",
+                                "-n",
+                                std::to_string(100 + getpid() % 20000),
+                                "-s",
+                                "-screen 0 " + std::to_string(kWidth) + "x" + std::to_string(kHeight) + "x24",
+                                GAZELAB_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_process({.argv = argv, .env = {}, .output = {}}, output);
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Grey-level standard deviation inside r: a uniform (blank) panel has 0; a rendered room or camera image tens.
+double spread(const cv::Mat& shot, const cv::Rect& r) {
+  cv::Mat grey;
+  cv::cvtColor(shot(r), grey, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(grey, mean, sd);
+  return sd[0];
+}
+
+// The middle of a panel, clear of the text drawn over its corners (status, help, camera names).
+cv::Rect middle(const cv::Rect& r) { return {r.x + r.width / 10, r.y + r.height / 4, r.width * 8 / 10, r.height / 2}; }
+
+// A rendered picture spreads its grey levels over tens of levels (the uc9 room's checkers, walls, the ball); the
+// window's clear colour and a panel's flat background have none. 8 levels leaves room for a dim scene.
+constexpr double kMinSpread = 8.0;
+
+::testing::AssertionResult shows_scene_and_cameras(const fs::path& screenshot, size_t cameras) {
+  const cv::Mat shot = cv::imread(screenshot.string());
+  if (shot.empty()) return ::testing::AssertionFailure() << "no screenshot at " << screenshot;
+  if (shot.cols != kWidth || shot.rows != kHeight)
+    return ::testing::AssertionFailure() << "screenshot is " << shot.cols << "x" << shot.rows;
+  const ViewLayout layout = live_layout(kWidth, kHeight, cameras);
+  if (layout.cameras.size() != cameras) return ::testing::AssertionFailure() << "layout has no panel per camera";
+  const double scene = spread(shot, middle(layout.scene));
+  if (scene < kMinSpread) return ::testing::AssertionFailure() << "scene panel blank (spread " << scene << ")";
+  for (size_t c = 0; c < cameras; ++c) {
+    const double s = spread(shot, middle(layout.cameras[c]));
+    if (s < kMinSpread) return ::testing::AssertionFailure() << "camera panel " << c << " blank (spread " << s << ")";
+  }
+  return ::testing::AssertionSuccess() << "scene spread " << scene;
+}
+
+}  // namespace
+
+TEST(Viewer, ScreenshotShowsTheSceneAndEachCamera) {
+  const fs::path shot = scratch("pendulum.png");
+  std::string out;
+  ASSERT_EQ(gazelab_in_x({"view", kPendulum, "--frames", "30", "--screenshot", shot.string(), "--no-report", "--out",
+                          scratch("run30").string()},
+                         &out),
+            0)
+      << out;
+  EXPECT_TRUE(shows_scene_and_cameras(shot, 2)) << out;
+  // The run folder holds the 30 frames shown and is complete (renamed from .partial).
+  EXPECT_TRUE(fs::is_regular_file(scratch("run30") / "summary.json"));
+}
+
+// Twin: before the first frame nothing is drawn, and the same check finds the panels blank.
+TEST(Viewer, ScreenshotBeforeAnyFrameIsBlank) {
+  const fs::path shot = scratch("none.png");
+  std::string out;
+  ASSERT_EQ(gazelab_in_x({"view", kPendulum, "--frames", "0", "--screenshot", shot.string(), "--no-report", "--out",
+                          scratch("run0").string()},
+                         &out),
+            0)
+      << out;
+  EXPECT_FALSE(shows_scene_and_cameras(shot, 2));
+}
+
+// The loop's data does not depend on being watched: view's log.csv is run's, byte for byte (lockstep).
+TEST(Viewer, LogIsByteIdenticalToRun) {
+  std::string out;
+  const std::vector<std::string> common{kPendulum, "--set", "duration=1.5", "--seed", "7", "--no-report"};
+  std::vector<std::string> run{"run"}, view{"view"}, other{"view"};
+  run.insert(run.end(), common.begin(), common.end());
+  view.insert(view.end(), common.begin(), common.end());
+  other.insert(other.end(), common.begin(), common.end());
+  run.insert(run.end(), {"--out", scratch("by_run").string()});
+  view.insert(view.end(), {"--frames", "1000000", "--out", scratch("by_view").string()});
+  // Twin: the same comparison tells a run of another scenario apart (the ball's swing 30 px instead of 40).
+  other.insert(other.end(), {"--frames", "1000000", "--set", "stimulus.amplitude_px=30", "--out",
+                             scratch("by_view_other").string()});
+  ASSERT_EQ(run_process({.argv =
+                             [&] {
+                               std::vector<std::string> a{GAZELAB_BINARY};
+                               a.insert(a.end(), run.begin(), run.end());
+                               return a;
+                             }(),
+                         .env = {},
+                         .output = {}},
+                        &out),
+            0)
+      << out;
+  ASSERT_EQ(gazelab_in_x(view, &out), 0) << out;
+  ASSERT_EQ(gazelab_in_x(other, &out), 0) << out;
+  const std::string by_run = read_file(scratch("by_run") / "log.csv");
+  ASSERT_GT(std::count(by_run.begin(), by_run.end(), '\n'), 45);  // header + 45 frames (1.5 s at 30 Hz)
+  EXPECT_TRUE(by_run == read_file(scratch("by_view") / "log.csv"));
+  EXPECT_FALSE(by_run == read_file(scratch("by_view_other") / "log.csv"));
+}
+
+TEST(Viewer, WithoutADisplaySaysSoInOneLine) {
+  std::string out;
+  const fs::path dir = scratch("no_display");
+  const int rc =
+      run_process({.argv = {"/usr/bin/env", "-u", "DISPLAY", GAZELAB_BINARY, "view", kPendulum, "--out", dir.string()},
+                   .env = {},
+                   .output = {}},
+                  &out);
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_NE(out.find("no display"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir)) << "a run folder was started";
+}
+
+namespace {
+
+// A short run with its video, to play back.
+fs::path recorded_run() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("recorded");
+    std::string out;
+    const int rc = run_process(
+        {.argv = {GAZELAB_BINARY, "run", kPendulum, "--set", "duration=1", "--no-report", "--out", d.string()},
+         .env = {},
+         .output = {}},
+        &out);
+    EXPECT_EQ(rc, 0) << out;
+    return d;
+  }();
+  return dir;
+}
+
+// The slider's filled share: its middle row's pixels in the fill colour (MuJoCo's rectangle, 0.35 0.6 0.9).
+double slider_fill(const cv::Mat& shot, const cv::Rect& slider) {
+  const int y = slider.y + slider.height / 2;
+  int filled = 0;
+  for (int x = slider.x; x < slider.x + slider.width; ++x) {
+    const cv::Vec3b p = shot.at<cv::Vec3b>(y, x);
+    filled += std::abs(p[0] - 230) < 12 && std::abs(p[1] - 153) < 12 && std::abs(p[2] - 89) < 12;
+  }
+  return static_cast<double>(filled) / slider.width;
+}
+
+}  // namespace
+
+// Playback: the video panel shows the recorded frames, and the slider stands where the frame shown is.
+TEST(Viewer, PlaysARunFolderInStep) {
+  const fs::path run = recorded_run(), shot = scratch("played.png");
+  std::string out;
+  ASSERT_EQ(gazelab_in_x({"view", run.string(), "--frames", "16", "--screenshot", shot.string()}, &out), 0) << out;
+  const cv::Mat img = cv::imread(shot.string());
+  ASSERT_FALSE(img.empty());
+  const PlaybackLayout layout = playback_layout(kWidth, kHeight);
+  EXPECT_GT(spread(img, middle(layout.video)), kMinSpread);
+  // 16 pictures: frames 0..15 of 30 (1 s at 30 Hz), so the slider is 15/29 full, to the bar's pixel.
+  EXPECT_NEAR(slider_fill(img, layout.slider), 15.0 / 29.0, 2.0 / layout.slider.width);
+}
+
+// Twin: with no frame played the same checks fail: a blank video panel, an empty slider.
+TEST(Viewer, PlaybackBeforeAnyFrameIsBlank) {
+  const fs::path run = recorded_run(), shot = scratch("played0.png");
+  std::string out;
+  ASSERT_EQ(gazelab_in_x({"view", run.string(), "--frames", "0", "--screenshot", shot.string()}, &out), 0) << out;
+  const cv::Mat img = cv::imread(shot.string());
+  ASSERT_FALSE(img.empty());
+  const PlaybackLayout layout = playback_layout(kWidth, kHeight);
+  EXPECT_LT(spread(img, middle(layout.video)), kMinSpread);
+  EXPECT_LT(slider_fill(img, layout.slider), 1.0 / layout.slider.width);
+}
+
+TEST(Viewer, ARunFolderWithoutVideoIsRefused) {
+  const fs::path dir = scratch("no_video");
+  fs::create_directories(dir);
+  fs::copy_file(recorded_run() / "log.csv", dir / "log.csv", fs::copy_options::overwrite_existing);
+  std::string out;
+  EXPECT_EQ(gazelab_in_x({"view", dir.string(), "--frames", "1"}, &out), 2) << out;
+  EXPECT_NE(out.find("video.avi is missing"), std::string::npos) << out;
+}
+
+namespace {
+
+// The camera panels' column, as a saliency map fills it: mostly black (no saliency) with a bright blob (the ball).
+// The room a camera sees has no black and few bright pixels.
+struct Darkness {
+  double black_share;   // grey < 10
+  double bright_share;  // grey > 200
+};
+Darkness darkness(const fs::path& screenshot) {
+  const cv::Mat shot = cv::imread(screenshot.string());
+  const ViewLayout layout = live_layout(kWidth, kHeight, 2);
+  cv::Mat g;
+  cv::cvtColor(shot(layout.cameras[0] | layout.cameras[1]), g, cv::COLOR_BGR2GRAY);
+  const double n = static_cast<double>(g.total());
+  return {cv::countNonZero(g < 10) / n, cv::countNonZero(g > 200) / n};
+}
+
+}  // namespace
+
+// Key m (here --maps, its starting state): the dominant tracker's saliency maps in place of the camera images.
+TEST(Viewer, MapsShowTheTrackersSaliency) {
+  const fs::path maps = scratch("maps.png"), cameras = scratch("cameras.png");
+  std::string out;
+  ASSERT_EQ(gazelab_in_x({"view", kPendulum, "--frames", "30", "--maps", "--screenshot", maps.string(), "--no-report",
+                          "--out", scratch("maps_run").string()},
+                         &out),
+            0)
+      << out;
+  // Twin: the same frames with the camera images.
+  ASSERT_EQ(gazelab_in_x({"view", kPendulum, "--frames", "30", "--screenshot", cameras.string(), "--no-report", "--out",
+                          scratch("cameras_run").string()},
+                         &out),
+            0)
+      << out;
+  const Darkness with = darkness(maps), without = darkness(cameras);
+  // Measured: 0.55 of the column black with the maps (their empty saliency), none with the cameras; 0.4% bright.
+  EXPECT_GT(with.black_share, 0.2);
+  EXPECT_GT(with.bright_share, 0.0005) << "all black: no saliency drawn";
+  EXPECT_LT(without.black_share, 0.2);
+}
