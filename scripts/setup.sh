@@ -9,8 +9,9 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev opencv-data
   liburdfdom-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpugixml-dev libserialport-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang-format-14
-  # gazelab view: a GLFW window (desktop GL), libcsv for a run's log; its tests run under Xvfb.
-  libglfw3-dev libcsv-dev xvfb xauth
+  # gazelab view: a GLFW window (desktop GL), libcsv for a run's log; its tests run under Xvfb and type keys with
+  # xdotool.
+  libglfw3-dev libcsv-dev xvfb xauth xdotool
   # The asan preset: clang-14 with ASan, UBSan and libFuzzer (libclang-rt-14-dev holds the fuzzer's runtime).
   clang-14 libclang-rt-14-dev
   python3 python3-numpy python3-matplotlib python3-yaml

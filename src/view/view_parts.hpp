@@ -25,8 +25,9 @@ struct Move {
 struct Shared {
   std::mutex mutex;
   std::condition_variable changed;
-  cv::Mat picture;     // the latest, BGR
-  long published = 0;  // pictures composed so far
+  cv::Mat picture;      // the latest, BGR
+  std::string caption;  // what it shows, in a line: time, frame, state, run folder
+  long published = 0;   // pictures composed so far
   bool paused = false;
   long steps = 0;         // frames to let through while paused
   double speed = 1.0;     // times real time; 0: as fast as it goes

@@ -137,6 +137,10 @@ class LiveRun {
     std::snprintf(values, sizeof(values), "%.2f / %.2f s\n%ld\n%s\n%s", r.row.t, s_.duration, frames_seen_ - 1,
                   status.c_str(), folder_.c_str());
     c.text(layout_.scene, "time\nframe\nstate\nrun folder", values);
+    char caption[512];
+    std::snprintf(caption, sizeof(caption), "t %.3f s | frame %ld | %s | %s", r.row.t, frames_seen_ - 1, status.c_str(),
+                  folder_.c_str());
+    caption_ = caption;
     c.text(layout_.scene, view::kLiveHelp, "", Corner::bottom_left);
     return c.read();
   }
@@ -161,10 +165,12 @@ class LiveRun {
     {
       std::lock_guard lock(shared_.mutex);
       maps = shared_.maps;
+      shared_.redraw = false;  // what asked for one is drawn now
     }
     cv::Mat picture = compose(r, maps);
     std::lock_guard lock(shared_.mutex);
     shared_.picture = std::move(picture);
+    shared_.caption = caption_;
     ++shared_.published;
     ++shown_;
   }
@@ -177,13 +183,13 @@ class LiveRun {
         --shared_.steps;
         break;
       }
-      shared_.changed.wait(lock);
       if (shared_.redraw) {
-        shared_.redraw = false;
         lock.unlock();
         publish(r);
         lock.lock();
+        continue;
       }
+      shared_.changed.wait(lock);
     }
     if (shared_.quit || shared_.reset) stop_ = true;
   }
@@ -204,6 +210,7 @@ class LiveRun {
   double anchor_t_ = 0.0;
   bool anchored_ = false;
   long frames_seen_ = 0;
+  std::string caption_;
   long shown_ = 0;
 };
 
@@ -261,17 +268,19 @@ int view_scenario(const Scenario& s, const Rig& rig, const ViewOptions& o) {
 
   cv::Mat saved;
   long shown = 0;
-  bool titled = false;  // the title says the run is finished
+  std::string title;  // the window's: the scenario, the frame shown, its state (what a script can read)
   while (true) {
     window.wait(0.02);
     cv::Mat picture;
     bool finished = false;
     long published = 0;
+    std::string caption;
     {
       std::lock_guard lock(shared.mutex);
       if (shared.published > shown) picture = shared.picture;
       published = shared.published;
       finished = shared.finished;
+      caption = shared.caption;
     }
     const bool last = o.frames >= 0 && (published >= o.frames || finished);
     if (!picture.empty() || last) {
@@ -279,10 +288,9 @@ int view_scenario(const Scenario& s, const Rig& rig, const ViewOptions& o) {
       shown = published;
     }
     if (last || window.closing() || (o.interrupt && o.interrupt->load())) break;
-    if (finished != titled) {
-      window.title("gazelab view: " + s.name + (finished ? " (finished: backspace runs it again)" : ""));
-      titled = finished;
-    }
+    const std::string now = "gazelab view: " + s.name + (caption.empty() ? "" : " | " + caption) +
+                            (finished ? " | finished: backspace runs it again" : "");
+    if (now != title) window.title(title = now);
     std::lock_guard lock(shared.mutex);
     if (!shared.error.empty()) break;
   }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -256,4 +258,106 @@ TEST(Viewer, MapsShowTheTrackersSaliency) {
   EXPECT_GT(with.black_share, 0.2);
   EXPECT_GT(with.bright_share, 0.0005) << "all black: no saliency drawn";
   EXPECT_LT(without.black_share, 0.2);
+}
+
+namespace {
+
+// A virtual X server of the test's own, and keys typed into the viewer's window through it (Debian's xdotool).
+class XServer {
+ public:
+  XServer() {
+    char name[16];
+    std::snprintf(name, sizeof(name), ":%d", 100 + (getpid() + 7) % 20000);
+    display_ = name;
+    pid_ = spawn({.argv = {"/usr/bin/Xvfb", display_, "-nolisten", "tcp", "-screen", "0", "1280x720x24"},
+                  .env = {},
+                  .output = "/dev/null"});
+    for (int i = 0; i < 100 && xdotool({"getdisplaygeometry"}).empty(); ++i) usleep(50000);
+  }
+  ~XServer() {
+    kill(pid_, SIGTERM);
+    wait_for(pid_);
+  }
+  const std::string& display() const { return display_; }
+  std::string xdotool(std::vector<std::string> args) const {
+    args.insert(args.begin(), "/usr/bin/xdotool");
+    std::string out;
+    return run_process({.argv = args, .env = {{"DISPLAY", display_}}, .output = {}}, &out) == 0 ? out : "";
+  }
+
+ private:
+  std::string display_;
+  pid_t pid_ = -1;
+};
+
+// The window's title: "gazelab view: NAME | t 1.433 s | frame 43 | paused | FOLDER".
+struct Title {
+  double t = -1.0;
+  long frame = -1;
+  std::string text;
+};
+Title read_title(const XServer& x) {
+  Title title;
+  title.text = x.xdotool({"search", "--name", "gazelab view", "getwindowname"});
+  const auto at = title.text.find("| t ");
+  if (at != std::string::npos) std::sscanf(title.text.c_str() + at, "| t %lf s | frame %ld", &title.t, &title.frame);
+  return title;
+}
+
+// Waits (up to 20 s) for the title to meet a condition; returns the title that did, or the last one.
+template <class Condition>
+Title await_title(const XServer& x, Condition ok) {
+  Title title;
+  for (int i = 0; i < 400; ++i) {
+    title = read_title(x);
+    if (ok(title)) break;
+    usleep(50000);
+  }
+  return title;
+}
+
+}  // namespace
+
+// The keys a user presses, through a real X server: Space pauses the loop (the twin: before it, time runs on), Right
+// lets exactly one frame through, Backspace starts the scenario again in a fresh folder, Esc ends it; both folders
+// complete.
+TEST(Viewer, KeysPauseStepResetAndQuit) {
+  const XServer x;
+  const fs::path dir = scratch("keys");
+  const pid_t viewer = spawn({.argv = {GAZELAB_BINARY, "view", kPendulum, "--no-report", "--out", dir.string()},
+                              .env = {{"DISPLAY", x.display()}},
+                              .output = scratch("keys.log")});
+  const Title running = await_title(x, [](const Title& t) { return t.t > 0.3; });
+  ASSERT_GT(running.t, 0.3) << "no frame shown: " << running.text;
+  const std::string window = x.xdotool({"search", "--name", "gazelab view"});
+  ASSERT_FALSE(window.empty());
+  x.xdotool({"windowfocus", "--sync", window.substr(0, window.find('\n'))});
+  usleep(500000);
+  const Title later = read_title(x);
+  EXPECT_GT(later.t, running.t + 0.2) << "at real time, 0.5 s of wall time runs on about 0.5 s: " << later.text;
+
+  x.xdotool({"key", "space"});
+  const Title paused = await_title(x, [](const Title& t) { return t.text.find("| paused |") != std::string::npos; });
+  ASSERT_NE(paused.text.find("| paused |"), std::string::npos) << paused.text;
+  usleep(500000);
+  EXPECT_EQ(read_title(x).t, paused.t) << "paused, the loop waits";
+
+  x.xdotool({"key", "Right"});
+  const Title stepped = await_title(x, [&](const Title& t) { return t.frame != paused.frame; });
+  EXPECT_EQ(stepped.frame, paused.frame + 1) << stepped.text;
+  EXPECT_NEAR(stepped.t - paused.t, 1.0 / 30, 1e-3);
+  usleep(300000);
+  EXPECT_EQ(read_title(x).frame, stepped.frame) << "one step is one frame";
+
+  x.xdotool({"key", "BackSpace"});
+  const fs::path again = dir.string() + "-2";
+  const Title reset = await_title(x, [&](const Title& t) { return t.text.find(again.string()) != std::string::npos; });
+  EXPECT_EQ(reset.frame, 0) << reset.text;
+
+  x.xdotool({"key", "Escape"});
+  EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch("keys.log"));
+  for (const fs::path& d : {dir, again}) {
+    ASSERT_TRUE(fs::is_regular_file(d / "summary.json")) << d;
+    EXPECT_NE(read_file(d / "summary.json").find("\"interrupted\""), std::string::npos) << d;
+  }
 }
