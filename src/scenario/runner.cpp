@@ -65,16 +65,9 @@ void save_saliency(const DemocraticTracker& di, const Frame& frame, const fs::pa
   write("frame", small);
   nlohmann::ordered_json info;
   info["t"] = frame.t;
-  for (int c = 0; c < 4; ++c) {
-    const auto cue = static_cast<DemocraticTracker::Cue>(c);
-    cv::Mat m8;
-    di.saliency(cue).convertTo(m8, CV_8U, 255.0);
-    write(DemocraticTracker::kCueNames[c], m8);
-    info["reliability"][DemocraticTracker::kCueNames[c]] = di.reliability(cue);
-  }
-  cv::Mat r8;
-  di.result().convertTo(r8, CV_8U, 255.0);
-  write("result", r8);
+  for (const auto& [name, m8] : di.maps()) write(name, m8);  // the four cues' and the result (1.0 = 255)
+  for (int c = 0; c < 4; ++c)
+    info["reliability"][DemocraticTracker::kCueNames[c]] = di.reliability(static_cast<DemocraticTracker::Cue>(c));
   info["result_max"] = di.result_max();
   write_text(folder / "info.json", info.dump(2) + "\n");
 }
@@ -121,8 +114,7 @@ void save_nose(const NoseTracker& nt, const Frame& frame, const fs::path& folder
   nlohmann::ordered_json info;
   info["t"] = frame.t;
   info["stages"] = nlohmann::json::array();
-  for (const auto& [name, image] : nt.stages()) {
-    if (image.empty()) continue;
+  for (const auto& [name, image] : nt.maps()) {
     if (!cv::imwrite((folder / (name + ".png")).string(), image))
       throw std::runtime_error("cannot write " + name + ".png");
     info["stages"].push_back(name);

@@ -55,6 +55,10 @@ void connect_live(Window& window, Shared& shared, const cv::Rect& scene) {
       case GLFW_KEY_M:
         shared.maps = !shared.maps;
         break;
+      case GLFW_KEY_H:
+      case GLFW_KEY_F1:
+        shared.help = !shared.help;
+        break;
       case GLFW_KEY_ESCAPE:
         window.close();
         break;

@@ -32,6 +32,7 @@ struct Shared {
   long steps = 0;         // frames to let through while paused
   double speed = 1.0;     // times real time; 0: as fast as it goes
   bool reanchor = false;  // the pace changed: real time counts from here
+  bool help = false;      // the keys and mouse, drawn (they are while paused)
   bool maps = false;      // the tracker's inner pictures instead of the cameras'
   bool redraw = false;    // paused, something to draw anew (the camera moved, the maps toggled)
   bool reset = false;
@@ -48,7 +49,8 @@ inline constexpr std::string_view kGazeColumn = "_gaze_err_deg";
 inline constexpr std::string_view kPositionColumn = "_pos";
 
 inline constexpr const char* kLiveHelp =
-    "space pause   right step   - slower   = faster   0 fastest   1 real time   backspace reset   m maps   esc quit\n"
+    "space pause   right step   - slower   = faster   0 fastest   1 real time   backspace reset   m maps   h keys   "
+    "esc quit\n"
     "mouse: left rotate, right pan (shift: horizontal), wheel or middle zoom";
 inline constexpr const char* kPlaybackHelp =
     "space play/pause   left/right step   home/end   - slower   = faster   click or drag the bar to seek   esc quit";

@@ -59,9 +59,13 @@ class LiveRun {
     ++frames_seen_;
     history_.add(r.row.t, gaze_values(r), joint_values(r));
     // On real cameras the loop runs on the wall clock and a head cannot wait: no pause, no pace but its own.
-    if (r.world) pace(r.row.t);
-    publish(r);
-    if (o_.frames >= 0 && shown_ >= o_.frames) {
+    const bool on_time = r.world && pace(r.row.t);
+    // A picture costs more than a frame on a software renderer (about 50 ms at 1280x720 against 13 ms for the
+    // uc9 loop): behind time, or as fast as it goes, the loop runs on and the window gets one every 40 ms.
+    const bool last = o_.frames >= 0 && frames_seen_ >= o_.frames;
+    drawn_ = false;
+    if (on_time || last || Clock::now() - last_picture_ >= std::chrono::milliseconds(40)) publish(r);
+    if (last) {
       stop_ = true;  // the picture the window saves stays the last one
       return;
     }
@@ -90,32 +94,36 @@ class LiveRun {
     canvas_->frame_view(pose.position, frame.truth && frame.truth->depth > 0 ? frame.truth->position : ahead);
   }
 
-  // Real time times the speed, from the last anchor; a machine too slow for it runs as fast as it can.
-  void pace(double t) {
+  // Real time times the speed, from the last anchor; a machine too slow for it runs as fast as it can. Returns
+  // whether the loop is on time (it waited for this frame's moment, or the pace was just set).
+  bool pace(double t) {
     std::unique_lock lock(shared_.mutex);
     if (shared_.speed <= 0 || shared_.reanchor || !anchored_) {
       anchor_wall_ = Clock::now();
       anchor_t_ = t;
+      const bool set = shared_.reanchor || (!anchored_ && shared_.speed > 0);
       anchored_ = shared_.speed > 0;
       shared_.reanchor = false;
-      return;
+      return set;
     }
     const auto due = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double>((t - anchor_t_) / shared_.speed));
-    if (Clock::now() > due + std::chrono::milliseconds(250)) {
-      anchored_ = false;
-      return;
-    }
+    const auto now = Clock::now();
+    if (now > due + std::chrono::milliseconds(250)) anchored_ = false;  // too far behind to catch up: start afresh
+    if (now >= due) return false;
     shared_.changed.wait_until(lock, due, [&] { return shared_.quit || shared_.reset || shared_.reanchor; });
+    return true;
   }
 
   cv::Mat compose(const FrameRecord& r, bool maps) {
     std::vector<view::Move> moves;
     std::string status;
+    bool help = false;
     {
       std::lock_guard lock(shared_.mutex);
       moves.swap(shared_.moves);
       status = shared_.status();
+      help = shared_.help || shared_.paused;
     }
     for (const auto& m : moves) canvas_->move_camera(m.how, m.dx, m.dy);
     ViewCanvas& c = *canvas_;
@@ -141,7 +149,8 @@ class LiveRun {
     std::snprintf(caption, sizeof(caption), "t %.3f s | frame %ld | %s | %s", r.row.t, frames_seen_ - 1, status.c_str(),
                   folder_.c_str());
     caption_ = caption;
-    c.text(layout_.scene, view::kLiveHelp, "", Corner::bottom_left);
+    // Text is slow to draw on a software renderer (the two lines of keys cost 10 ms): the keys while paused or asked.
+    c.text(layout_.scene, help ? view::kLiveHelp : "h: keys and mouse", "", Corner::bottom_left);
     return c.read();
   }
 
@@ -172,7 +181,8 @@ class LiveRun {
     shared_.picture = std::move(picture);
     shared_.caption = caption_;
     ++shared_.published;
-    ++shown_;
+    drawn_ = true;
+    last_picture_ = Clock::now();
   }
 
   // Paused: the loop waits here; a step lets one frame through; moving the camera or toggling the maps redraws.
@@ -183,7 +193,7 @@ class LiveRun {
         --shared_.steps;
         break;
       }
-      if (shared_.redraw) {
+      if (shared_.redraw || !drawn_) {
         lock.unlock();
         publish(r);
         lock.lock();
@@ -210,8 +220,9 @@ class LiveRun {
   double anchor_t_ = 0.0;
   bool anchored_ = false;
   long frames_seen_ = 0;
+  bool drawn_ = false;  // this frame's picture was composed
+  Clock::time_point last_picture_;
   std::string caption_;
-  long shown_ = 0;
 };
 
 }  // namespace
