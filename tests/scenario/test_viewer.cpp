@@ -23,11 +23,22 @@ namespace {
 constexpr int kWidth = 1280, kHeight = 720;  // the viewer's picture, and so the window's
 const std::string kPendulum = std::string(GAZELAB_DATA_DIR) + "/scenarios/uc9_pendulum.yaml";
 
+fs::path scratch_dir() { return fs::temp_directory_path() / ("gazelab_view_" + std::to_string(getpid())); }
+
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("gazelab_view_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  fs::create_directories(scratch_dir());
+  return scratch_dir() / name;
 }
+
+// The scratch folder goes when every test passed, and stays to be looked at when one failed.
+class Scratch : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    if (::testing::UnitTest::GetInstance()->Passed()) fs::remove_all(scratch_dir(), ec);
+  }
+};
+const auto* const kScratch = ::testing::AddGlobalTestEnvironment(new Scratch);
 
 // gazelab with these arguments under its own X server: a display number from this test's pid, so that two tests
 // run side by side never meet on one (xvfb-run -a guesses and races).
@@ -108,36 +119,56 @@ TEST(Viewer, ScreenshotBeforeAnyFrameIsBlank) {
   EXPECT_FALSE(shows_scene_and_cameras(shot, 2));
 }
 
-// The loop's data does not depend on being watched: view's log.csv is run's, byte for byte (lockstep).
-TEST(Viewer, LogIsByteIdenticalToRun) {
+namespace {
+
+// Every file of a run folder but summary.json (its wall times differ from run to run) and what differs from b's.
+std::vector<std::string> differences(const fs::path& a, const fs::path& b, size_t* compared) {
+  std::vector<std::string> out;
+  *compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), a);
+    if (rel == "summary.json") continue;
+    ++*compared;
+    if (!fs::is_regular_file(b / rel) || read_file(e.path()) != read_file(b / rel)) out.push_back(rel.string());
+  }
+  return out;
+}
+
+}  // namespace
+
+// The loop's data does not depend on being watched: view's run folder is run's, byte for byte (lockstep): log.csv,
+// video.avi, the recorded frames, the resolved scenario, rig and head.
+TEST(Viewer, RunFolderIsByteIdenticalToRun) {
   std::string out;
   const std::vector<std::string> common{kPendulum, "--set", "duration=1.5", "--seed", "7", "--no-report"};
-  std::vector<std::string> run{"run"}, view{"view"}, other{"view"};
-  run.insert(run.end(), common.begin(), common.end());
-  view.insert(view.end(), common.begin(), common.end());
-  other.insert(other.end(), common.begin(), common.end());
-  run.insert(run.end(), {"--out", scratch("by_run").string()});
-  view.insert(view.end(), {"--frames", "1000000", "--out", scratch("by_view").string()});
-  // Twin: the same comparison tells a run of another scenario apart (the ball's swing 30 px instead of 40).
-  other.insert(other.end(), {"--frames", "1000000", "--set", "stimulus.amplitude_px=30", "--out",
-                             scratch("by_view_other").string()});
-  ASSERT_EQ(run_process({.argv =
-                             [&] {
-                               std::vector<std::string> a{GAZELAB_BINARY};
-                               a.insert(a.end(), run.begin(), run.end());
-                               return a;
-                             }(),
-                         .env = {},
-                         .output = {}},
-                        &out),
+  auto with = [&](std::vector<std::string> head, std::vector<std::string> tail) {
+    head.insert(head.end(), common.begin(), common.end());
+    head.insert(head.end(), tail.begin(), tail.end());
+    return head;
+  };
+  ASSERT_EQ(run_process(
+                {.argv = with({GAZELAB_BINARY, "run"}, {"--out", scratch("by_run").string()}), .env = {}, .output = {}},
+                &out),
             0)
       << out;
-  ASSERT_EQ(gazelab_in_x(view, &out), 0) << out;
-  ASSERT_EQ(gazelab_in_x(other, &out), 0) << out;
-  const std::string by_run = read_file(scratch("by_run") / "log.csv");
-  ASSERT_GT(std::count(by_run.begin(), by_run.end(), '\n'), 45);  // header + 45 frames (1.5 s at 30 Hz)
-  EXPECT_TRUE(by_run == read_file(scratch("by_view") / "log.csv"));
-  EXPECT_FALSE(by_run == read_file(scratch("by_view_other") / "log.csv"));
+  ASSERT_EQ(gazelab_in_x(with({"view"}, {"--frames", "1000000", "--out", scratch("by_view").string()}), &out), 0)
+      << out;
+  // Twin: the same comparison tells a run of another scenario apart (the ball's swing 30 px instead of 40).
+  ASSERT_EQ(gazelab_in_x(with({"view"}, {"--frames", "1000000", "--set", "stimulus.amplitude_px=30", "--out",
+                                         scratch("by_view_other").string()}),
+                         &out),
+            0)
+      << out;
+  const std::string log = read_file(scratch("by_run") / "log.csv");
+  ASSERT_GT(std::count(log.begin(), log.end(), '\n'), 45);  // header + 45 frames (1.5 s at 30 Hz)
+  size_t compared = 0;
+  const auto same = differences(scratch("by_run"), scratch("by_view"), &compared);
+  EXPECT_GE(compared, 50u) << "log, video, scenario, rig, head and 45 frames of each eye";
+  EXPECT_TRUE(same.empty()) << same.front();
+  const auto other = differences(scratch("by_run"), scratch("by_view_other"), &compared);
+  EXPECT_FALSE(other.empty());
+  EXPECT_NE(std::find(other.begin(), other.end(), "log.csv"), other.end());
 }
 
 TEST(Viewer, WithoutADisplaySaysSoInOneLine) {
