@@ -42,6 +42,14 @@ double JointCalibration::to_device_rate(double rad_per_s) const { return directi
 
 double JointCalibration::to_joint_rate(double per_s) const { return deg2rad(per_s / (direction * per_degree)); }
 
+long step_within(double value, double a, double b) {
+  const double lo = std::min(a, b), hi = std::max(a, b);
+  // A limit within 1% of a step of a whole step is that step (a URDF's limits carry six decimals of radians).
+  constexpr double kExact = 0.01;
+  const long first = static_cast<long>(std::ceil(lo - kExact)), last = static_cast<long>(std::floor(hi + kExact));
+  return std::clamp(std::lround(std::clamp(value, lo, hi)), first, std::max(first, last));
+}
+
 SerialServoBackend::SerialServoBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
                                        std::vector<JointCapabilities> limits, double device_min, double device_max)
     : transport_(std::move(transport)), device_min_(device_min), device_max_(device_max) {
@@ -67,9 +75,12 @@ SerialServoBackend::Joint& SerialServoBackend::joint(const JointName& role) {
   throw std::invalid_argument("the rig maps no channel to joint " + role);
 }
 
-int SerialServoBackend::device_value(const Joint& j, double angle) const {
-  const double q = std::clamp(angle, j.caps.min_position, j.caps.max_position);
-  return static_cast<int>(std::lround(std::clamp(j.cal.to_device(q), device_min_, device_max_)));
+int SerialServoBackend::device_value(const Joint& j, double angle, double steps_per_unit) const {
+  // The joint's limits as the device counts them, and within what the device takes.
+  const double a = j.cal.to_device(j.caps.min_position), b = j.cal.to_device(j.caps.max_position);
+  const double lo = std::max(std::min(a, b), device_min_), hi = std::min(std::max(a, b), device_max_);
+  return static_cast<int>(
+      step_within(steps_per_unit * j.cal.to_device(angle), steps_per_unit * lo, steps_per_unit * hi));
 }
 
 std::vector<JointCapabilities> SerialServoBackend::capabilities() const {
@@ -125,9 +136,7 @@ void MaestroBackend::write(const std::vector<JointCommand>& commands) {
   for (const auto& c : commands) {
     if (c.mode != CommandMode::position) throw std::invalid_argument("the Maestro backend takes position commands");
     Joint& j = joint(c.joint);
-    const double us = std::clamp(j.cal.to_device(std::clamp(c.value, j.caps.min_position, j.caps.max_position)),
-                                 device_min_, device_max_);
-    const int quarter = static_cast<int>(std::lround(4.0 * us));
+    const int quarter = device_value(j, c.value, 4.0);  // quarter-microseconds
     const auto packet = maestro::set_target(j.cal.channel, quarter, device_);
     bytes.insert(bytes.end(), packet.begin(), packet.end());
     j.commanded = j.cal.to_joint(quarter / 4.0);
@@ -350,7 +359,10 @@ void DynamixelBackend::write(const std::vector<JointCommand>& commands) {
     const double rate =
         j.caps.max_velocity > 0 ? std::clamp(c.value, -j.caps.max_velocity, j.caps.max_velocity) : c.value;
     const double units = j.cal.to_device_rate(rate) / dynamixel::kTicksPerSecondPerUnit;
-    goal_[i] = static_cast<std::int32_t>(std::clamp<long>(std::lround(units), -limit_[i], limit_[i]));
+    const double top = j.caps.max_velocity > 0
+                           ? std::abs(j.cal.to_device_rate(j.caps.max_velocity)) / dynamixel::kTicksPerSecondPerUnit
+                           : static_cast<double>(limit_[i]);
+    goal_[i] = static_cast<std::int32_t>(std::clamp<long>(step_within(units, -top, top), -limit_[i], limit_[i]));
     j.commanded = j.cal.to_joint_rate(goal_[i] * dynamixel::kTicksPerSecondPerUnit);
     j.sent = true;
   }
@@ -675,7 +687,9 @@ void ViscaBackend::write(const std::vector<JointCommand>& commands) {
     Camera& c = camera(j.cal.channel);
     const double q = std::clamp(cmd.value, j.caps.min_position, j.caps.max_position);
     if (j.cal.axis == Axis::zoom) {
-      c.want_zoom = static_cast<std::uint16_t>(std::clamp<long>(std::lround(q * visca::kZoomTele), 0, 0xFFFF));
+      c.want_zoom = static_cast<std::uint16_t>(step_within(q * visca::kZoomTele,
+                                                           std::max(0.0, j.caps.min_position * visca::kZoomTele),
+                                                           std::min(65535.0, j.caps.max_position * visca::kZoomTele)));
       j.commanded = *c.want_zoom / static_cast<double>(visca::kZoomTele);
     } else {
       // A speed of 0 (or none) is as fast as the joint may go, as for a plain position.
@@ -683,7 +697,9 @@ void ViscaBackend::write(const std::vector<JointCommand>& commands) {
                                ? std::min(std::abs(cmd.speed), j.caps.max_velocity)
                                : j.caps.max_velocity;
       const double deg_s = std::abs(j.cal.to_device_rate(speed)) / visca::kCountsPerDegree;  // the camera's degrees
-      const auto counts = static_cast<std::int16_t>(std::clamp<long>(std::lround(j.cal.to_device(q)), -32768, 32767));
+      const double a = j.cal.to_device(j.caps.min_position), b = j.cal.to_device(j.caps.max_position);
+      const auto counts = static_cast<std::int16_t>(
+          step_within(j.cal.to_device(q), std::max(std::min(a, b), -32768.0), std::min(std::max(a, b), 32767.0)));
       PanTilt w = c.want.value_or(c.found);
       if (j.cal.axis == Axis::pan) {
         w.pan = counts;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
+#include <tuple>
 
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
@@ -91,6 +93,71 @@ TEST(MaestroBackend, PololuFormWithDeviceNumber) {
   EXPECT_EQ(backend.errors(), 0);
 }
 
+// Angles between ticks, each side of the centre, and at the limits: the board gets the nearest whole step (0.6 of
+// a step rounds up, 0.4 down, on either side: truncation would give the step below for +0.6 and the one above for
+// -0.4), and a command at or past a limit gets the last step inside it, never the half step past it that
+// rounding alone would give.
+double urdf_max_deg(const JointName& joint) {
+  for (const auto& c : urdf_caps())
+    if (c.joint == joint) return rad2deg(c.max_position);
+  return std::nan("");
+}
+
+TEST(Encoding, MiniSscNearestTickOnEitherSideAndInsideTheLimits) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
+  MiniSscBackend backend(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
+  // left_eye_pan: servo 2, 0.37 deg a tick; neck_tilt: servo 1, 0.17 deg a tick, turning the other way; neck_pan:
+  // servo 0, 0.71 deg a tick.
+  const double eye_limit = urdf_max_deg("left_eye_pan");  // 21.4 deg: 127 + 57.84 ticks
+  const std::vector<std::tuple<JointName, double, int, int>> cases{
+      {"left_eye_pan", 10.6 * 0.37, 2, 138},                                            // 137.6
+      {"left_eye_pan", 10.4 * 0.37, 2, 137},                                            // 137.4
+      {"left_eye_pan", -10.4 * 0.37, 2, 117},                                           // 116.6
+      {"left_eye_pan", -10.6 * 0.37, 2, 116},                                           // 116.4
+      {"neck_tilt", 5.6 * 0.17, 1, 121},                                                // 127 - 5.6
+      {"neck_tilt", -5.6 * 0.17, 1, 133},                                               // 127 + 5.6
+      {"left_eye_pan", 40.0, 2, static_cast<int>(std::floor(127 + eye_limit / 0.37))},  // 184, not 185
+      {"left_eye_pan", -40.0, 2, static_cast<int>(std::ceil(127 - eye_limit / 0.37))},  // 70, not 69
+      {"neck_pan", 90.0, 0, 253},                                                       // 253.76: not 254
+  };
+  long sent = 0;
+  for (const auto& [joint, deg, servo, expected] : cases) {
+    backend.write({{joint, CommandMode::position, deg2rad(deg)}});
+    ++sent;
+    ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
+    EXPECT_EQ(board.mini_ssc_position(servo), expected) << joint << " at " << deg << " deg";
+  }
+}
+
+TEST(Encoding, MaestroNearestQuarterMicrosecondAndInsideTheLimits) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(EmulatorThread::Kind::maestro, std::move(pty.device));
+  // neck_pan 10 us a degree (a quarter-microsecond is 0.025 deg); neck_tilt 10.33 the other way, so that its
+  // limits (20.1 deg) fall between quarters; left_eye_tilt at 60 us a degree, so that its limit (17.65 deg:
+  // 2559 us) lies past the Maestro's widest pulse (2500 us).
+  auto cal = maestro_calibration();
+  cal[1].per_degree = 10.33;
+  cal[3].per_degree = 60.0;
+  MaestroBackend backend(std::move(pty.host), cal, urdf_caps());
+  const std::vector<std::tuple<JointName, double, int, int>> cases{
+      {"neck_pan", 0.04, 0, 6002},        // 1500.4 us = 6001.6 quarters
+      {"neck_pan", 0.035, 0, 6001},       // 6001.4
+      {"neck_pan", -0.035, 0, 5999},      // 5998.6
+      {"neck_pan", -0.04, 0, 5998},       // 5998.4
+      {"neck_tilt", 0.035, 1, 5999},      // 1499.64 us = 5998.55 quarters
+      {"neck_tilt", 40.0, 1, 5170},       // the limit: 1500 - 10.33 x 20.1 = 1292.37 us = 5169.47: not 5169
+      {"neck_tilt", -40.0, 1, 6830},      // 6830.53: not 6831
+      {"neck_pan", 90.0, 0, 9600},        // the limit is a whole step: that step
+      {"left_eye_tilt", 40.0, 3, 10000},  // the Maestro's widest, 2500 us
+  };
+  for (const auto& [joint, deg, channel, expected] : cases) {
+    backend.write({{joint, CommandMode::position, deg2rad(deg)}});
+    EXPECT_TRUE(eventually([&] { return board.maestro_target(channel) == expected; }))
+        << joint << " at " << deg << " deg: " << board.maestro_target(channel);
+  }
+}
+
 // The conformance suite: the same command sequence, the same joint behaviour within each backend's resolution.
 // For the simulator that is where the joint settles; for a board, the angle its decoded pulse stands for.
 const std::vector<std::pair<JointName, double>> kSequence{{"left_eye_pan", 12.0},
@@ -103,6 +170,17 @@ double expected_deg(JointName role, double deg) {
   for (const auto& c : urdf_caps())
     if (c.joint == role) return std::clamp(deg, rad2deg(c.min_position), rad2deg(c.max_position));
   return deg;
+}
+
+// What a board decoded (got) for a command of deg, with steps of step: within half a step of it, or, past a limit
+// (expected is the limit), inside it and within a step of it (the last step inside). Both in degrees or deg/s.
+::testing::AssertionResult decoded_near(double got, double deg, double expected, double step) {
+  const double slack = 1e-9 + 0.01 * step;  // Encoding's "a limit within 1% of a step is that step"
+  const bool clamped = deg != expected;
+  const bool inside = !clamped || (deg > expected ? got <= expected + slack : got >= expected - slack);
+  if (inside && std::abs(got - expected) <= (clamped ? step : 0.5 * step) + slack) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << got << " for " << deg << " (expected " << expected
+                                       << (clamped ? ", the limit, from inside" : "") << ", step " << step << ")";
 }
 
 TEST(Conformance, SimulatedServos) {
@@ -138,7 +216,7 @@ TEST(Conformance, MiniSscOverPty) {
     ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
     const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == role; });
     const double got = rad2deg(c.to_joint(*board.mini_ssc_position(c.channel)));
-    EXPECT_NEAR(got, expected_deg(role, deg), 0.5 / c.per_degree + 1e-9) << role;
+    EXPECT_TRUE(decoded_near(got, deg, expected_deg(role, deg), 1.0 / c.per_degree)) << role;
   }
 }
 
@@ -152,11 +230,12 @@ TEST(Conformance, MaestroOverPty) {
     const double deg = deg_;
     backend.write({{role, CommandMode::position, deg2rad(deg)}});
     const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == role; });
-    // A quarter-microsecond is the Maestro's resolution; the emulator takes a moment to read the line.
-    const double tolerance = 0.125 / c.per_degree + 0.01;
+    // A quarter-microsecond is the Maestro's resolution (the linkage table makes it up to 10% larger at the ends);
+    // the emulator takes a moment to read the line.
+    const double step = 1.1 * 0.25 / c.per_degree;
     auto got = [&] { return rad2deg(c.to_joint(board.maestro_position(c.channel) / 4.0)); };
-    EXPECT_TRUE(eventually([&] { return std::abs(got() - expected_deg(role, deg)) <= tolerance; }))
-        << role << ": " << got() << " deg";
+    EXPECT_TRUE(eventually([&] { return decoded_near(got(), deg, expected_deg(role, deg), step); }))
+        << role << ": " << decoded_near(got(), deg, expected_deg(role, deg), step).message();
   }
 }
 
@@ -212,7 +291,7 @@ TEST(Conformance, DynamixelOverPty) {
     ASSERT_TRUE(decoded.has_value()) << joint;
     EXPECT_EQ(decoded->mode, CommandMode::velocity);
     const double unit_deg_s = dynamixel::kTicksPerSecondPerUnit / c.per_degree;
-    EXPECT_NEAR(rad2deg(decoded->value), expected_rate_deg(joint, deg_s), 0.5 * unit_deg_s + 1e-9) << joint;
+    EXPECT_TRUE(decoded_near(rad2deg(decoded->value), deg_s, expected_rate_deg(joint, deg_s), unit_deg_s)) << joint;
   }
   // Readback through the same calibration, to one encoder tick and one velocity unit.
   board.report_state(calibration_of(cal, "yaw"), deg2rad(-33.3), deg2rad(17.0));
@@ -226,6 +305,33 @@ TEST(Conformance, DynamixelOverPty) {
     const auto& c = calibration_of(cal, joint);
     EXPECT_NEAR(rad2deg(it->position), q, 0.5 / c.per_degree + 1e-9) << joint;
     EXPECT_NEAR(rad2deg(it->velocity), qd, 0.5 * dynamixel::kTicksPerSecondPerUnit / c.per_degree + 1e-9) << joint;
+  }
+}
+
+// Goal Velocity (0.229 rpm units through each joint's gear): the nearest unit on either side, and a rate at or past
+// the URDF's velocity limit gets the last unit inside it (yaw: 90 deg/s is 65.5 units; 66 would be 90.7 deg/s).
+TEST(Encoding, DynamixelNearestVelocityUnitAndInsideTheLimit) {
+  auto pty = PtyPair::open();
+  EmulatorThread board(std::move(pty.device), dynamixel::Bus({1, 7}));
+  const auto cal = dynamixel_calibration();
+  DynamixelBackend backend(std::move(pty.host), cal, dc_caps(), 1000000);
+  const double yaw_unit = dynamixel::kTicksPerSecondPerUnit / calibration_of(cal, "yaw").per_degree;      // deg/s
+  const double pitch_unit = dynamixel::kTicksPerSecondPerUnit / calibration_of(cal, "pitch").per_degree;  // deg/s
+  const std::vector<std::tuple<JointName, double, int, int>> cases{
+      {"yaw", 10.6 * yaw_unit, 1, 11},
+      {"yaw", 10.4 * yaw_unit, 1, 10},
+      {"yaw", -10.6 * yaw_unit, 1, -11},
+      {"yaw", -10.4 * yaw_unit, 1, -10},
+      {"pitch", 10.6 * pitch_unit, 7, -11},  // pitch turns the other way
+      {"yaw", 250.0, 1, 65},
+      {"yaw", -250.0, 1, -65},
+  };
+  long sent = 0;
+  for (const auto& [joint, deg_s, id, expected] : cases) {
+    backend.write({{joint, CommandMode::velocity, deg2rad(deg_s)}});
+    ++sent;
+    ASSERT_TRUE(eventually([&] { return board.packets() == sent; }));
+    EXPECT_EQ(board.dynamixel_goal_velocity(id), expected) << joint << " at " << deg_s << " deg/s";
   }
 }
 

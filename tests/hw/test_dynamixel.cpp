@@ -261,7 +261,7 @@ TEST(DynamixelBackend, SetupThenOneSyncWritePerRoundWithRoundedUnits) {
   EXPECT_EQ(backend.packets_sent(), 1);
   // One joint named: still one packet with both, the other at its last rate.
   backend.write({{"yaw", CommandMode::velocity, deg2rad(-1000.0)}});  // beyond the URDF's 90 deg/s: clamped
-  EXPECT_EQ(bus.goal_velocity(1), -66);                               // 90 / 1.374 = 65.5 -> 66
+  EXPECT_EQ(bus.goal_velocity(1), -65);  // 90 / 1.374 = 65.5: the last unit inside the limit (66 is 90.7 deg/s)
   EXPECT_EQ(bus.goal_velocity(2), -7);
   EXPECT_THROW(backend.write({{"yaw", CommandMode::position, 0.1}}), std::invalid_argument);
   // stop(): Goal Velocity 0 for every servo (velocity mode holds no position).

@@ -470,6 +470,53 @@ TEST(ViscaConformance, AMoveCompletesAndReadsBackWhereItWent) {
   EXPECT_EQ(backend.error_replies(), 0);
 }
 
+// Between counts, each side of the centre, and at the limits, as the Mini SSC, Maestro and Dynamixel encodings are
+// (test_backends.cpp, Encoding.*): the nearest count, and past a limit the last count inside it. Pan turns the
+// other way (direction -1): +10.6 counts of angle is -10.6 on the camera, -11 (truncation: -10).
+TEST(ViscaEncoding, NearestCountOnEitherSideAndInsideTheLimits) {
+  const auto cal = ptz_calibration(1);
+  const auto& pan = cal_of(cal, 1, Axis::pan);
+  const auto& tilt = cal_of(cal, 1, Axis::tilt);
+  const auto& zoom = cal_of(cal, 1, Axis::zoom);
+  double pan_max = 0, tilt_min = 0;
+  for (const auto& c : ptz_caps()) {
+    if (c.joint == pan.joint) pan_max = rad2deg(c.max_position);
+    if (c.joint == tilt.joint) tilt_min = rad2deg(c.min_position);
+  }
+  const double count = visca::kDegreesPerCount;
+  struct Case {
+    JointName joint;
+    double value;  // deg (zoom: 0..1)
+    int expected;  // counts
+  };
+  const std::vector<Case> cases{
+      {pan.joint, 10.6 * count, -11},
+      {pan.joint, 10.4 * count, -10},
+      {pan.joint, -10.6 * count, 11},
+      {pan.joint, -10.4 * count, 10},
+      {tilt.joint, 7.6 * count, 8},
+      {tilt.joint, -7.6 * count, -8},
+      {pan.joint, 200.0, static_cast<int>(std::ceil(-pan_max / count))},   // 170 deg: -2266.67 -> -2266, not -2267
+      {tilt.joint, -60.0, static_cast<int>(std::ceil(tilt_min / count))},  // -30 deg: -400.0 -> -400
+      {zoom.joint, 100.6 / visca::kZoomTele, 101},
+      {zoom.joint, 100.4 / visca::kZoomTele, 100},
+      {zoom.joint, 2.0, visca::kZoomTele},  // past the joint's range (0..1): its top, tele
+  };
+  for (const auto& c : cases) {
+    Line line(1);
+    ViscaBackend backend(std::move(line.host), cal, ptz_caps(), 9600, kPatient);
+    const bool is_zoom = c.joint == zoom.joint;
+    backend.write({{c.joint, CommandMode::position, is_zoom ? c.value : deg2rad(c.value)}});
+    if (is_zoom) {
+      EXPECT_EQ(line.chain([](visca::Chain& ch) { return ch.zoom_target(1); }), c.expected) << c.value;
+      continue;
+    }
+    const auto target = line.chain([](visca::Chain& ch) { return ch.pan_tilt_target(1); });
+    ASSERT_TRUE(target.has_value()) << c.joint;
+    EXPECT_EQ(c.joint == pan.joint ? target->pan : target->tilt, c.expected) << c.joint << " at " << c.value;
+  }
+}
+
 TEST(ViscaConformance, ANegativePositionReadsBackNegative) {
   Line line(1);
   const auto cal = ptz_calibration(1);

@@ -47,6 +47,10 @@ struct JointCalibration {
   double to_joint_rate(double per_s) const;  // rad/s
 };
 
+// The whole device step nearest to value that lies between the device values a and b (a joint's two limits, in
+// either order): rounding next to a limit gives the last step inside it, never half a step past it.
+long step_within(double value, double a, double b);
+
 class SerialServoBackend : public Actuators {
  public:
   // limits: each joint's range and speed (from the URDF); a joint without calibration or limits is refused.
@@ -70,8 +74,9 @@ class SerialServoBackend : public Actuators {
     double commanded = 0.0;  // rad, last value sent (velocity backends: rad/s)
     bool sent = false;
   };
-  // The device value for a joint angle: clamped to the joint's limits first, then to the device's range.
-  int device_value(const Joint& j, double angle) const;
+  // The device step for an angle (steps_per_unit device steps per calibration unit: 4 on a Maestro, whose
+  // calibration is in microseconds and whose steps are quarters), inside the joint's limits and the device's range.
+  int device_value(const Joint& j, double angle, double steps_per_unit = 1.0) const;
   Joint& joint(const JointName& name);
   void count(const std::string& what, long n = 1) { line_errors_[what] += n; }
   // Reads and throws away whatever has come in and nothing waits for (late or doubled replies): the next answer

@@ -1,0 +1,146 @@
+// Democratic Integration on synthetic frames with known answers: a disc of the colour prior's colour on a grey
+// field, moved and then held still, at the tracking resolution and at four times it; the motion cue's extent; the
+// shape template taken on the disc.
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "gazelab/vision/democratic_tracker.hpp"
+
+namespace gazelab {
+namespace {
+
+// The prior's colour (the rendered tennis ball) as BGR.
+cv::Scalar ball_bgr() {
+  const cv::Vec3d rgb = ColorPrior{}.rgb;
+  return {rgb[2], rgb[1], rgb[0]};
+}
+
+// A width x height frame: mid-grey with a darker checker (so that the shape cue has texture to tell apart), and
+// a disc of the ball's colour of radius r at centre c, drawn with 4 bits of sub-pixel precision.
+Frame disc_frame(int width, int height, cv::Point2d c, double r, double t) {
+  Frame f;
+  f.t = t;
+  f.image = cv::Mat(height, width, CV_8UC3, cv::Scalar(128, 128, 128));
+  const int cell = width / 10;
+  for (int y = 0; y < height; y += cell)
+    for (int x = (y / cell) % 2 * cell; x < width; x += 2 * cell)
+      cv::rectangle(f.image, cv::Rect(x, y, cell, cell), cv::Scalar(100, 100, 100), cv::FILLED);
+  constexpr int kShift = 4;
+  cv::circle(f.image, cv::Point(cvRound(c.x * (1 << kShift)), cvRound(c.y * (1 << kShift))), cvRound(r * (1 << kShift)),
+             ball_bgr(), cv::FILLED, cv::LINE_AA, kShift);
+  f.K = Intrinsics::from_fovy(width, height, 1.0);
+  return f;
+}
+
+struct Track {
+  std::vector<Target> moving;  // while the disc moves
+  std::vector<Target> still;   // after it stops
+};
+
+// The disc moves right at 2 px a frame (tracking pixels) for 20 frames, then stays where it stopped for 30.
+Track move_then_hold(DemocraticTracker& di, int scale, cv::Point2d start, cv::Point2d* stop) {
+  const int w = 160 * scale, h = 120 * scale;
+  Track run;
+  cv::Point2d c = start * scale;
+  double t = 0;
+  for (int k = 0; k < 20; ++k, t += 1.0 / 30) {
+    run.moving.push_back(di.track(disc_frame(w, h, c, 5.0 * scale, t)));
+    c.x += 2.0 * scale;
+  }
+  c.x -= 2.0 * scale;
+  *stop = c;
+  for (int k = 0; k < 30; ++k, t += 1.0 / 30) run.still.push_back(di.track(disc_frame(w, h, c, 5.0 * scale, t)));
+  return run;
+}
+
+double error(const Target& t, cv::Point2d c) { return std::hypot(t.pixel.x() - c.x, t.pixel.y() - c.y); }
+
+}  // namespace
+
+// Held still, the colour and shape cues are plateaus as wide as the disc: the estimate is their centre, to a
+// fraction of a pixel. (The bare argmax of a plateau is its first pixel in raster order, about a radius off:
+// 4-5 px here.)
+TEST(DemocraticTracker, AStillDiscIsEstimatedAtItsCentre) {
+  DemocraticTracker di;
+  cv::Point2d stop;
+  const Track run = move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  for (const Target& t : run.still) ASSERT_TRUE(t.valid);
+  for (size_t k = 10; k < run.still.size(); ++k) EXPECT_LT(error(run.still[k], stop), 0.5) << "still frame " << k;
+}
+
+// While it moves, the motion cue finds it from the first difference on, and the estimate stays on the disc.
+TEST(DemocraticTracker, AMovingDiscIsFoundByMotionAndHeldOnTheDisc) {
+  DemocraticTracker di;
+  cv::Point2d stop;
+  const Track run = move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  EXPECT_FALSE(run.moving[0].valid) << "no motion before a second frame";
+  cv::Point2d c(40.25, 60.5);
+  for (size_t k = 1; k < run.moving.size(); ++k) {
+    c.x += 2.0;
+    ASSERT_TRUE(run.moving[k].valid) << "frame " << k;
+    EXPECT_LT(error(run.moving[k], c), 5.0) << "frame " << k << ": within the disc's radius";
+  }
+}
+
+// The twin: with the colour, shape and prediction cues switched off the tracker has motion alone, and a disc that
+// stops is lost (no motion, nothing above the threshold): what the other cues hold in the test above.
+TEST(DemocraticTracker, MotionAloneLosesADiscThatStops) {
+  DemocraticOptions o;
+  o.disabled = {false, true, true, true};
+  DemocraticTracker di(o);
+  cv::Point2d stop;
+  const Track run = move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  int held = 0;
+  for (size_t k = 10; k < run.still.size(); ++k) held += run.still[k].valid && error(run.still[k], stop) < 0.5;
+  EXPECT_EQ(held, 0);
+}
+
+// At four times the tracking resolution (640x480 frames, tracked at 160x120) the estimate comes back in the frame's
+// pixels: the same disc, four times as large and as far, within 4 x 0.5 px.
+TEST(DemocraticTracker, FullResolutionFramesAreAnsweredInTheirOwnPixels) {
+  DemocraticTracker di;
+  cv::Point2d stop;
+  const Track run = move_then_hold(di, 4, {40.25, 60.5}, &stop);
+  for (size_t k = 10; k < run.still.size(); ++k) {
+    ASSERT_TRUE(run.still[k].valid);
+    EXPECT_LT(error(run.still[k], stop), 2.0) << "still frame " << k << " at (" << run.still[k].pixel.x() << ", "
+                                              << run.still[k].pixel.y() << ") for " << stop;
+  }
+}
+
+// The motion cue: a square of 10 px moved 3 px to the right lights the two 3 x 10 strips it left and entered
+// (60 px), spread by the 5 x 5 blur; nothing elsewhere.
+TEST(DemocraticTracker, MotionCueCoversWhatMovedAndNothingElse) {
+  DemocraticTracker di;
+  auto frame = [](int x) {
+    Frame f;
+    f.image = cv::Mat(120, 160, CV_8UC3, cv::Scalar(128, 128, 128));
+    cv::rectangle(f.image, cv::Rect(x, 50, 10, 10), cv::Scalar(30, 30, 30), cv::FILLED);
+    return f;
+  };
+  di.track(frame(60));
+  di.track(frame(63));
+  const cv::Mat& m = di.saliency(DemocraticTracker::motion);
+  const cv::Rect strips(60 - 2, 50 - 2, 16 + 4, 10 + 4);  // the strips' box and the blur's reach
+  double inside = 0, outside = 0;
+  for (int r = 0; r < m.rows; ++r)
+    for (int c = 0; c < m.cols; ++c) (strips.contains({c, r}) ? inside : outside) += m.at<float>(r, c);
+  EXPECT_NEAR(inside, 60.0, 6.0) << "the blur keeps the sum: 2 strips of 3 x 10";
+  EXPECT_EQ(outside, 0.0);
+}
+
+// The shape cue: once the disc has been held, the template is the disc's patch, and its map peaks on the disc
+// rather than on the checker around it.
+TEST(DemocraticTracker, ShapeTemplateIsTakenOnTheTargetAndFindsIt) {
+  DemocraticTracker di;
+  cv::Point2d stop;
+  move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  cv::Point at;
+  cv::minMaxLoc(di.saliency(DemocraticTracker::shape), nullptr, nullptr, nullptr, &at);
+  EXPECT_LE(std::hypot(at.x - stop.x, at.y - stop.y), 1.0) << "peak at " << at << " for " << stop;
+  EXPECT_GT(di.reliability(DemocraticTracker::shape), 0.1) << "the shape cue earned a say";
+}
+
+}  // namespace gazelab
