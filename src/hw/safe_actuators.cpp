@@ -136,8 +136,11 @@ void SafeActuators::tick() {
       out.push_back({j.name, CommandMode::velocity, v});
       continue;
     }
-    const double step = j.speed * dt;
-    j.current += std::clamp(j.target - j.current, -step, step);
+    // The target itself once within a step (current + (target - current) can round one ulp past a limit), and
+    // never outside the range.
+    const double step = j.speed * dt, gap = j.target - j.current;
+    j.current = std::clamp(std::abs(gap) <= step ? j.target : j.current + std::copysign(step, gap), j.limits.lower,
+                           j.limits.upper);
     out.push_back({j.name, CommandMode::position, j.current});
   }
   backend_.write(out);

@@ -1,5 +1,6 @@
-// A fuzzed command stream through the safety layer and both serial backends: whatever is asked, nothing outside
-// a joint's limits reaches the wire, and no Mini SSC data byte is 0xFF.
+// A fuzzed command stream through the safety layer: over a backend that clamps nothing, so that the layer alone
+// keeps every command inside the joint's limits and speed; and over the Mini SSC backend, where nothing outside the
+// limits reaches the wire and no data byte is 0xFF.
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,92 @@ class RecordingTransport : public ByteTransport {
   std::vector<std::uint8_t>& sink_;
 };
 
+// Takes every command as it comes, clamping nothing (every serial backend clamps again behind the safety layer,
+// which would hide the layer's own faults), and keeps each with the time it came.
+class PassThrough : public Actuators {
+ public:
+  PassThrough(std::vector<JointCapabilities> caps, const double& now) : caps_(std::move(caps)), now_(now) {
+    for (auto& c : caps_) c.position_mode = true;
+  }
+  std::vector<JointCapabilities> capabilities() const override { return caps_; }
+  void write(const std::vector<JointCommand>& commands) override {
+    for (const auto& c : commands) sent.push_back({now_, c});
+  }
+  std::vector<JointState> read() override { return {}; }
+  void stop() override {}
+  std::vector<std::pair<double, JointCommand>> sent;
+
+ private:
+  std::vector<JointCapabilities> caps_;
+  const double& now_;
+};
+
+// The stream: 20000 rounds of random joints at random angles (radians, so far outside every range), with NaN,
+// +-1e300 and +-inf now and then, at random intervals of up to 50 ms; every fifth round a bare tick.
+template <class Write, class Tick>
+void fuzz(const std::vector<JointName>& joints, double& now, Write write, Tick tick) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> angle(-20.0, 20.0), dt(0.0, 0.05);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(joints.size()) - 1);
+  const double specials[] = {std::nan(""), 1e300, -1e300, INFINITY, -INFINITY, 0.0};
+  for (int i = 0; i < 20000; ++i) {
+    now += dt(rng);
+    std::vector<JointCommand> cmds;
+    for (int n = pick(rng); n >= 0; --n) {
+      const double v = i % 97 == 0 ? specials[i % 6] : angle(rng);
+      cmds.push_back({joints[static_cast<size_t>(pick(rng))], CommandMode::position, v});
+    }
+    if (i % 5 == 0)
+      tick();
+    else
+      write(cmds);
+  }
+}
+
+// Every command a number inside its joint's range, and no faster from the last one than the joint's speed limit.
+::testing::AssertionResult inside_limits_and_speed(const std::vector<std::pair<double, JointCommand>>& sent,
+                                                   const std::map<JointName, JointLimits>& limits) {
+  if (sent.size() < 3000) return ::testing::AssertionFailure() << "only " << sent.size() << " commands";
+  std::map<JointName, std::pair<double, double>> last;  // time, value
+  for (const auto& [t, c] : sent) {
+    const auto& l = limits.at(c.joint);
+    if (!(c.value >= l.lower && c.value <= l.upper))
+      return ::testing::AssertionFailure() << c.joint << " sent " << c.value << " rad at " << t << " s, outside ["
+                                           << l.lower << ", " << l.upper << "]";
+    if (auto p = last.find(c.joint); p != last.end()) {
+      const double step = std::abs(c.value - p->second.second), allowed = l.velocity * (t - p->second.first);
+      if (step > allowed + 1e-9)
+        return ::testing::AssertionFailure() << c.joint << " stepped " << step << " rad in " << t - p->second.first
+                                             << " s at " << t << " s: faster than " << l.velocity << " rad/s";
+    }
+    last[c.joint] = {t, c.value};
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Fuzz, TheSafetyLayerAloneKeepsEveryCommandInsideTheLimitsAndSpeed) {
+  const auto limits = read_urdf_limits(test::head().urdf);
+  const std::vector<JointName> joints{"neck_pan", "neck_tilt", "left_eye_pan", "jaw"};
+  double now = 0.0;
+  PassThrough backend(capabilities_of(limits), now);
+  SafeActuators safe(
+      backend, limits, test::head().joint_names(), {}, [&] { return now; }, {}, std::map<JointName, double>{});
+  fuzz(
+      joints, now, [&](const auto& cmds) { safe.write(cmds); }, [&] { safe.tick(); });
+  EXPECT_TRUE(inside_limits_and_speed(backend.sent, limits));
+}
+
+// The twin: the same stream straight to the backend, without the layer, fails the same check.
+TEST(Fuzz, WithoutTheSafetyLayerTheStreamLeavesTheLimits) {
+  const auto limits = read_urdf_limits(test::head().urdf);
+  const std::vector<JointName> joints{"neck_pan", "neck_tilt", "left_eye_pan", "jaw"};
+  double now = 0.0;
+  PassThrough backend(capabilities_of(limits), now);
+  fuzz(
+      joints, now, [&](const auto& cmds) { backend.write(cmds); }, [] {});
+  EXPECT_FALSE(inside_limits_and_speed(backend.sent, limits));
+}
+
 TEST(Fuzz, NoOutOfLimitValueOrSyncByteReachesTheWire) {
   const auto limits = read_urdf_limits(test::head().urdf);
   const std::vector<JointCapabilities> caps = capabilities_of(limits);
@@ -36,25 +123,13 @@ TEST(Fuzz, NoOutOfLimitValueOrSyncByteReachesTheWire) {
                                           {"jaw", 3, 20, 1, 4.0}};
   std::vector<std::uint8_t> wire;
   MiniSscBackend backend(std::make_unique<RecordingTransport>(wire), cal, caps);
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> angle(-20.0, 20.0), dt(0.0, 0.05);
-  std::uniform_int_distribution<int> pick(0, static_cast<int>(cal.size()) - 1);
   double now = 0.0;
   SafeActuators safe(
       backend, limits, test::head().joint_names(), {}, [&] { return now; }, {}, std::map<JointName, double>{});
-  const double specials[] = {std::nan(""), 1e300, -1e300, INFINITY, -INFINITY, 0.0};
-  for (int i = 0; i < 20000; ++i) {
-    now += dt(rng);
-    std::vector<JointCommand> cmds;
-    for (int n = pick(rng); n >= 0; --n) {
-      const double v = i % 97 == 0 ? specials[i % 6] : angle(rng);  // radians: far outside every range
-      cmds.push_back({cal[static_cast<size_t>(pick(rng))].joint, CommandMode::position, v});
-    }
-    if (i % 5 == 0)
-      safe.tick();
-    else
-      safe.write(cmds);
-  }
+  std::vector<JointName> joints;
+  for (const auto& c : cal) joints.push_back(c.joint);
+  fuzz(
+      joints, now, [&](const auto& cmds) { safe.write(cmds); }, [&] { safe.tick(); });
   ASSERT_GT(wire.size(), 3000u);
   ASSERT_EQ(wire.size() % 3, 0u);
   for (size_t k = 0; k < wire.size(); k += 3) {
