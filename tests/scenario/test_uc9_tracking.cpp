@@ -73,32 +73,48 @@ TEST(Uc9Step, WithoutAControllerNothingSettles) {
 }
 
 // The pendulum checks, for the simulated servos and for hardware in the loop (the Mini SSC II protocol over a
-// pseudo-terminal to its emulator, whose decoded positions drive the simulated head).
-void check_pendulum(const ScenarioTrace& tr) {
+// pseudo-terminal to its emulator, whose decoded positions drive the simulated head): DI holds the ball within
+// 4 px (its 10 px diameter's radius, less a pixel) on 95% of frames, and the eye swings at the pendulum's
+// frequency by more than 5 deg. Its gain, phase and retinal error are the scenario's expect: (test_pursuit.py).
+::testing::AssertionResult pendulum_followed(const ScenarioTrace& tr) {
   const size_t from = tr.at(3.0);
-  EXPECT_GE(share_within(tr, from, 4.0), 0.95);
+  if (const double share = share_within(tr, from, 4.0); share < 0.95)
+    return ::testing::AssertionFailure() << "held within 4 px on " << share << " of frames";
   for (size_t k = 0; k < tr.size(); ++k)
-    ASSERT_FALSE(std::isnan(tr["left_truth_x"][k])) << "out of view at " << tr["t"][k];
-  // The eye swings at the pendulum's frequency: the period of its pan angle about its mean.
+    if (std::isnan(tr["left_truth_x"][k])) return ::testing::AssertionFailure() << "out of view at " << tr["t"][k];
+  // The eye's pan about its mean, crossed upwards: counted with a hysteresis of 1 deg (a still eye's numerical
+  // noise crosses its mean at every other frame).
   const auto& eye = tr["left_eye_pan_pos"];
   double mean = 0;
   for (size_t k = from; k < tr.size(); ++k) mean += eye[k];
   mean /= static_cast<double>(tr.size() - from);
+  constexpr double kHysteresis = 1.0;  // deg
   std::vector<double> ups;
-  for (size_t k = from + 1; k < tr.size(); ++k)
-    if (eye[k - 1] < mean && eye[k] >= mean) ups.push_back(tr["t"][k]);
-  ASSERT_GE(ups.size(), 3u);
+  bool below = false;
+  for (size_t k = from; k < tr.size(); ++k) {
+    if (eye[k] < mean - kHysteresis) below = true;
+    if (below && eye[k] > mean + kHysteresis) {
+      ups.push_back(tr["t"][k]);
+      below = false;
+    }
+  }
+  if (ups.size() < 3) return ::testing::AssertionFailure() << ups.size() << " swings of the eye (3 expected in 7 s)";
   const double period = (ups.back() - ups.front()) / static_cast<double>(ups.size() - 1);
-  EXPECT_NEAR(period, 2.0 * M_PI * std::sqrt(1.0 / 9.81), 0.1);
+  const double pendulum = 2.0 * M_PI * std::sqrt(1.0 / 9.81);  // 1 m
+  if (std::abs(period - pendulum) > 0.1)
+    return ::testing::AssertionFailure() << "the eye swings with period " << period << " s, not " << pendulum;
   double amplitude = 0;
   for (size_t k = from; k < tr.size(); ++k) amplitude = std::max(amplitude, std::abs(eye[k] - mean));
-  EXPECT_GT(amplitude, 5.0);
+  if (amplitude <= 5.0) return ::testing::AssertionFailure() << "the eye swings by " << amplitude << " deg";
+  return ::testing::AssertionSuccess();
 }
 
-TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) { check_pendulum(run_trace("uc9_pendulum.yaml")); }
+TEST(Uc9Pendulum, TrackedWithinFourPixelsAndFollowedAtItsFrequency) {
+  EXPECT_TRUE(pendulum_followed(run_trace("uc9_pendulum.yaml")));
+}
 
 TEST(Uc9Pendulum, SameChecksWithTheEmulatedMiniSscInTheLoop) {
-  check_pendulum(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml"));
+  EXPECT_TRUE(pendulum_followed(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml")));
 }
 
 TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
@@ -117,8 +133,11 @@ TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
   EXPECT_GE(share_within(tr, from, 4.0), 0.95);
 }
 
+// The twin: the same checks, the same 10 s, with the controller off: DI still holds the ball (it stays in view),
+// but the eye does not swing.
 TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
-  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller=none", "duration=4"});
+  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller=none"});
+  EXPECT_FALSE(pendulum_followed(tr));
   for (double e : tr["left_eye_pan_pos"]) ASSERT_LT(std::abs(e), 0.5);
 }
 
