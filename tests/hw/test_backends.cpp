@@ -465,32 +465,42 @@ TEST(SerialBackends, RealSerialPortErrorsNameThePort) {
   }
 }
 
-// The safety layer on a test clock, over the Mini SSC backend on a pty.
+// The safety layer on a test clock, over the Mini SSC backend on a pty: what each test asserts is what the board
+// decoded from the wire, not what the layer says it sent.
 struct SafetyRig {
   double now = 0.0;
   PtyPair pty = PtyPair::open();
   std::unique_ptr<EmulatorThread> board;
   std::unique_ptr<MiniSscBackend> backend;
   std::unique_ptr<SafeActuators> safe;
-  SafetyRig() {
+  explicit SafetyRig(SafetyOptions options = {}) {
     board = std::make_unique<EmulatorThread>(EmulatorThread::Kind::mini_ssc, std::move(pty.device));
     backend = std::make_unique<MiniSscBackend>(std::move(pty.host), mini_ssc_calibration(), urdf_caps());
     std::map<JointName, double> assumed{{"neck_pan", deg2rad(5.0)}};
     safe = std::make_unique<SafeActuators>(
         *backend, read_urdf_limits(test::head().urdf), test::head().joint_names(), kEyesAndNeck, [this] { return now; },
-        SafetyOptions{}, assumed);
+        options, assumed);
+  }
+  // The angle (deg) the board now holds for a joint, once every packet the backend wrote has been decoded.
+  double on_board(const JointName& joint) {
+    EXPECT_TRUE(eventually([&] { return board->packets() == backend->packets_sent(); }));
+    const auto cal = mini_ssc_calibration();
+    const auto& c = *std::find_if(cal.begin(), cal.end(), [&](const auto& x) { return x.joint == joint; });
+    const auto position = board->mini_ssc_position(c.channel);
+    return position ? rad2deg(c.to_joint(*position)) : std::nan("");
   }
 };
 
 TEST(SafeActuators, RampsFromTheAssumedPoseAtTheVelocityLimit) {
   SafetyRig rig;
   rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(60.0)}});
-  EXPECT_NEAR(rad2deg(rig.safe->sent("neck_pan")), 5.0, 1e-9);  // no jump at t = 0
-  const double vmax = read_urdf_limits(test::head().urdf).at("neck_pan").velocity;
+  const double tick = 0.71;                              // deg, neck_pan's on this board
+  EXPECT_NEAR(rig.on_board("neck_pan"), 5.0, tick / 2);  // no jump at t = 0
+  const double vmax = rad2deg(read_urdf_limits(test::head().urdf).at("neck_pan").velocity);
   for (int k = 1; k <= 10; ++k) {
     rig.now = 0.02 * k;
     rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(60.0)}});
-    EXPECT_NEAR(rig.safe->sent("neck_pan"), deg2rad(5.0) + vmax * rig.now, 1e-9);
+    EXPECT_NEAR(rig.on_board("neck_pan"), std::min(60.0, 5.0 + vmax * rig.now), tick / 2) << "at " << rig.now << " s";
   }
 }
 
@@ -501,30 +511,58 @@ TEST(SafeActuators, ClampsToTheUrdfLimits) {
     rig.safe->write(
         {{"left_eye_pan", CommandMode::position, deg2rad(80.0)}, {"neck_tilt", CommandMode::position, -3.0}});
   }
-  EXPECT_NEAR(rad2deg(rig.safe->sent("left_eye_pan")), 21.4, 1e-4);  // the URDF keeps 6 decimals of rad
-  EXPECT_NEAR(rad2deg(rig.safe->sent("neck_tilt")), -20.1, 1e-4);
+  // At the limits, the last tick inside each (0.37 and 0.17 deg ticks): 21.4 and -20.1 deg in the URDF.
+  const double eye = rig.on_board("left_eye_pan"), tilt = rig.on_board("neck_tilt");
+  EXPECT_LE(eye, 21.4 + 1e-4);
+  EXPECT_GT(eye, 21.4 - 0.37);
+  EXPECT_GE(tilt, -20.1 - 1e-4);
+  EXPECT_LT(tilt, -20.1 + 0.17);
 }
 
-TEST(SafeActuators, WatchdogStopsMotionWithin100msOfTheLastCommand) {
-  SafetyRig rig;
+// Commands for 200 ms towards 80 deg, then none: when (after the last command) the board stopped receiving, and
+// whether its position changed after that. The watchdog is the layer's stale_after.
+struct AfterTheLastCommand {
+  double last_packet_after = -1.0;  // s after the last command, the last packet the board decoded
+  double moved_after_stop = 0.0;    // deg the board's position changed once the layer said stopped (or 100 ms on)
+};
+AfterTheLastCommand silence(SafetyOptions options) {
+  SafetyRig rig(options);
   for (int k = 1; k <= 10; ++k) {
     rig.now = 0.02 * k;
     rig.safe->write({{"neck_pan", CommandMode::position, deg2rad(80.0)}});
   }
   const double last_command = rig.now;
-  double stopped_at = -1, held = 0;
-  for (int k = 1; k <= 20; ++k) {
+  AfterTheLastCommand out;
+  long packets = rig.board->packets();
+  double held = std::nan("");
+  for (int k = 1; k <= 30; ++k) {
     rig.now = last_command + 0.01 * k;
     rig.safe->tick();
-    if (rig.safe->stopped() && stopped_at < 0) {
-      stopped_at = rig.now;
-      held = rig.safe->sent("neck_pan");
-    }
+    const double at = rig.on_board("neck_pan");
+    if (rig.board->packets() != packets) out.last_packet_after = rig.now - last_command;
+    packets = rig.board->packets();
+    if (std::isnan(held) && (rig.safe->stopped() || rig.now - last_command >= 0.1 - 1e-9)) held = at;
+    if (!std::isnan(held)) out.moved_after_stop = std::max(out.moved_after_stop, std::abs(at - held));
   }
-  ASSERT_GT(stopped_at, 0);
-  EXPECT_LE(stopped_at - last_command, 0.1 + 1e-9);
-  EXPECT_EQ(rig.safe->sent("neck_pan"), held);  // no motion after the stop
-  EXPECT_LT(rad2deg(held), 80.0);
+  return out;
+}
+
+// The board hears nothing later than 100 ms after the last command, and its servo stays where it was then.
+bool stops_within_100ms(const AfterTheLastCommand& a) {
+  return a.last_packet_after <= 0.1 + 1e-9 && a.moved_after_stop == 0.0;
+}
+
+TEST(SafeActuators, WatchdogStopsMotionWithin100msOfTheLastCommand) {
+  const AfterTheLastCommand a = silence({});
+  EXPECT_TRUE(stops_within_100ms(a)) << "last packet " << a.last_packet_after << " s after, moved "
+                                     << a.moved_after_stop << " deg after the stop";
+}
+
+// The twin: with the watchdog off (commands never go stale) the layer keeps ramping towards 80 deg on the wire.
+TEST(SafeActuators, WithoutTheWatchdogTheBoardKeepsMoving) {
+  const AfterTheLastCommand a = silence({.stale_after = 1e9, .rest = {}});
+  EXPECT_FALSE(stops_within_100ms(a));
+  EXPECT_GT(a.moved_after_stop, 10.0);
 }
 
 TEST(SafeActuators, RefusesRigsThatDoNotFitTheHeadOrTheController) {
