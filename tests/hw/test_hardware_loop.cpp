@@ -90,48 +90,67 @@ TEST(HardwareLoop, SimulatedEyesCannotDriveARealBoard) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
-  const auto dir = test::scratch_dir("hw-video");
+// 4 s of the pendulum watched by a still head, recorded; then the same head on the hardware loop: frames from the
+// recording, commands to the emulated Mini SSC. What the loop's frames said: DI's estimates and the eye's command.
+struct PlayedBack {
+  RunSummary summary;
+  std::vector<std::optional<Eigen::Vector2d>> estimates;
+  std::vector<double> eye_commands;
+  nlohmann::json truth;  // the simulator's, recorded with the frames
+};
+PlayedBack play_back(const std::string& name, const std::vector<std::string>& sets) {
+  const auto dir = test::scratch_dir(name);
   const Scenario watch = load_scenario(data_dir() / "scenarios/uc9_pendulum_watch.yaml",
                                        {"duration=4", "record.frames=true", "record.video=false"});
   run_scenario(watch, load_rig(watch.rig), {.out_dir = dir / "sim"});
-  // The same head, now on the hardware loop: frames from the recording, commands to the emulated Mini SSC.
   Rig rig = load_rig(data_dir() / "rigs/uc9_emulated.yaml");
   rig.cameras.type = "video";
   rig.cameras.sources = {(dir / "sim/frames/left_eye/%06d.png").string(),
                          (dir / "sim/frames/right_eye/%06d.png").string()};
-  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", {"duration=60"});
-  std::vector<std::optional<Eigen::Vector2d>> estimates;
-  std::vector<double> eye_commands;
+  auto all = sets;
+  all.push_back("duration=60");
+  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml", all);
+  PlayedBack out;
   RunOptions options{.out_dir = dir / "hw"};
   options.on_frame = [&](const FrameRecord& r) {
-    estimates.push_back(r.row.estimate[0]);
+    out.estimates.push_back(r.row.estimate[0]);
     const auto at = std::find(r.roles.begin(), r.roles.end(), "left_eye_pan") - r.roles.begin();
-    eye_commands.push_back(r.row.command[static_cast<size_t>(at)]);
+    out.eye_commands.push_back(r.row.command[static_cast<size_t>(at)]);
   };
-  const RunSummary summary = run_scenario(s, rig, options);
-  EXPECT_EQ(summary.note, "the video ended");
-  ASSERT_EQ(estimates.size(), 120u);
-  // Scored against the truth the simulator recorded with the frames.
-  const auto truth = nlohmann::json::parse(test::read_file(dir / "sim/frames/left_eye/index.json"))["frames"];
-  size_t close = 0;
-  for (size_t k = 0; k < estimates.size(); ++k) {
-    if (!estimates[k]) continue;
-    const Eigen::Vector2d t(truth[k]["truth"]["x"].get<double>(), truth[k]["truth"]["y"].get<double>());
-    close += (*estimates[k] - t).norm() <= 5.0;
-  }
-  EXPECT_GE(close, 110u);
-  // The controller drove the (emulated) eye through the safety layer, within the URDF's range.
-  double lo = 0, hi = 0;
-  for (double c : eye_commands) {
-    lo = std::min(lo, c);
-    hi = std::max(hi, c);
-  }
-  EXPECT_GT(hi - lo, 0.05);
-  EXPECT_GE(lo, -0.3735 - 1e-6);
-  EXPECT_LE(hi, 0.3735 + 1e-6);
+  out.summary = run_scenario(s, rig, options);
+  out.truth = nlohmann::json::parse(test::read_file(dir / "sim/frames/left_eye/index.json"))["frames"];
   EXPECT_TRUE(std::filesystem::is_regular_file(dir / "hw/log.csv"));
   std::filesystem::remove_all(dir);
+  return out;
+}
+
+// The recording ran out after its 120 frames; DI held the ball within 5 px (its radius) on 110 of them, scored
+// against the recorded truth; and the controller drove the emulated eye through the safety layer over more than
+// 0.05 rad (3 deg: the swing at the eye is about 20 deg), within the URDF's range.
+::testing::AssertionResult drove_the_board(const PlayedBack& p) {
+  if (p.summary.note != "the video ended") return ::testing::AssertionFailure() << "note: " << p.summary.note;
+  if (p.estimates.size() != 120u) return ::testing::AssertionFailure() << p.estimates.size() << " frames";
+  size_t close = 0;
+  for (size_t k = 0; k < p.estimates.size(); ++k) {
+    if (!p.estimates[k]) continue;
+    const Eigen::Vector2d t(p.truth[k]["truth"]["x"].get<double>(), p.truth[k]["truth"]["y"].get<double>());
+    close += (*p.estimates[k] - t).norm() <= 5.0;
+  }
+  if (close < 110u) return ::testing::AssertionFailure() << "within 5 px on " << close << " frames";
+  const auto [lo, hi] = std::minmax_element(p.eye_commands.begin(), p.eye_commands.end());
+  if (*hi - *lo <= 0.05) return ::testing::AssertionFailure() << "the eye was driven over " << *hi - *lo << " rad";
+  if (*lo < -0.3735 - 1e-6 || *hi > 0.3735 + 1e-6)
+    return ::testing::AssertionFailure() << "eye commands outside the range: " << *lo << " .. " << *hi;
+  return ::testing::AssertionSuccess();
+}
+
+TEST(HardwareLoop, RecordedSimFramesPlayBackThroughTheTrackerToTheBoard) {
+  EXPECT_TRUE(drove_the_board(play_back("hw-video", {})));
+}
+
+// The twin: the same frames and board with the controller off: the tracker still follows, the eye is not driven.
+TEST(HardwareLoop, RecordedFramesWithNoControllerDriveNothing) {
+  EXPECT_FALSE(drove_the_board(play_back("hw-video-off", {"controller=none"})));
 }
 
 // A velocity-mode Dynamixel bus, emulated, in the loop: the pan-tilt camera on DC velocity drives, the centring

@@ -117,20 +117,40 @@ TEST(Uc9Pendulum, SameChecksWithTheEmulatedMiniSscInTheLoop) {
   EXPECT_TRUE(pendulum_followed(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml")));
 }
 
-TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
-  // Sec. 4.2's alternative: a tracker per eye, the right one sharing the left one's models, each eye on its own
-  // error and the neck on their mean. Both eyes then hold the ball alike.
-  const ScenarioTrace tr = run_trace("uc9_pendulum.yaml", {"controller.binocular=both_eyes", "tracker.eyes=both"});
+// Sec. 4.2's alternative: a tracker per eye, the right one sharing the left one's models, each eye on its own
+// error and the neck on their mean. Both eyes then hold the ball alike: the right tracker within 4 px on 95% of
+// frames, and the two eyes' gaze errors within 3 deg of each other on every frame. (A conjugate right eye misses
+// the ball at 0.56 m by the vergence it lacks: 4.5 deg in the median over this run, up to the 6.6 deg the 65 mm
+// baseline subtends there.)
+::testing::AssertionResult both_eyes_hold(const ScenarioTrace& tr) {
   const size_t from = tr.at(3.0);
-  size_t ok = 0;
+  size_t ok = 0, alike = 0;
   for (size_t k = from; k < tr.size(); ++k) {
     const double e =
         std::hypot(tr["right_est_x"][k] - tr["right_truth_x"][k], tr["right_est_y"][k] - tr["right_truth_y"][k]);
     ok += e <= 4.0;
-    EXPECT_LT(std::abs(tr["right_gaze_err_deg"][k] - tr["left_gaze_err_deg"][k]), 3.0) << "t = " << tr["t"][k];
+    alike += std::abs(tr["right_gaze_err_deg"][k] - tr["left_gaze_err_deg"][k]) < 3.0;
   }
-  EXPECT_GE(static_cast<double>(ok) / static_cast<double>(tr.size() - from), 0.95);
-  EXPECT_GE(share_within(tr, from, 4.0), 0.95);
+  const double n = static_cast<double>(tr.size() - from);
+  if (ok / n < 0.95) return ::testing::AssertionFailure() << "right tracker within 4 px on " << ok / n;
+  if (alike / n < 1.0) return ::testing::AssertionFailure() << "eyes alike within 3 deg on " << alike / n;
+  if (share_within(tr, from, 4.0) < 0.95) return ::testing::AssertionFailure() << "left tracker lost the ball";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
+  EXPECT_TRUE(both_eyes_hold(run_trace("uc9_pendulum.yaml", {"controller.binocular=both_eyes", "tracker.eyes=both"})));
+}
+
+// The twin: the same two trackers, but the right eye conjugate with the left (each eye's own error switched off):
+// the right tracker still sees the ball, the right eye does not look at it.
+TEST(Uc9Pendulum, WithConjugateEyesTheRightEyeIsNotOnTheBall) {
+  EXPECT_FALSE(both_eyes_hold(run_trace("uc9_pendulum.yaml", {"controller.binocular=none", "tracker.eyes=both"})));
+}
+
+// The twin of the emulated Mini SSC's checks: the same rig and checks with the controller off.
+TEST(Uc9Pendulum, WithTheEmulatedMiniSscAndNoControllerTheEyeDoesNotFollow) {
+  EXPECT_FALSE(pendulum_followed(run_trace("uc9_pendulum.yaml", {"controller=none"}, "uc9_emulated.yaml")));
 }
 
 // The twin: the same checks, the same 10 s, with the controller off: DI still holds the ball (it stays in view),
