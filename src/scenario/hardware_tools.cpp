@@ -20,6 +20,35 @@ SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, 
   return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)), seed);
 }
 
+namespace {
+
+// An emulated board's own account, from the bytes it decoded (not from what the host meant to send): each mapped
+// joint's last command, or that none came. Once every byte written has been taken off the line (1 s at most).
+void report_board(const SerialConnection& c, const Rig& rig, std::ostream& out) {
+  if (!c.board || !c.line) return;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  while (c.board->bytes_taken() < c.line->bytes_written() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  out << "the emulated board decoded:";
+  for (const auto& j : rig.actuators.joints) {
+    out << " " << j.joint << " ";
+    const auto d = c.board->decoded_command(j);
+    const double v = !d ? 0.0 : j.axis == Axis::zoom ? d->value : rad2deg(d->value);
+    const double shown = std::abs(v) < 5e-4 ? 0.0 : v;  // no "-0.000"
+    char text[64] = "no command";
+    if (d && d->mode == CommandMode::velocity)
+      std::snprintf(text, sizeof text, "%.3f deg/s", shown);
+    else if (d && j.axis == Axis::zoom)
+      std::snprintf(text, sizeof text, "zoom %.4f", shown);
+    else if (d)
+      std::snprintf(text, sizeof text, "%.3f deg", shown);
+    out << text << ";";
+  }
+  out << "\n";
+}
+
+}  // namespace
+
 void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out) {
   SerialConnection c = connect_rig(rig, urdf);
   out << rig.actuators.type << " on " << c.backend->transport().describe() << " at " << rig.actuators.baud
@@ -46,6 +75,7 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
   } else {
     out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
   }
+  report_board(c, rig, out);
 }
 
 namespace {
@@ -107,9 +137,12 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   const double reachable = std::clamp(target, limits.at(joint).lower, limits.at(joint).upper);
   const auto caps = c.backend->capabilities();
   const auto cap = std::find_if(caps.begin(), caps.end(), [&](const auto& k) { return k.joint == joint; });
-  if (cap != caps.end() && !cap->position_mode && cap->velocity_mode)
-    return jog_by_rate(safe, joint, target, reachable, limits.at(joint).velocity, std::max(cap->resolution, 0.0),
-                       rig.actuators.update_period, clock, out, interrupt);
+  if (cap != caps.end() && !cap->position_mode && cap->velocity_mode) {
+    const bool done = jog_by_rate(safe, joint, target, reachable, limits.at(joint).velocity,
+                                  std::max(cap->resolution, 0.0), rig.actuators.update_period, clock, out, interrupt);
+    report_board(c, rig, out);
+    return done;
+  }
   // The ramp takes distance / speed; past that and a margin something is wrong, and the joint is stopped.
   const double deadline = std::abs(reachable - safe.sent(joint)) / limits.at(joint).velocity + 2.0;
   while (std::abs(safe.sent(joint) - reachable) > 1e-9) {
@@ -117,6 +150,7 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
       safe.stop();
       out << joint << ": stopped at " << rad2deg(safe.sent(joint)) << " deg ("
           << (clock() > deadline ? "the ramp overran its time" : "interrupted") << ")\n";
+      report_board(c, rig, out);
       return false;
     }
     safe.write({{joint, CommandMode::position, target}});
@@ -124,6 +158,7 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   }
   out << joint << ": " << rad2deg(safe.sent(joint)) << " deg"
       << (reachable != target ? " (clamped to the URDF's limit)" : "") << " after " << clock() << " s\n";
+  report_board(c, rig, out);
   return true;
 }
 

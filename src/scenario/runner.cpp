@@ -643,13 +643,13 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     rest = std::string("not sent: ") + e.what();  // the line is gone: what the board last took holds
   }
   // A run the line stopped: the simulated head runs on half a second with what the emulated board makes of it (a
-  // servo board holds its last positions, a Dynamixel bus stops once its watchdog bites, or turns on without one),
-  // to say whether the head came to rest.
+  // servo board holds its last positions, a Dynamixel bus stops once its watchdog bites, or turns on without one;
+  // a board whose cable was pulled keeps what it last decoded), to say whether the head came to rest.
   std::optional<double> top_speed_after;
-  if (sim && board && note.rfind("stopped: ", 0) == 0) {
+  if (sim && rig.actuators.drives_simulation() && note.rfind("stopped: ", 0) == 0) {
     const double until = sim->world.time() + 0.5;
     while (sim->world.time() < until) {
-      push_decoded();
+      if (board) push_decoded();
       sim->drives->advance();
       sim->world.step();
       sim_clock = sim->world.time();

@@ -56,11 +56,17 @@ TEST(HardwareLoop, PulledLineStopsTheHeadWithAClearErrorAndACompleteRunFolder) {
   EXPECT_LE(frames, 62);  // about 2 s at 30 Hz
   const std::string log = test::read_file(dir / "run/log.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), frames + 1);
-  // The head moved before, and stopped after: no joint moves in the frames before the stop that follow the pull.
+  // The head moved before the pull, and after it came to rest: the simulated head ran on half a second with what
+  // the board last decoded (hobby servos hold their last pulse) and its fastest joint was then still. At rest is
+  // below 1 deg/s: a 0.71 deg tick's servo settling at the end of a move is faster (tens of deg/s).
   ASSERT_GE(positions.size(), 58u);
   double before = 0;
   for (size_t k = 30; k < 55; ++k) before += std::abs(positions[k][2] - positions[k - 1][2]);
   EXPECT_GT(before, 0.01);
+  ASSERT_TRUE(summary.contains("line")) << summary.dump();
+  const double after = summary["line"]["after_stop"]["top_joint_speed_deg_s"].get<double>();
+  EXPECT_LT(after, 1.0) << "the head still moves after the pull";
+  EXPECT_EQ(summary["line"]["rest"].get<std::string>().rfind("not sent", 0), 0u) << "the line is gone";
   std::filesystem::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -17,11 +18,38 @@ namespace {
 
 std::string rig(const std::string& name) { return (data_dir() / "rigs" / name).string(); }
 
+// The emulated board's own line (what it decoded from the bytes, not what the host says it sent): joint -> text,
+// "no command" or "9.990 deg" or "0.000 deg/s".
+std::map<std::string, std::string> decoded(const std::string& output) {
+  std::map<std::string, std::string> out;
+  const auto at = output.find("the emulated board decoded:");
+  if (at == std::string::npos) return out;
+  std::istringstream line(output.substr(at + 27, output.find('\n', at) - at - 27));
+  std::string item;
+  while (std::getline(line, item, ';')) {
+    std::istringstream words(item);
+    std::string joint;
+    words >> joint;
+    std::string rest;
+    std::getline(words, rest);
+    if (!joint.empty()) out[joint] = rest.substr(rest.find_first_not_of(' '));
+  }
+  return out;
+}
+double decoded_deg(const std::map<std::string, std::string>& d, const std::string& joint) {
+  const auto it = d.find(joint);
+  return it == d.end() || it->second == "no command" ? std::nan("") : std::stod(it->second);
+}
+
 TEST(HwCli, ProbeOpensThePortAndMovesNothing) {
   auto p = test::run_gazelab("hw probe --rig " + rig("uc9_emulated.yaml"));
   EXPECT_EQ(p.exit_code, 0) << p.output;
   EXPECT_NE(p.output.find("port open"), std::string::npos) << p.output;
   EXPECT_NE(p.output.find("one-way"), std::string::npos) << p.output;
+  // Moves nothing, as the board saw it: not one of the nine servos got a command.
+  const auto board = decoded(p.output);
+  EXPECT_EQ(board.size(), 9u) << p.output;
+  for (const auto& [joint, what] : board) EXPECT_EQ(what, "no command") << joint;
 
   const auto dir = test::scratch_dir("hwcli");
   std::ofstream(dir / "maestro.yaml")
@@ -31,14 +59,30 @@ TEST(HwCli, ProbeOpensThePortAndMovesNothing) {
   EXPECT_EQ(p.exit_code, 0) << p.output;
   EXPECT_NE(p.output.find("errors: 0x0 (none)"), std::string::npos) << p.output;
   EXPECT_NE(p.output.find("left_eye_pan:"), std::string::npos) << p.output;
+  // The Maestro answered Get Position and Get Errors, and took no Set Target.
+  for (const auto& [joint, what] : decoded(p.output)) EXPECT_EQ(what, "no command") << joint;
+  EXPECT_EQ(decoded(p.output).size(), 2u) << p.output;
 }
 
 TEST(HwCli, JogRampsOneJointAndClampsToTheUrdf) {
   auto p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint left_eye_pan --deg 10");
   EXPECT_EQ(p.exit_code, 0) << p.output;
   EXPECT_TRUE(std::regex_search(p.output, std::regex(R"(left_eye_pan: 10 deg after 0\.[0-9]+ s)"))) << p.output;
+  // What the board decoded: the eye within half of its 0.37 deg tick of 10 deg, every other servo held where it
+  // was assumed to stand (0 deg: a one-way board cannot say).
+  auto board = decoded(p.output);
+  EXPECT_NEAR(decoded_deg(board, "left_eye_pan"), 10.0, 0.37 / 2) << p.output;
+  for (const auto& [joint, what] : board) {
+    if (joint != "left_eye_pan") {
+      EXPECT_EQ(decoded_deg(board, joint), 0.0) << joint << ": " << what;
+    }
+  }
   p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint neck_tilt --deg 90");
   EXPECT_NE(p.output.find("neck_tilt: 20.1 deg (clamped to the URDF's limit)"), std::string::npos) << p.output;
+  // Clamped on the wire: the board holds the last 0.17 deg tick inside the URDF's 20.1 deg.
+  board = decoded(p.output);
+  EXPECT_LE(decoded_deg(board, "neck_tilt"), 20.1 + 1e-3) << p.output;
+  EXPECT_GT(decoded_deg(board, "neck_tilt"), 20.1 - 0.17) << p.output;
 }
 
 TEST(HwCli, ErrorsNameThePortTheFileOrTheJoint) {
@@ -68,6 +112,8 @@ TEST(HwCli, ProbeAndJogADynamixelBusInVelocityMode) {
   EXPECT_EQ(p.exit_code, 0) << p.output;
   EXPECT_TRUE(std::regex_search(p.output, std::regex(R"(yaw: -8[45](\.[0-9]+)? deg after [0-9.]+ s \(velocity mode)")))
       << p.output;
+  // And left at rest on the bus: the servo's last Goal Velocity, as it decoded it, is 0.
+  EXPECT_EQ(decoded(p.output)["yaw"], "0.000 deg/s") << p.output;
 }
 
 TEST(HwCli, AJogToNoAngleIsRefusedAtOnce) {
@@ -88,8 +134,9 @@ TEST(HwCli, AnInterruptedJogStopsTheJointWithinASecond) {
   const auto dir = test::scratch_dir("jog-interrupt");
   auto jog = [&](int signal, const std::string& name) {
     const auto log = dir / name;
-    const pid_t pid =
-        spawn({.argv = {GAZELAB_BINARY, "hw", "jog", "--rig", rig, "--joint", "yaw", "--deg", "110"}, .output = log});
+    const pid_t pid = spawn({.argv = {GAZELAB_BINARY, "hw", "jog", "--rig", rig, "--joint", "yaw", "--deg", "110"},
+                             .env = {},
+                             .output = log});
     // From -92 deg to 110 at 90 deg/s at most: over two seconds. After 0.7 s it is on its way.
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
     int status = -1;

@@ -275,7 +275,9 @@ TEST_P(LineFaultsInTheLoop, RecoversOrStopsAtRestSendsNothingPastTheLimitsAndSay
   for (const auto& [k, v] : line["device_detected"].items()) detected += v.get<long>();
   const bool visible = p.replies && !(c.fault.kind == Kind::duplicate && c.fault.on == Direction::commands) &&
                        c.fault.kind != Kind::close;
-  if (visible) EXPECT_GT(detected, 0) << line.dump(2);
+  if (visible) {
+    EXPECT_GT(detected, 0) << line.dump(2);
+  }
   EXPECT_EQ(out_of_limits(o), std::vector<std::string>{});
 }
 
