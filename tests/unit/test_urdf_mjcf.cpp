@@ -46,12 +46,13 @@ TEST(UrdfMjcf, TableOneRangesCentredOnStraightAhead) {
   }
 }
 
+// The rendered eyes sit where the model puts them: 65 mm apart (uc9.xml's eye bodies at y = +-32.5 mm, the mean
+// human interpupillary distance), to a hundredth of a millimetre; a camera that slips in its body would not.
 TEST(UrdfMjcf, EyesAreAHumanDistanceApart) {
   auto world = test::empty_world();
   const auto l = world->camera_pose(world->camera_id("left_eye")).position;
   const auto r = world->camera_pose(world->camera_id("right_eye")).position;
-  EXPECT_GT((l - r).norm(), 0.055);
-  EXPECT_LT((l - r).norm(), 0.075);
+  EXPECT_NEAR((l - r).norm(), 0.065, 1e-5);
 }
 
 TEST(UrdfMjcf, UnreadableUrdfIsAConfigError) {
