@@ -151,7 +151,8 @@ TEST(Encoding, MaestroNearestQuarterMicrosecondAndInsideTheLimits) {
       {"neck_pan", 90.0, 0, 9600},        // the limit is a whole step: that step
       {"left_eye_tilt", 40.0, 3, 10000},  // the Maestro's widest, 2500 us
   };
-  for (const auto& [joint, deg, channel, expected] : cases) {
+  for (const auto& [joint, deg, channel_, expected_] : cases) {
+    const int channel = channel_, expected = expected_;  // copies: clang 14 cannot capture a structured binding
     backend.write({{joint, CommandMode::position, deg2rad(deg)}});
     EXPECT_TRUE(eventually([&] { return board.maestro_target(channel) == expected; }))
         << joint << " at " << deg << " deg: " << board.maestro_target(channel);
