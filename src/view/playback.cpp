@@ -154,6 +154,8 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
       cv::VideoCapture video((run_dir / "video.avi").string());
       long next = 0;  // the frame the capture reads next
       cv::Mat image;
+      // The whole run's plots, built once: only their cursor moves from picture to picture.
+      Plot gaze = history.gaze("gaze error (deg)"), joints = history.joints("joint position (deg)");
       while (true) {
         long k = 0;
         std::string status;
@@ -170,7 +172,6 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
         const double t = log.rows[k][0];
         canvas.begin();
         canvas.image(layout.video, image);
-        Plot gaze = history.gaze("gaze error (deg)"), joints = history.joints("joint position (deg)");
         gaze.cursor = joints.cursor = t;
         canvas.plot(layout.gaze_plot, gaze);
         canvas.plot(layout.joint_plot, joints);
