@@ -20,7 +20,7 @@ controller:
   binocular: vergence
   gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
-record: {video: true, frames: true}
+record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
   - that: tracking.precision_10px >= 0.9
     why: "the estimate stays on the face while the distractor crosses: within 8 px on 90% of frames

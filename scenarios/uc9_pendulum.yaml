@@ -20,7 +20,7 @@ controller:
   binocular: vergence
   gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
-record: {video: true, frames: true}
+record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
   - that: tracking.frames == 300
     why: "the head never turns the ball out of the left eye's view: in view on all 300 frames (10 s at 30 Hz;

@@ -1,7 +1,15 @@
 find_package(Threads REQUIRED)
 
+# version.cpp: the project version and the git commit, regenerated at every build (cmake/version.cmake).
+set(GAZELAB_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_custom_target(gazelab_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${GAZELAB_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${GAZELAB_VERSION_CPP}
+  COMMENT "gazelab version and git commit")
 add_library(gazelab_core
-  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp)
+  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp ${GAZELAB_VERSION_CPP})
+add_dependencies(gazelab_core gazelab_version)
 target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
 
@@ -31,7 +39,7 @@ target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc 
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
   scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp
-  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp)
+  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp scenario/catalogue.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml opencv_imgcodecs opencv_imgproc)

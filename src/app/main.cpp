@@ -1,6 +1,7 @@
 // gazelab: run, check, replay, report and hw from the command line.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,7 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "gazelab/core/error.hpp"
+#include "gazelab/core/version.hpp"
 #include "gazelab/report/report_builder.hpp"
+#include "gazelab/scenario/catalogue.hpp"
 #include "gazelab/scenario/components.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/head_file.hpp"
@@ -77,7 +80,7 @@ std::pair<Scenario, Rig> load(const Inputs& in) {
 
 // Prints one row per tracker and writes them to RUN_DIR/replay.json.
 int replay_main(const std::string& run_dir, const std::vector<std::string>& trackers) {
-  const auto results = replay(run_dir, trackers);
+  const auto results = replay(run_dir, trackers, &std::cerr);
   std::printf("%-11s %7s %7s %7s %7s %7s %7s %6s %8s\n", "tracker", "mean", "median", "p95", "prec@2", "prec@5",
               "prec@10", "lost", "ms/frame");
   nlohmann::ordered_json j = nlohmann::json::array();
@@ -108,7 +111,10 @@ int replay_main(const std::string& run_dir, const std::vector<std::string>& trac
 
 int main(int argc, char** argv) {
   CLI::App app{"gazelab: a headless testbed for active vision on robot heads"};
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string("gazelab ") + version() + " (" + git_commit() + ")",
+                       "print the version and the git commit it was built from, and exit");
+  app.footer("gazelab help COMMAND, or gazelab COMMAND --help, tells more of one command.");
 
   Inputs in;
   std::string out;
@@ -211,8 +217,17 @@ int main(int argc, char** argv) {
       ->excludes(slurm);
 
   CLI::App* list = app.add_subcommand("list",
-                                      "the registered trackers, controllers, stimuli, actuator models, "
-                                      "backends and camera sources, with their options and defaults");
+                                      "what there is to run and to build with: heads, scenarios, a head's joints, "
+                                      "and the registered trackers, controllers, stimuli, actuator models, "
+                                      "backends and camera sources with their options and defaults");
+  std::string list_what, list_head;
+  std::string list_kinds = "heads, scenarios, joints";
+  for (const auto& k : component_kinds()) list_kinds += ", " + k;
+  list->add_option("what", list_what, "one of " + list_kinds + " (default: every registered component)");
+  list->add_option("--head", list_head, "with joints: the head (a name, a folder or a head.yaml)");
+  CLI::App* help = app.add_subcommand("help", "the commands, or one command's options");
+  std::string help_on;
+  help->add_option("command", help_on, "a command");
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -223,8 +238,40 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (help->parsed() || app.get_subcommands().empty()) {
+      if (help_on.empty()) {
+        // Not app.help(): that would print the help subcommand's own.
+        std::cout << app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+        return help->parsed() ? 0 : kBadInput;
+      }
+      for (const CLI::App* c : app.get_subcommands({}))
+        if (c->get_name() == help_on && c != help) {
+          std::cout << c->help();
+          return 0;
+        }
+      std::string known;
+      for (const CLI::App* c : app.get_subcommands({}))
+        if (c != help) known += (known.empty() ? "" : ", ") + c->get_name();
+      throw ConfigError("help", 0, "", "no command '" + help_on + "' (the commands: " + known + ")");
+    }
     if (list->parsed()) {
-      std::cout << describe_components();
+      const fs::path here = fs::current_path();
+      if (!list_head.empty() && list_what != "joints")
+        throw ConfigError("list", 0, "--head", "goes with `list joints`");
+      if (list_what == "heads") {
+        std::cout << describe_heads(here);
+      } else if (list_what == "scenarios") {
+        std::cout << describe_scenarios(here);
+      } else if (list_what == "joints") {
+        if (list_head.empty()) throw ConfigError("list joints", 0, "--head", "which head? (gazelab list heads)");
+        std::cout << describe_joints(list_head, here);
+      } else {
+        if (!list_what.empty() &&
+            std::find(component_kinds().begin(), component_kinds().end(), list_what) == component_kinds().end())
+          throw ConfigError("list", 0, "",
+                            "nothing called '" + list_what + "' to list (the choices: " + list_kinds + ")");
+        std::cout << describe_components(list_what);
+      }
       return 0;
     }
     if (replay_cmd->parsed()) return replay_main(run_dir, replay_trackers);

@@ -69,6 +69,12 @@ const JointSpec* HeadSpec::joint(const JointName& n) const {
   return nullptr;
 }
 
+std::string HeadSpec::joint_choices() const {
+  std::string out = "its joints: ";
+  for (const auto& j : joints) out += (&j == &joints.front() ? "" : ", ") + j.name;
+  return out;
+}
+
 std::vector<JointName> HeadSpec::joint_names() const {
   std::vector<JointName> out;
   for (const auto& j : joints) out.push_back(j.name);

@@ -58,7 +58,11 @@ void FrameArchiveWriter::finish() {
 std::vector<Frame> read_frame_archive(const std::filesystem::path& dir) {
   const auto index = dir / "index.json";
   std::ifstream in(index);
-  if (!in) throw ConfigError(index.string(), 0, "", "no recorded frames (run the scenario with record.frames: true)");
+  if (!in)
+    throw ConfigError(
+        index.string(), 0, "",
+        "no recorded frames: frames are recorded on request (run the scenario again with --set record.frames=true, "
+        "or record: {frames: true} in its file)");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);

@@ -523,14 +523,11 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
             std::filesystem::path file = c.r.scalar<std::string>(n, k, "a learned.json");
             if (file.empty()) return;
-            if (file.is_relative()) {
-              const auto beside = c.r.file().parent_path() / file;
-              file = std::filesystem::exists(beside) ? beside : data_dir() / file;
-            }
+            file = resolve_data_path(file, c.r.file());
             if (!detail::is_file(file)) c.r.fail(n, k, "learned state not found: " + file.string());
             o.o.load = file.string();
           },
-          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.o.load; });
+          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << portable_path(o.o.load); });
 }
 
 ControllerRegistry build_controllers() {
@@ -1117,17 +1114,33 @@ void describe(std::string& out, const char* kind, const R& registry) {
 
 }  // namespace
 
-std::string describe_components() {
+const std::vector<std::string>& component_kinds() {
+  static const std::vector<std::string> kinds{"trackers", "controllers", "stimuli", "actuators", "backends", "cameras"};
+  return kinds;
+}
+
+std::string describe_components(const std::string& kind) {
   std::string out;
-  describe(out, "trackers (scenario: tracker)", detail::trackers());
-  describe(out, "controllers (scenario: controller)", detail::controllers());
-  describe(out, "stimuli (scenario: stimulus)", detail::stimuli());
-  describe(out, "actuator models (head.yaml: joints.NAME.actuator.model)", detail::actuator_models());
-  out += "actuator backends (rig: actuators.type):\n";
-  for (const auto& b : detail::actuator_backends()) out += "  " + b.name + ": " + b.summary + "\n";
-  out += "camera sources (rig: cameras.type):\n";
-  for (const auto& c : detail::camera_sources())
-    out += "  " + c.name + ": " + c.summary + (c.list_key.empty() ? "" : " {" + c.list_key + ": [...]}") + "\n";
+  const bool all = kind.empty();
+  if (all || kind == "trackers") describe(out, "trackers (scenario: tracker)", detail::trackers());
+  if (all || kind == "controllers") describe(out, "controllers (scenario: controller)", detail::controllers());
+  if (all || kind == "stimuli") describe(out, "stimuli (scenario: stimulus)", detail::stimuli());
+  if (all || kind == "actuators")
+    describe(out, "actuator models (head.yaml: joints.NAME.actuator.model)", detail::actuator_models());
+  if (all || kind == "backends") {
+    out += "actuator backends (rig: actuators.type):\n";
+    for (const auto& b : detail::actuator_backends()) out += "  " + b.name + ": " + b.summary + "\n";
+  }
+  if (all || kind == "cameras") {
+    out += "camera sources (rig: cameras.type):\n";
+    for (const auto& c : detail::camera_sources())
+      out += "  " + c.name + ": " + c.summary + (c.list_key.empty() ? "" : " {" + c.list_key + ": [...]}") + "\n";
+  }
+  if (out.empty()) {
+    std::string known;
+    for (const auto& k : component_kinds()) known += (known.empty() ? "" : ", ") + k;
+    throw std::invalid_argument("no component kind '" + kind + "' (known: " + known + ")");
+  }
   return out;
 }
 

@@ -129,7 +129,11 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   auto clock = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::vector<JointName> mapped;
   for (const auto& cap : c.backend->capabilities()) mapped.push_back(cap.joint);
-  if (!limits.count(joint)) throw ConfigError("--joint", 0, joint, "the head's URDF has no such joint");
+  if (!limits.count(joint)) {
+    std::string known;
+    for (const auto& [name, l] : limits) known += (known.empty() ? "" : ", ") + name;
+    throw ConfigError("--joint", 0, joint, "the head's URDF has no such joint (its joints: " + known + ")");
+  }
   std::optional<std::map<JointName, double>> assumed;
   if (dynamic_cast<MiniSscBackend*>(c.backend.get())) assumed.emplace();  // unknown pose: 0 deg
   SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);

@@ -16,13 +16,10 @@ namespace fs = std::filesystem;
 fs::path head_description(const std::string& value, const fs::path& relative_to) {
   fs::path p(value);
   const bool bare_name = p.filename() == p && p.extension().empty();
-  if (bare_name) {
-    const fs::path beside = relative_to.empty() ? fs::path() : relative_to.parent_path() / "models/heads" / value;
-    p = detail::is_folder(beside) ? beside : data_dir() / "models/heads" / value;
-  } else if (p.is_relative()) {
-    const fs::path beside = relative_to.parent_path() / p;
-    p = detail::exists(beside) ? beside : data_dir() / p;
-  }
+  if (bare_name)
+    p = resolve_data_path(fs::path("models/heads") / value, relative_to);
+  else if (p.is_relative())
+    p = resolve_data_path(p, relative_to);
   if (detail::is_folder(p)) p /= "head.yaml";
   return p.lexically_normal();
 }

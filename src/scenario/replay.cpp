@@ -10,7 +10,8 @@
 
 namespace gazelab {
 
-std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers) {
+std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers,
+                                 std::ostream* progress) {
   // Every name is checked (against the registry, whose message lists the known ones) before any work.
   std::vector<ComponentChoice> defaults;
   for (const auto& name : trackers) {
@@ -25,6 +26,8 @@ std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std
   const Scenario s = load_scenario(run_dir / "scenario.yaml");
   const auto& camera = s.head.dominant();
   const std::vector<Frame> frames = read_frame_archive(run_dir / "frames" / camera.name);
+  if (progress)
+    *progress << "replay: " << frames.size() << " frames of " << camera.name << " from " << run_dir.string() << "\n";
   std::vector<std::optional<Eigen::Vector2d>> truth;
   for (const Frame& f : frames)
     truth.push_back(f.truth && f.truth->in_view ? std::optional(f.truth->pixel) : std::nullopt);
@@ -36,6 +39,7 @@ std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std
     const ComponentChoice& choice = name == s.tracker.type ? s.tracker : fresh;
     const TrackerContext ctx{.camera = 0, .width = s.cameras.width, .height = s.cameras.height, .seed = 1};
     std::unique_ptr<Tracker> tracker = make_tracker(choice, ctx);
+    if (progress) *progress << "  " << name << " ..." << std::flush;
     std::vector<std::optional<Eigen::Vector2d>> estimate;
     double seconds = 0;
     for (const Frame& f : frames) {
@@ -45,6 +49,7 @@ std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std
       estimate.push_back(t.valid ? std::optional(t.pixel) : std::nullopt);
     }
     results.push_back({name, score_tracking(estimate, truth), frames.empty() ? 0.0 : 1000.0 * seconds / frames.size()});
+    if (progress) *progress << " " << seconds << " s\n";
   }
   return results;
 }

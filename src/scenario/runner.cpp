@@ -1,5 +1,7 @@
 #include "gazelab/scenario/runner.hpp"
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
@@ -19,6 +21,7 @@
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/rng.hpp"
 #include "gazelab/core/units.hpp"
+#include "gazelab/core/version.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/hw/video_cameras.hpp"
@@ -222,10 +225,16 @@ std::vector<std::string> log_prefixes(const HeadSpec& head) {
   return out;
 }
 
+// The scenes and textures of the working tree that holds the head (installed data's when none does).
+std::filesystem::path models_folder(const Scenario& s) {
+  const auto tree = working_tree(s.head.mjcf);
+  return (tree.empty() ? data_dir() : tree) / "models";
+}
+
 // The simulated side of a run: the world, its stimuli, rendered cameras and drives.
 struct Simulation {
   explicit Simulation(const Scenario& s)
-      : world({.models_dir = data_dir() / "models",
+      : world({.models_dir = models_folder(s),
                .head_file = s.head.mjcf,
                .joints = s.head.joint_names(),
                .stimulus_mjcf = Stimuli::mjcf(s.stimulus_spec()),
@@ -473,6 +482,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   std::vector<Frame> images(head.cameras.size());
   std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;
+  const bool progress_in_place = isatty(fileno(stderr)) != 0;
+  int printed_decile = -1;
   try {
     for (; lockstep ? k < frames : wall() < s.duration; ++k) {
       if (options.interrupt && options.interrupt->load()) {
@@ -625,10 +636,15 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         if (auto* nt = dynamic_cast<const NoseTracker*>(&perception.dominant())) save_nose(*nt, frame, dir / "nose");
       }
 
-      if (options.progress && (k % 30 == 0 || k + 1 == frames)) {
-        std::fprintf(stderr, "\r[%3d%%] t = %6.2f / %.2f s, %.1fx real time ",
-                     static_cast<int>(100 * std::min(1.0, t / s.duration)), t, s.duration,
-                     wall() > 0 ? t / wall() : 0.0);
+      if (options.progress) {
+        // On a terminal the line updates in place every 30 frames; elsewhere (a CI log, a pipe) one line per 10%.
+        const int percent = static_cast<int>(100 * std::min(1.0, t / s.duration));
+        const bool last = k + 1 == frames;
+        if (progress_in_place ? (k % 30 == 0 || last) : (percent / 10 > printed_decile || last)) {
+          std::fprintf(stderr, "%s[%3d%%] t = %6.2f / %.2f s, %.1fx real time%s", progress_in_place ? "\r" : "",
+                       percent, t, s.duration, wall() > 0 ? t / wall() : 0.0, progress_in_place ? " " : "\n");
+          printed_decile = percent / 10;
+        }
       }
     }
   } catch (const std::exception& e) {
@@ -659,7 +675,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     for (const auto& st : sim->drives->read()) top = std::max(top, std::abs(st.velocity));
     top_speed_after = rad2deg(top);
   }
-  if (options.progress) std::fprintf(stderr, "\n");
+  if (options.progress && progress_in_place) std::fprintf(stderr, "\n");
   recorder.finish();
   for (auto& a : archives) a.finish();
   if (const std::string learned = controller->learned_state(); !learned.empty())
@@ -748,7 +764,8 @@ void check_rig(const Scenario& s, const Rig& rig) {
   if (rig.actuators.simulated()) return;
   for (const auto& c : rig.actuators.joints)
     if (!s.head.joint(c.joint))
-      throw ConfigError(file, c.line, "actuators.joints." + c.joint, "head " + s.head.name + " has no such joint");
+      throw ConfigError(file, c.line, "actuators.joints." + c.joint,
+                        "head " + s.head.name + " has no such joint (" + s.head.joint_choices() + ")");
   // What the controller will command must have a channel.
   const std::vector<JointName> needed = controller_joints(s.controller, s.head);
   for (const auto& j : needed) {
@@ -773,8 +790,10 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   create_output_dir(partial, "--out", out);
   try {
     // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
+    // Its scenario names the rig as the working tree's file when it is one (so it reruns in any clone), else the
+    // copy beside it.
     Scenario as_run = scenario;
-    as_run.rig = "rig.yaml";
+    as_run.rig = working_tree(scenario.rig).empty() ? fs::path("rig.yaml") : fs::path(portable_path(scenario.rig));
     write_text(partial / "scenario.yaml", to_yaml(as_run));
     write_text(partial / "rig.yaml", to_yaml(rig));
     write_text(partial / "head.json",
@@ -783,6 +802,8 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     nlohmann::ordered_json j;
     j["scenario"] = scenario.name;
     j["head"] = scenario.head.name;
+    j["gazelab_version"] = version();
+    j["git_commit"] = git_commit();
     j["sim_seconds"] = summary.sim_seconds;
     j["wall_seconds"] = summary.wall_seconds;
     j["frames"] = summary.frames;
@@ -804,6 +825,9 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     // The data are complete here; a failed report must not cost them, so it is reported after the rename.
     std::string report_error;
     if (options.report) {
+      if (options.progress)
+        std::fprintf(stderr, "report: %s in %s ...\n",
+                     options.metrics_only ? "metrics.json" : "metrics.json, the pictures and report.html", out.c_str());
       try {
         build_report(data_dir() / "scripts/report/report.py", {partial}, std::nullopt, options.metrics_only);
       } catch (const std::exception& e) {

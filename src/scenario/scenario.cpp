@@ -18,14 +18,6 @@ using detail::ReadContext;
 using detail::Schema;
 using detail::YamlReader;
 
-// A relative path is looked up beside the scenario file first, then in the data folder.
-fs::path resolve(const fs::path& value, const fs::path& scenario_file) {
-  if (value.is_absolute()) return value;
-  const fs::path beside = scenario_file.parent_path() / value;
-  if (detail::exists(beside)) return beside;
-  return data_dir() / value;
-}
-
 void apply_override(YAML::Node root, const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0) throw ConfigError("--set", 0, spec, "expected key.path=value");
@@ -195,7 +187,7 @@ Schema<Scenario> scenario_schema() {
             const auto& dom = s.head.dominant();
             s.cameras = {dom.width, dom.height, dom.fps, {}};
           },
-          [](YAML::Emitter& out, const Scenario& s) { out << s.head.description.string(); })
+          [](YAML::Emitter& out, const Scenario& s) { out << portable_path(s.head.description); })
       .custom(
           "actuator_override",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -262,7 +254,9 @@ Schema<Scenario> scenario_schema() {
               const std::string name = c.r.key(it->first, k);
               const std::string key = k + "." + name;
               const JointSpec* j = s.head.joint(name);
-              if (!j) c.r.fail(it->first, key, "head " + s.head.name + " has no joint '" + name + "'");
+              if (!j)
+                c.r.fail(it->first, key,
+                         "head " + s.head.name + " has no joint '" + name + "' (" + s.head.joint_choices() + ")");
               const double q = deg2rad(c.r.scalar<double>(it->second, key, "degrees"));
               if (q < j->lower - 1e-9 || q > j->upper + 1e-9) c.r.fail(it->second, key, "outside the joint's range");
               s.initial_pose[name] = q;
@@ -327,7 +321,7 @@ Schema<Scenario> scenario_schema() {
       .custom(
           "rig",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
-            s.rig = resolve(c.r.scalar<std::string>(n, k, "a rig file"), c.r.file());
+            s.rig = resolve_data_path(c.r.scalar<std::string>(n, k, "a rig file"), c.r.file());
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.rig.string(); })
       .nested(
@@ -393,6 +387,50 @@ fs::path data_dir() {
   return GAZELAB_DATA_DIR;
 }
 
+fs::path working_tree(const fs::path& file) {
+  std::error_code ec;
+  fs::path dir = fs::absolute(file, ec).lexically_normal();
+  if (ec) return {};
+  if (!detail::is_folder(dir)) dir = dir.parent_path();
+  for (; !dir.empty(); dir = dir.parent_path()) {
+    if (detail::is_folder(dir / "models/heads")) return dir;
+    if (dir == dir.root_path()) break;
+  }
+  return {};
+}
+
+std::vector<fs::path> data_folders(const fs::path& file) {
+  std::vector<fs::path> out;
+  auto add = [&](const fs::path& d) {
+    if (d.empty()) return;
+    const fs::path n = d.lexically_normal();
+    for (const auto& o : out)
+      if (o == n) return;
+    out.push_back(n);
+  };
+  const char* env = std::getenv("GAZELAB_DATA_DIR");
+  add(env && *env ? fs::path(env) : working_tree(file));
+  add(GAZELAB_DATA_DIR);
+  return out;
+}
+
+fs::path resolve_data_path(const fs::path& value, const fs::path& file) {
+  if (value.is_absolute()) return value;
+  const fs::path beside = file.parent_path() / value;
+  if (detail::exists(beside)) return beside;
+  const auto folders = data_folders(file);
+  for (const auto& d : folders)
+    if (detail::exists(d / value)) return d / value;
+  return folders.front() / value;
+}
+
+std::string portable_path(const fs::path& p) {
+  if (p.is_relative()) return p.string();
+  const fs::path tree = working_tree(p);
+  if (tree.empty()) return p.string();
+  return p.lexically_normal().lexically_relative(tree).string();
+}
+
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
   YamlReader r(file);
   YAML::Node root = r.load();
@@ -409,7 +447,7 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
   Scenario s;
   s.file = file;
   s.name = file.stem().string();
-  s.rig = resolve("rigs/sim.yaml", file);
+  s.rig = resolve_data_path("rigs/sim.yaml", file);
   const YAML::Node head_node = root["head"] ? root["head"] : root;
   if (!root["head"]) r.fail(root, "head", "missing: the head to run on (a name under models/heads/, or a folder)");
   const ReadContext ctx{r, s.head};

@@ -91,7 +91,8 @@ class Schema {
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           const auto name = c.r.template scalar<std::string>(n, k, "a joint name");
-          if (!c.head.joint(name)) c.r.fail(n, k, "head " + c.head.name + " has no joint '" + name + "'");
+          if (!c.head.joint(name))
+            c.r.fail(n, k, "head " + c.head.name + " has no joint '" + name + "' (" + c.head.joint_choices() + ")");
           get(o) = name;
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });

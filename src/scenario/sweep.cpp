@@ -265,10 +265,8 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
   s.name = r.text(root, "", "name", file.stem().string());
   if (!root["scenario"]) r.fail(root, "scenario", "a sweep needs scenario: the base scenario file");
   const fs::path scen = r.scalar<std::string>(root["scenario"], "scenario", "a scenario file");
-  // Beside the sweep file first, then in the data folder.
-  s.scenario = scen.is_absolute()                          ? scen
-               : detail::exists(file.parent_path() / scen) ? file.parent_path() / scen
-                                                           : data_dir() / scen;
+  // Beside the sweep file first, then in its working tree, then in the installed data.
+  s.scenario = resolve_data_path(scen, file);
   if (!detail::is_file(s.scenario)) r.fail(root["scenario"], "scenario", "not found: " + s.scenario.string());
   std::vector<std::pair<std::string, YAML::Node>> fixed;
   if (const YAML::Node set = root["set"]) {

@@ -141,7 +141,8 @@ std::vector<std::string> differences(const fs::path& a, const fs::path& b, size_
 // video.avi, the recorded frames, the resolved scenario, rig and head.
 TEST(Viewer, RunFolderIsByteIdenticalToRun) {
   std::string out;
-  const std::vector<std::string> common{kPendulum, "--set", "duration=1.5", "--seed", "7", "--no-report"};
+  const std::vector<std::string> common{kPendulum, "--set", "duration=1.5", "--set", "record.frames=true",
+                                        "--seed",  "7",     "--no-report"};
   auto with = [&](std::vector<std::string> head, std::vector<std::string> tail) {
     head.insert(head.end(), common.begin(), common.end());
     head.insert(head.end(), tail.begin(), tail.end());

@@ -99,6 +99,8 @@ struct HeadSpec {
 
   const JointSpec* joint(const JointName& name) const;
   std::vector<JointName> joint_names() const;
+  // "its joints: a, b, c", for messages about a joint it does not have.
+  std::string joint_choices() const;
   const CameraSpec& dominant() const;  // the camera marked dominant, else the first
   size_t dominant_index() const;
   const CameraSpec* camera(const std::string& name) const;

@@ -82,7 +82,10 @@ StimulusSpec make_stimulus(const ComponentChoice& stimulus, const DistractorSpec
 
 // Every registered component by kind: name, what it is, and its options with their defaults (YAML), for
 // `gazelab list`. Backends and camera sources are listed too.
-std::string describe_components();
+// The registered components of one kind (one of component_kinds()), or of every kind when `kind` is empty: each
+// name, its summary and its options with their defaults.
+std::string describe_components(const std::string& kind = {});
+const std::vector<std::string>& component_kinds();  // trackers, controllers, stimuli, actuators, backends, cameras
 
 // One drive per joint of the head, each built by its actuator model.
 std::vector<std::unique_ptr<JointDrive>> make_drives(const HeadSpec& head, const World& world);

@@ -2,6 +2,7 @@
 // Runs trackers over a run folder's recorded left-eye frames and scores each against the recorded ground truth.
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct ReplayResult {
 
 // Trackers: democratic (with the run's own tracker settings where it used one), truth, csrt, kcf, mil.
 // Throws ConfigError for a run without recorded frames or an unknown tracker name.
-std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers);
+// `progress`, when given, hears what it is doing: the frames it read, each tracker as it starts and ends.
+std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std::vector<std::string>& trackers,
+                                 std::ostream* progress = nullptr);
 
 }  // namespace gazelab

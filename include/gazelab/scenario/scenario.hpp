@@ -18,6 +18,22 @@ namespace gazelab {
 // Where models/, scenarios/ and rigs/ live: $GAZELAB_DATA_DIR, else the source tree the program was built from.
 std::filesystem::path data_dir();
 
+// The working tree a file lies in: its nearest enclosing folder that holds models/heads/ (a clone of this
+// repository, or any folder laid out like one); empty when there is none.
+std::filesystem::path working_tree(const std::filesystem::path& file);
+
+// The data folders a relative path named in `file` is looked up in, after the file's own folder: the working tree
+// holding `file` ($GAZELAB_DATA_DIR in its place when set), then the installed data (data_dir()); no duplicates.
+std::vector<std::filesystem::path> data_folders(const std::filesystem::path& file);
+
+// A path named in `file`: as it is when absolute, else the first of beside `file` and data_folders(file) where it
+// exists; when it exists nowhere, where it would be in the first data folder (for the message).
+std::filesystem::path resolve_data_path(const std::filesystem::path& value, const std::filesystem::path& file);
+
+// A path as a run's scenario.yaml stores it: relative to the working tree that holds it (so the run reruns in any
+// clone of that tree), else as it is.
+std::string portable_path(const std::filesystem::path& p);
+
 // The size and rate every camera renders at (default: the dominant camera's native ones).
 struct CameraSettings {
   int width = 160;
