@@ -9,7 +9,7 @@ placeholders:
   signal: [visual_error_px, eye_deviation_deg, neck_deviation_deg]
   group: [before, after]
 figures:
-  step_response.from_t: "s: the time the step response is measured from (controller_start)"
+  step_response.from_t: "s: the time the step response is measured from (the step: controller_start, or the person's step_time)"
   step_response.<signal>.t0: "s: the first sample of the response"
   step_response.<signal>.y_initial: "the signal at t0 (px or deg)"
   step_response.<signal>.y_final: "the mean of the last final_fraction of the record"
@@ -20,6 +20,14 @@ figures:
   step_response.<signal>.peak: "the largest excursion from y_initial, signed"
   step_response.<signal>.peak_time: "s after t0: when the peak occurs"
   step_response.<signal>.steady_state_error: "y_final against the reference (0 for the visual error)"
+  gaze.from_t: "s: the loop's start (controller_start), where the gaze figures begin"
+  gaze.visual_error_px.final: "px: the horizontal visual error's mean over the last 10% of the record (any stimulus)"
+  gaze.visual_error_px.rms: "px: its RMS from the loop's start"
+  gaze.visual_error_px.max_abs: "px: its largest magnitude from the loop's start"
+  gaze.eye_deviation_deg.peak: "deg: the eye pan's largest excursion from where it was at the loop's start, signed"
+  gaze.eye_deviation_deg.final: "deg: where it ended (mean of the last 10%), from its start"
+  gaze.neck_deviation_deg.peak: "deg: the neck pan's largest excursion from its start, signed"
+  gaze.neck_deviation_deg.final: "deg: where it ended (mean of the last 10%), from its start"
   oscillation.frequency_hz: "Hz: the stimulus frequency the fits use"
   oscillation.gain: "response amplitude over stimulus amplitude (sine fits over whole cycles)"
   oscillation.phase_deg: "deg: the response's phase against the stimulus (negative: lag)"
@@ -86,5 +94,5 @@ figures:
   stability.converging: "true when the motion dies away, nothing saturated or lost"
   stability.settled: "converging and within 0.5 deg over the last 10%"
   stability.level_expected: "the type-0 loop's settled level, G(0) Kc / (1 + G(0) Kc)"
-  saccades.count: "saccades found in the gaze joints' traces (velocity above 50 deg/s)"
+  saccades.count: "saccades found in the gaze joints' traces (above 30 deg/s, accelerating beyond 8000 deg/s^2)"
   real_time_factor: "simulated over wall-clock seconds (machine-dependent: a sweep's table leaves it out)"

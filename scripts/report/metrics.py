@@ -127,17 +127,59 @@ def tracking(est_x, est_y, truth_x, truth_y, thresholds=(2, 5, 10)):
     return out
 
 
-def saccades(t, position, detect=50.0, rest=10.0, min_amplitude=0.5):
+def error_summary(t, error, t0, final_fraction=0.1):
+    """An error signal from t0 on: its mean over the last final_fraction of the record (where it ended), its RMS
+    and its largest magnitude; nan-free samples only."""
+    t = np.asarray(t, float)
+    e = np.asarray(error, float)
+    sel = (t >= t0) & np.isfinite(e)
+    if not sel.any():
+        return {"final": None, "rms": None, "max_abs": None}
+    ts, es = t[sel], e[sel]
+    last = ts >= ts[-1] - final_fraction * (ts[-1] - ts[0])
+    return {"final": float(np.mean(es[last])), "rms": float(np.sqrt(np.mean(es ** 2))),
+            "max_abs": float(np.max(np.abs(es)))}
+
+
+def excursion(t, position, t0, final_fraction=0.1):
+    """How far a joint went from where it was at t0: the signed largest excursion (peak), and where it ended
+    (final: the mean of the last final_fraction of the record), both from its value at t0."""
+    t = np.asarray(t, float)
+    p = np.asarray(position, float)
+    sel = t >= t0
+    if not sel.any():
+        return {"peak": None, "final": None}
+    ts, d = t[sel], p[sel] - p[sel][0]
+    last = ts >= ts[-1] - final_fraction * (ts[-1] - ts[0])
+    return {"peak": float(d[np.argmax(np.abs(d))]), "final": float(np.mean(d[last]))}
+
+
+SACCADE_VELOCITY = 30.0  # deg/s: EyeLink's default saccade velocity threshold (its "cognitive" parser setting)
+SACCADE_ACCELERATION = 8000.0  # deg/s^2: the same parser's acceleration threshold
+SACCADE_CRITERION = (f"a saccade: a movement faster than {SACCADE_VELOCITY:g} deg/s that accelerates beyond "
+                     f"{SACCADE_ACCELERATION:g} deg/s^2 (EyeLink's default velocity and acceleration thresholds), "
+                     "from and to where it falls under 10 deg/s, at least 0.5 deg; slower onsets are pursuit or "
+                     "head movement. A log must resolve a saccade for it to count: at 30 Hz only a jump of over "
+                     "9 deg within a frame reaches the threshold (uc9_servo_steps logs at 250 Hz for the main "
+                     "sequence)")
+
+
+def saccades(t, position, detect=SACCADE_VELOCITY, acceleration=SACCADE_ACCELERATION, rest=10.0, min_amplitude=0.5):
     """Saccades in a joint angle trace (deg): runs where |velocity| exceeds detect (deg/s), widened to where it
-    falls below rest. Velocity is the backward difference between samples, so a sample's speed describes the
-    interval that ends at it and the movement starts at the sample before. Returns start, duration, amplitude
-    (signed) and peak velocity for each."""
+    falls below rest, kept when the movement accelerates beyond `acceleration` (deg/s^2) somewhere in it. The
+    velocity threshold alone would call pursuit a saccade (the pendulum's pursuit reaches 80 deg/s); pursuit's
+    onset is gentle where a saccade's is ballistic, as eye trackers' parsers tell them apart. Velocity is the
+    backward difference between samples, so a sample's speed describes the interval that ends at it and the
+    movement starts at the sample before; acceleration is the backward difference of that velocity. Returns start,
+    duration, amplitude (signed), peak velocity and peak acceleration for each."""
     t = np.asarray(t, float)
     p = np.asarray(position, float)
     if len(t) < 3:
         return []
     v = np.zeros_like(p)
     v[1:] = np.diff(p) / np.diff(t)
+    a = np.zeros_like(p)
+    a[1:] = np.diff(v) / np.diff(t)
     fast = np.abs(v) > detect
     out = []
     k = 1
@@ -145,18 +187,20 @@ def saccades(t, position, detect=50.0, rest=10.0, min_amplitude=0.5):
         if not fast[k]:
             k += 1
             continue
-        a = k
-        while a > 1 and abs(v[a - 1]) > rest and np.sign(v[a - 1]) == np.sign(v[k]):
-            a -= 1
-        b = k
-        while b + 1 < len(p) and abs(v[b + 1]) > rest and np.sign(v[b + 1]) == np.sign(v[k]):
-            b += 1
-        start, end = a - 1, b  # interval a-1 .. b covers every fast sample
+        lo = k
+        while lo > 1 and abs(v[lo - 1]) > rest and np.sign(v[lo - 1]) == np.sign(v[k]):
+            lo -= 1
+        hi = k
+        while hi + 1 < len(p) and abs(v[hi + 1]) > rest and np.sign(v[hi + 1]) == np.sign(v[k]):
+            hi += 1
+        start, end = lo - 1, hi  # interval lo-1 .. hi covers every fast sample
         amp = p[end] - p[start]
-        if abs(amp) >= min_amplitude:
+        peak_acceleration = float(np.max(np.abs(a[lo:hi + 1])))
+        if abs(amp) >= min_amplitude and peak_acceleration > acceleration:
             out.append({"start": float(t[start]), "duration": float(t[end] - t[start]), "amplitude": float(amp),
-                        "peak_velocity": float(np.max(np.abs(v[a:b + 1])))})
-        k = b + 1
+                        "peak_velocity": float(np.max(np.abs(v[lo:hi + 1]))),
+                        "peak_acceleration": peak_acceleration})
+        k = hi + 1
     return out
 
 

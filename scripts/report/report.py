@@ -14,6 +14,7 @@ import html
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -114,6 +115,17 @@ class Run:
     def start(self):
         return float(self.scenario.get("controller_start", 0.0))
 
+    def step_onset(self):
+        """When the stimulus steps (the step response is measured from then), or None: a step stimulus from the
+        loop's start, a person stepping from its step_time. Other stimuli move on (pendulum, paths, jumps, walks):
+        no step figures for them."""
+        stimulus = self.scenario.get("stimulus") or {}
+        if self.stimulus() == "step":
+            return self.start()
+        if self.stimulus() == "person" and stimulus.get("motion") == "step":
+            return max(self.start(), float(stimulus.get("step_time", 0.0)))
+        return None
+
     def cam(self, column):
         """The dominant camera's log column: cam("truth_x") is left_truth_x for uc9."""
         return f"{self.head.dominant['log_prefix']}_{column}"
@@ -140,16 +152,23 @@ def compute_metrics(run):
         m["incomplete"] = run.missing
     t = run.t
     gaze_joints = run.head.pan_chain()
-    if run.closed_loop() and run.has(run.cam("truth_x")):
-        t0 = run.start()
+    deviations = [(key, joint) for key, joint in (("eye_deviation_deg", run.head.camera_joint("pan")),
+                                                   ("neck_deviation_deg", run.head.joint("neck", "pan")))
+                  if run.logs(joint)]
+    if run.closed_loop() and run.has(run.cam("truth_x")) and run.step_onset() is not None:
+        t0 = run.step_onset()
         m["step_response"] = {"from_t": t0,
                               "visual_error_px": metrics.step_info(t, run.visual_error_px(), t0, reference=0.0)}
         # The eye goes out and comes back as the neck takes over, so its final value is near zero and its
         # overshoot, measured against that small step, is large by definition: read its peak instead.
-        for key, joint in (("eye_deviation_deg", run.head.camera_joint("pan")),
-                           ("neck_deviation_deg", run.head.joint("neck", "pan"))):
-            if run.logs(joint):
-                m["step_response"][key] = metrics.step_info(t, run[f"{joint}_pos"], t0)
+        for key, joint in deviations:
+            m["step_response"][key] = metrics.step_info(t, run[f"{joint}_pos"], t0)
+    if run.closed_loop() and run.has(run.cam("truth_x")):
+        # For any stimulus: where the gaze ended and how far the joints went, from the loop's start.
+        m["gaze"] = {"from_t": run.start(), "visual_error_px": metrics.error_summary(t, run.visual_error_px(),
+                                                                                     run.start())}
+        for key, joint in deviations:
+            m["gaze"][key] = metrics.excursion(t, run[f"{joint}_pos"], run.start())
     if (run.stimulus() == "pendulum" and run.closed_loop() and run.has(run.cam("truth_x"))
             and gaze_joints and all(run.logs(j) for j in gaze_joints)):
         length = float(run.scenario["stimulus"]["length"])
@@ -207,7 +226,41 @@ def compute_metrics(run):
     return m
 
 
+LINESTYLES = ("-", "--", ":", "-.")
+MARKERS = ("o", "s", "^", "D")
+EMPTY_PANELS = {}  # picture file -> the titles of its panels that show no data (the page marks them)
+
+
+def _style(runs, run_index, element):
+    """Line colour and style: in an overlay one colour per run across every panel (line styles tell a run's
+    elements apart: its joints, its cues, truth and estimate); a single run's elements each get their own colour."""
+    if len(runs) == 1:
+        return {"color": f"C{element % 10}", "ls": "-"}
+    return {"color": f"C{run_index % 10}", "ls": LINESTYLES[element % len(LINESTYLES)]}
+
+
+def _suffix(runs, run):
+    return "" if len(runs) == 1 else f" ({run.name})"
+
+
+def empty_panels(fig):
+    """The panels (axes) of a figure that show no data: no line with a finite point, no image, no scatter, no bar.
+    A colour bar is no panel of its own."""
+    empty = []
+    for ax in fig.axes:
+        if ax.get_label() == "<colorbar>":
+            continue
+        # Lines in data coordinates with a finite point (axhline and axvline, drawn in axes coordinates along one
+        # axis, are guides, not data).
+        has_line = any(ln.get_transform() is ax.transData and np.isfinite(np.asarray(ln.get_ydata(), float)).any()
+                       for ln in ax.lines)
+        if not (has_line or ax.images or ax.collections or ax.patches):
+            empty.append(ax.get_title() or ax.get_ylabel() or "untitled")
+    return empty
+
+
 def _save(fig, path):
+    EMPTY_PANELS[os.path.basename(path)] = empty_panels(fig)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -218,30 +271,36 @@ def _deviating(runs):
 
 
 def plot_deviations(runs, path):
-    fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for run in runs:
-        label = "" if len(runs) == 1 else f" ({run.name})"
-        for joint in reversed(run.head.pan_chain()):  # the eye's own first
-            a.plot(run.t, run[f"{joint}_pos"], label=joint.replace("_", " ") + label)
-        if run.has(run.cam("truth_x")):
-            b.plot(run.t, run.visual_error_px(), label="visual error" + label)
+    """The gaze joints' deviation from centre and, where the runs know the target (a simulated stimulus), the
+    visual error below it."""
+    with_error = any(r.has(r.cam("truth_x")) for r in runs)
+    fig, axes = plt.subplots(2 if with_error else 1, 1, figsize=(8, 5.5 if with_error else 3.2), sharex=True,
+                             squeeze=False)
+    a = axes[0, 0]
+    for i, run in enumerate(runs):
+        for k, joint in enumerate(reversed(run.head.pan_chain())):  # the eye's own first
+            a.plot(run.t, run[f"{joint}_pos"], label=joint.replace("_", " ") + _suffix(runs, run),
+                   **_style(runs, i, k))
+        if with_error and run.has(run.cam("truth_x")):
+            axes[1, 0].plot(run.t, run.visual_error_px(), label="visual error" + _suffix(runs, run),
+                            **_style(runs, i, 0))
     a.set_ylabel("deviation from centre (deg)")
-    b.set_ylabel("visual error (px)")
-    b.set_xlabel("t (s)")
-    for ax in (a, b):
+    if with_error:
+        axes[1, 0].set_ylabel("visual error (px)")
+    axes[-1, 0].set_xlabel("t (s)")
+    for ax in axes[:, 0]:
         ax.axhline(0, color="0.7", lw=0.8)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
-    a.set_title(f"{_deviating(runs)} deviation, visual error (as Fig. 6)")
+    a.set_title(f"{_deviating(runs)} deviation" + (", visual error (as Fig. 6)" if with_error else ""))
     _save(fig, path)
 
 
 def plot_reliabilities(runs, path):
     fig, ax = plt.subplots(figsize=(8, 3.5))
-    for run in runs:
-        suffix = "" if len(runs) == 1 else f" ({run.name})"
-        for cue in CUES:
-            ax.plot(run.t, run[f"rel_{cue}"], label=cue + suffix)
+    for i, run in enumerate(runs):
+        for k, cue in enumerate(CUES):
+            ax.plot(run.t, run[f"rel_{cue}"], label=cue + _suffix(runs, run), **_style(runs, i, k))
     ax.set_xlabel("t (s)")
     ax.set_ylabel("reliability")
     ax.set_ylim(0, 1)
@@ -253,11 +312,13 @@ def plot_reliabilities(runs, path):
 
 def plot_truth_estimate(runs, path):
     fig, (a, b) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
-    for run in runs:
-        suffix = "" if len(runs) == 1 else f" ({run.name})"
+    for i, run in enumerate(runs):
         for ax, axis in ((a, "x"), (b, "y")):
-            ax.plot(run.t, run[run.cam(f"truth_{axis}")], label="truth" + suffix)
-            ax.plot(run.t, run[run.cam(f"est_{axis}")], "--", label="estimate" + suffix)
+            ax.plot(run.t, run[run.cam(f"truth_{axis}")], label="truth" + _suffix(runs, run), **_style(runs, i, 0))
+            estimate = _style(runs, i, 1)
+            if len(runs) == 1:
+                estimate["ls"] = "--"
+            ax.plot(run.t, run[run.cam(f"est_{axis}")], label="estimate" + _suffix(runs, run), **estimate)
             ax.set_ylabel(f"{run.head.dominant['name'].replace('_', ' ')} {axis} (px)")
             ax.legend(fontsize=8)
             ax.grid(alpha=0.3)
@@ -292,16 +353,15 @@ def plot_saliency(run, path):
 def plot_main_sequence(runs, all_metrics, path):
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.8))
     top = 1.0
-    for run, m in zip(runs, all_metrics):
-        for joint in reversed(run.head.pan_chain()):
+    for i, (run, m) in enumerate(zip(runs, all_metrics)):
+        for k, joint in enumerate(sorted({x["joint"] for x in m["saccades"]})):
             s = [x for x in m["saccades"] if x["joint"] == joint]
-            if not s:
-                continue
             amp = np.abs([x["amplitude"] for x in s])
             top = max(top, amp.max())
-            suffix = "" if len(runs) == 1 else f" ({run.name})"
-            a.plot(amp, [1000 * x["duration"] for x in s], "o", label=joint + suffix)
-            b.plot(amp, [x["peak_velocity"] for x in s], "o", label=joint + suffix)
+            style = {"color": _style(runs, i, k)["color"], "marker": MARKERS[k % len(MARKERS)] if len(runs) > 1
+                     else "o", "ls": "none", "label": joint + _suffix(runs, run)}
+            a.plot(amp, [1000 * x["duration"] for x in s], **style)
+            b.plot(amp, [x["peak_velocity"] for x in s], **style)
     amps = np.linspace(0.5, top * 1.1, 100)
     dur, vp = metrics.human_main_sequence(amps)
     a.plot(amps, 1000 * dur, "k--", label="human: 2.2 ms/deg A + 21 ms")
@@ -313,7 +373,7 @@ def plot_main_sequence(runs, all_metrics, path):
     for ax in (a, b):
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
-    fig.suptitle("Saccade main sequence", fontsize=10)
+    fig.suptitle("Saccade main sequence (" + metrics.SACCADE_CRITERION.split(" (")[0] + ")", fontsize=9)
     _save(fig, path)
 
 
@@ -420,6 +480,7 @@ def plot_nose_stages(run, path):
             ax.axis("off")
             file = os.path.join(folder, name + ".png")
             if not os.path.exists(file):
+                fig.delaxes(ax)  # a stage this frame did not reach: no blank panel
                 continue
             img = plt.imread(file)
             ax.imshow(img if img.ndim == 2 else img[..., :3], cmap="gray" if img.ndim == 2 else None)
@@ -435,14 +496,17 @@ def plot_ptz_tracking(runs, path):
     for col, p in enumerate(prefixes):
         for row, axis in enumerate(("pan", "tilt")):
             ax = axes[row, col]
-            for run in runs:
+            for i, run in enumerate(runs):
                 joint = run.head.camera_joint_of(p, axis)
                 if run.has(f"{p}_ref_{axis}_deg"):
-                    ax.plot(run.t, run[f"{p}_ref_{axis}_deg"], lw=0.8, ls="--",
-                            label=f"reference ({run.name})" if len(runs) > 1 else "reference (nose)")
+                    ref = _style(runs, i, 1)
+                    if len(runs) == 1:
+                        ref["ls"] = "--"
+                    ax.plot(run.t, run[f"{p}_ref_{axis}_deg"], lw=0.8,
+                            label=f"reference ({run.name})" if len(runs) > 1 else "reference (nose)", **ref)
                 if joint and run.logs(joint):
-                    ax.plot(run.t, run[f"{joint}_pos"], lw=1.0, label=f"{joint} ({run.name})" if len(runs) > 1
-                            else joint)
+                    ax.plot(run.t, run[f"{joint}_pos"], lw=1.0, label=joint + _suffix(runs, run),
+                            **_style(runs, i, 0))
             ax.set_ylabel(f"{axis} (deg)")
             ax.set_title(f"camera {p}: {axis}")
             ax.grid(alpha=0.3)
@@ -505,8 +569,8 @@ def metric_rows(all_metrics):
     rows = {}
     for i, m in enumerate(all_metrics):
         flat = []
-        for section in ("step_response", "oscillation", "tracking", "learning", "vor", "nose", "stereo", "stability",
-                        "tracking_3d"):
+        for section in ("step_response", "oscillation", "gaze", "tracking", "learning", "vor", "nose", "stereo",
+                        "stability", "tracking_3d"):
             block = m.get(section, {})
             for key, value in block.items():
                 if isinstance(value, dict):
@@ -517,6 +581,57 @@ def metric_rows(all_metrics):
         for section, key, value in flat:
             rows.setdefault((section, key), [None] * len(all_metrics))[i] = value
     return rows
+
+
+FIGURE_PATH = re.compile(r"[a-z_][a-z0-9_]*(?:\.[a-z0-9_]+)+")
+# What a run without expect: shows first, section by section: the figures that say how it went.
+HEADLINE = {"step_response.visual_error_px": ("settling_time", "overshoot_pct", "rise_time", "y_final"),
+            "oscillation": ("gain", "phase_deg", "lag_ms", "rms_retinal_error_deg"),
+            "tracking": ("mean", "precision_2px", "precision_5px", "lost"),
+            "gaze.visual_error_px": ("final", "rms")}
+
+
+def summary_rows(run, m):
+    """The figures that matter for this run, [(figure, value, condition, why)]: each expectation of its scenario
+    (the figures it names, the bound and the bound's reason), else the headline figures of what it measured."""
+    flat = figures.flatten(m)
+    rows = []
+    for e in run.scenario.get("expect") or []:
+        that = str(e.get("that", "")) if isinstance(e, dict) else str(e)
+        why = str(e.get("why", "")) if isinstance(e, dict) else ""
+        for name in dict.fromkeys(FIGURE_PATH.findall(that)):
+            if name in flat:
+                rows.append((name, flat[name], that, why))
+    if rows:
+        return rows
+    for section, keys in HEADLINE.items():
+        for k in keys:
+            if f"{section}.{k}" in flat:
+                rows.append((f"{section}.{k}", flat[f"{section}.{k}"], "", ""))
+    if "saccades.count" in flat and flat["saccades.count"]:
+        rows.append(("saccades.count", flat["saccades.count"], "", ""))
+    return rows
+
+
+def _flat_settings(node, prefix=""):
+    """A scenario as dotted key -> value text, for telling runs apart."""
+    out = {}
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out.update(_flat_settings(v, f"{prefix}{k}."))
+    elif isinstance(node, list) and node and all(isinstance(v, dict) for v in node):
+        for i, v in enumerate(node):
+            out.update(_flat_settings(v, f"{prefix}{i}."))
+    else:
+        out[prefix.rstrip(".")] = json.dumps(node)
+    return out
+
+
+def differing_settings(runs):
+    """The scenario keys whose values differ between runs (expectations and the name aside), in file order."""
+    flats = [_flat_settings({k: v for k, v in r.scenario.items() if k not in ("name", "expect")}) for r in runs]
+    keys = list(dict.fromkeys(k for f in flats for k in f))
+    return [(k, [f.get(k, "") for f in flats]) for k in keys if len({f.get(k, "") for f in flats}) > 1]
 
 
 def write_html(path, runs, all_metrics, pics):
@@ -531,6 +646,25 @@ def write_html(path, runs, all_metrics, pics):
         if r.missing:
             out.append(f"<p id='incomplete'><b>{html.escape(r.name)} is incomplete:</b> "
                        + "; ".join(html.escape(w) for w in r.missing) + ".</p>")
+    out.append("<h2>Summary</h2>")
+    for run, m in zip(runs, all_metrics):
+        rows = summary_rows(run, m)
+        if not rows:
+            continue
+        out.append(f"<table class='summary' data-run='{html.escape(run.name)}'><tr><th>figure</th><th>"
+                   f"{html.escape(run.name)}</th><th>expected</th><th>why</th></tr>")
+        for name, value, that, why in rows:
+            out.append(f"<tr><td>{html.escape(name)}</td><td class='num'>{'' if value is None else _fmt(value)}</td>"
+                       f"<td><code>{html.escape(that)}</code></td><td>{html.escape(why)}</td></tr>")
+        out.append("</table>")
+    if len(runs) > 1:
+        diff = differing_settings(runs)
+        out.append("<h2>What differs between the runs</h2><table id='differences'><tr><th>setting</th>" +
+                   "".join(f"<th>{html.escape(r.name)}</th>" for r in runs) + "</tr>")
+        for key, values in diff:
+            out.append(f"<tr><td>{html.escape(key)}</td>" +
+                       "".join(f"<td><code>{html.escape(v)}</code></td>" for v in values) + "</tr>")
+        out.append("</table>" if diff else "</table><p>Nothing: the runs share every setting.</p>")
     out.append("<h2>Scenario</h2><table><tr><th></th>")
     out += [f"<th>{html.escape(r.name)}</th>" for r in runs]
     out.append("</tr>")
@@ -544,8 +678,10 @@ def write_html(path, runs, all_metrics, pics):
         "video.avi</a></td>" if os.path.exists(os.path.join(r.path, "video.avi")) else "<td></td>" for r in runs)
         + "</tr></table>")
     out.append("<h2>Metrics</h2><p>Definitions: step response as python-control's step_info (y_final: mean of the "
-               "last 10% of the record); oscillation from least-squares sine fits over whole cycles; tracking "
-               "against the simulator's ground truth (lost frames count as misses).</p>")
+               "last 10% of the record), only where the stimulus steps; oscillation from least-squares sine fits "
+               "over whole cycles, only for a periodic stimulus; gaze: where the visual error ended and how far "
+               "the joints went, for any stimulus; tracking against the simulator's ground truth (lost frames "
+               "count as misses); " + html.escape(metrics.SACCADE_CRITERION) + ".</p>")
     out.append("<table id='metrics'><tr><th>section</th><th>metric</th>" +
                "".join(f"<th>{html.escape(r.name)}</th>" for r in runs) + "</tr>")
     for (section, key), values in metric_rows(all_metrics).items():
@@ -564,7 +700,9 @@ def write_html(path, runs, all_metrics, pics):
             out.append("</table>")
     out.append("<h2>Pictures</h2>")
     for file, caption in pics:
-        out.append(f"<figure><img src='{html.escape(file)}' alt='{html.escape(caption)}'>"
+        empty = EMPTY_PANELS.get(os.path.basename(file), [])
+        out.append(f"<figure data-empty-panels='{html.escape(json.dumps(empty))}'>"
+                   f"<img src='{html.escape(file)}' alt='{html.escape(caption)}'>"
                    f"<figcaption>{html.escape(caption)}</figcaption></figure>")
     out.append("</body></html>")
     tmp = path + ".partial"

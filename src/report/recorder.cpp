@@ -1,6 +1,7 @@
 #include "gazelab/report/recorder.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <stdexcept>
@@ -113,11 +114,28 @@ cv::Mat marked(const Frame& frame, const Target* estimate) {
   return tile;
 }
 
+namespace {
+void label(cv::Mat& image, const std::string& text, cv::Point at) {
+  const double scale = image.cols >= 480 ? 1.2 : 0.6;  // plain font: about 7 px tall on 160x120
+  cv::putText(image, text, at, cv::FONT_HERSHEY_PLAIN, scale, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
+  cv::putText(image, text, at, cv::FONT_HERSHEY_PLAIN, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+}  // namespace
+
 void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates) {
   if (!video_ || frames.empty()) return;
   std::vector<cv::Mat> tiles;
-  for (size_t i = 0; i < frames.size(); ++i)
+  for (size_t i = 0; i < frames.size(); ++i) {
     tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
+    // Each tile says which camera it is, and the first one the time: white on a dark outline, small enough for
+    // 160x120.
+    label(tiles.back(), frames[i].camera, {2, 9});
+    if (i == 0) {
+      char t[32];
+      std::snprintf(t, sizeof t, "t %.2f s", frames[i].t);
+      label(tiles.back(), t, {2, tiles.back().rows - 3});
+    }
+  }
   cv::Mat side;
   cv::hconcat(tiles, side);
   if (!writer_) {

@@ -110,6 +110,19 @@ class Saccades(unittest.TestCase):
         self.assertEqual([round(s["amplitude"]) for s in found], [10, -15])
 
 
+    def test_pursuit_is_no_saccade_but_a_jump_at_frame_rate_is(self):
+        # The pendulum's pursuit: 25 deg at 0.5 Hz (79 deg/s at its fastest), logged at 30 Hz, in 0.2 deg steps as
+        # the servos quantise it. Faster than the velocity threshold, but its onset is gentle: no saccade.
+        t = np.arange(0, 10, 1 / 30)
+        pursuit = np.round(25 * np.sin(math.pi * t) / 0.2) * 0.2
+        self.assertEqual(metrics.saccades(t, pursuit), [])
+        # The twin: on velocity alone (no acceleration threshold) the same pursuit is a string of "saccades".
+        self.assertGreater(len(metrics.saccades(t, pursuit, acceleration=0.0)), 5)
+        # A 10 deg jump, done within one frame at 30 Hz, is found.
+        jump = np.where(t > 5.0, 10.0, 0.0)
+        self.assertEqual([round(s["amplitude"]) for s in metrics.saccades(t, jump)], [10])
+
+
 class Tracking(unittest.TestCase):
     def test_precision_counts_lost_frames_as_misses(self):
         nan = math.nan

@@ -89,11 +89,15 @@ class Report(unittest.TestCase):
     def test_each_run_has_every_picture_and_the_metrics_of_metrics_json(self):
         for name, folder in self.runs.items():
             with self.subTest(run=name):
+                # No main sequence: at 30 Hz neither run makes a movement the log resolves as a saccade.
                 page = self.check_page(folder, ["deviations.png", "reliabilities.png", "saliency.png",
-                                                "truth_estimate.png", "main_sequence.png"])
+                                                "truth_estimate.png"])
                 self.assertIn("video.avi", [os.path.basename(h) for h in page.links if h])
                 metrics = json.load(open(os.path.join(folder, "metrics.json")))
-                self.assertIn("step_response", metrics)
+                # Step figures only for the step; the pendulum has its oscillation and the gaze figures instead.
+                self.assertEqual("step_response" in metrics, name == "uc9_step")
+                self.assertEqual("oscillation" in metrics, name == "uc9_pendulum")
+                self.assertIn("gaze", metrics)
                 self.assertIn("tracking", metrics)
                 if name == "uc9_pendulum":
                     self.assertIn("oscillation", metrics)
@@ -113,8 +117,8 @@ class Report(unittest.TestCase):
                         checked += 1
                 self.assertGreater(checked, 15)
                 # The step settles: the report's numbers are the controller's, not placeholders.
-                step = metrics["step_response"]["visual_error_px"]
                 if name == "uc9_step":
+                    step = metrics["step_response"]["visual_error_px"]
                     self.assertLess(step["settling_time"], 1.5)
                     self.assertLess(step["overshoot_pct"], 5.0 / 75.0 * 100)
 
@@ -122,11 +126,67 @@ class Report(unittest.TestCase):
         out = os.path.join(self.tmp, "compare")
         subprocess.run([BINARY, "report", self.runs["uc9_step"], self.runs["uc9_pendulum"], "--out", out],
                        check=True, capture_output=True)
-        page = self.check_page(out, ["deviations.png", "reliabilities.png", "truth_estimate.png",
-                                     "main_sequence.png"])
+        page = self.check_page(out, ["deviations.png", "reliabilities.png", "truth_estimate.png"])
         metrics = json.load(open(os.path.join(out, "metrics.json")))
         self.assertEqual(len(metrics), 2)
         self.assertEqual(len(page.cells["tracking.mean"]), 2)  # one column per run
+
+    def test_the_summary_shows_the_scenarios_expectations_and_the_overlay_what_differs(self):
+        with open(os.path.join(self.runs["uc9_pendulum"], "report.html")) as f:
+            page = f.read()
+        summary = page[page.index("<h2>Summary</h2>"):page.index("<h2>Scenario</h2>")]
+        metrics = json.load(open(os.path.join(self.runs["uc9_pendulum"], "metrics.json")))
+        for figure in ("oscillation.gain", "oscillation.phase_deg", "tracking.frames"):  # uc9_pendulum's expect:
+            self.assertIn(f"<td>{figure}</td>", summary)
+        self.assertIn(f"{metrics['oscillation']['gain']:.4g}", summary)
+        self.assertNotIn("step_response", summary)
+        out = os.path.join(self.tmp, "compare_settings")
+        subprocess.run([BINARY, "report", self.runs["uc9_step"], self.runs["uc9_pendulum"], "--out", out],
+                       check=True, capture_output=True)
+        with open(os.path.join(out, "report.html")) as f:
+            page = f.read()
+        table = page[page.index("<table id='differences'>"):]
+        table = table[:table.index("</table>")]
+        self.assertIn("<td>stimulus.type</td><td><code>&quot;step&quot;</code></td><td><code>&quot;pendulum&quot;"
+                      "</code></td>", table)
+        self.assertNotIn("<td>head</td>", table)  # both run the uc9: no row for what they share
+
+    def test_an_overlay_gives_each_run_one_colour_in_every_panel(self):
+        import report  # noqa: E402 (scripts/report, on the path above)
+        runs = [report.Run(self.runs["uc9_step"]), report.Run(self.runs["uc9_pendulum"])]
+        drawn = []
+        saved = report._save
+        report._save = lambda fig, path: drawn.append(fig)
+        try:
+            report.plot_deviations(runs, "deviations.png")
+            report.plot_truth_estimate(runs, "truth_estimate.png")
+            report.plot_reliabilities(runs, "reliabilities.png")
+        finally:
+            report._save = saved
+        for fig in drawn:
+            for ax in fig.axes:
+                colours = {}
+                for line in ax.lines:
+                    if line.get_transform() is not ax.transData:
+                        continue  # a guide (the zero line)
+                    run = 1 if "(uc9_pendulum" in line.get_label() else 0
+                    colours.setdefault(run, set()).add(line.get_color())
+                self.assertEqual(sorted(colours), [0, 1], ax.get_title())
+                self.assertEqual(colours, {0: {"C0"}, 1: {"C1"}}, ax.get_title())
+            plt.close(fig)
+
+    def test_an_empty_panel_is_found(self):
+        # The check every shipped report passes (test_shipped_suite.py), and its twin: it flags a panel with only
+        # a guide line or only NaN.
+        import report  # noqa: E402
+        fig, (a, b, c) = plt.subplots(3, 1)
+        a.plot([0, 1], [2, 3])
+        b.axhline(0)
+        c.plot([0, 1], [math.nan, math.nan])
+        for ax, title in ((a, "data"), (b, "guide"), (c, "nan")):
+            ax.set_title(title)
+        self.assertEqual(report.empty_panels(fig), ["guide", "nan"])
+        plt.close(fig)
 
     def test_report_of_a_folder_that_is_no_run_fails_clearly(self):
         p = subprocess.run([BINARY, "report", self.tmp], capture_output=True, text=True)
@@ -196,7 +256,7 @@ def write_run(folder, columns, head=None):
 
 
 def pan_tilt_log():
-    """The pan follows a target swinging 12.5 deg with gain 0.8, the tilt makes one 6 deg saccade at t = 4 s; the
+    """The pan follows a target swinging 12.5 deg with gain 0.8, the tilt makes one 10 deg saccade at t = 4 s; the
     estimate is 3 px right and 4 px below the truth (5 px off), lost every tenth frame."""
     t = np.arange(0, 8, 1 / 30)
     w = math.sqrt(9.81 / 0.9940)
@@ -206,7 +266,8 @@ def pan_tilt_log():
     truth_y = np.full_like(t, 119.5)
     est_x, est_y = truth_x + 3, truth_y + 4
     est_x[::10] = est_y[::10] = math.nan
-    tilt = np.where(t >= 4.0, 6.0, 0.0)
+    # A tilt jump within one frame: 10 deg, as a 30 Hz log resolves only jumps over 9 deg as saccades.
+    tilt = np.where(t >= 4.0, 10.0, 0.0)
     return {"t": t, "pan_cmd": pan, "pan_pos": pan, "tilt_cmd": tilt, "tilt_pos": tilt, "cam_truth_x": truth_x,
             "cam_truth_y": truth_y, "cam_est_x": est_x, "cam_est_y": est_y, "cam_gaze_err_deg": target - pan}
 
@@ -236,11 +297,12 @@ class HeadDescription(unittest.TestCase):
         self.assertEqual((m["tracking"]["precision_2px"], m["tracking"]["precision_10px"]),
                          (0.0, 1 - len(range(0, frames, 10)) / frames))
         # Centred on 320x240 and angled with the head's fovy: the pan alone is the gaze, the target swings 12.5 deg.
-        self.assertEqual(sorted(m["step_response"]), ["eye_deviation_deg", "from_t", "visual_error_px"])
+        self.assertNotIn("step_response", m)  # a swing, no step
+        self.assertEqual(sorted(m["gaze"]), ["eye_deviation_deg", "from_t", "visual_error_px"])
         self.assertAlmostEqual(m["oscillation"]["stimulus_amplitude"], 12.5, delta=0.01)
         self.assertAlmostEqual(m["oscillation"]["gain"], 0.8, delta=0.001)
         self.assertEqual(m["oscillation"]["signal"], "gaze (pan) against target direction, deg")
-        self.assertEqual([(s["joint"], round(s["amplitude"])) for s in m["saccades"]], [("tilt", 6)])
+        self.assertEqual([(s["joint"], round(s["amplitude"])) for s in m["saccades"]], [("tilt", 10)])
         self.assertNotIn("neck", json.dumps(m))
         self.assertEqual(pictures, ["deviations.png", "main_sequence.png", "truth_estimate.png"])
 
@@ -248,7 +310,7 @@ class HeadDescription(unittest.TestCase):
         folder = os.path.join(self.tmp, "no_head_json")
         write_run(folder, pan_tilt_log())
         m, pictures = report(folder)
-        for section in ("step_response", "oscillation", "tracking"):
+        for section in ("step_response", "oscillation", "gaze", "tracking"):
             self.assertNotIn(section, m)
         self.assertEqual(m["saccades"], [])
         self.assertEqual(pictures, [])
@@ -274,8 +336,7 @@ class HeadDescription(unittest.TestCase):
         fallback["run"] = "described"
         self.assertEqual(json.dumps(m), json.dumps(fallback))
         self.assertEqual(pictures, same_pictures)
-        self.assertEqual(sorted(m["step_response"]), ["eye_deviation_deg", "from_t", "neck_deviation_deg",
-                                                      "visual_error_px"])
+        self.assertEqual(sorted(m["gaze"]), ["eye_deviation_deg", "from_t", "neck_deviation_deg", "visual_error_px"])
         self.assertEqual(m["oscillation"]["signal"], "gaze (neck + left eye pan) against target direction, deg")
 
     def test_pan_chain_runs_from_the_world_to_the_dominant_camera(self):

@@ -117,6 +117,34 @@ TEST(Uc9Pendulum, SameChecksWithTheEmulatedMiniSscInTheLoop) {
   EXPECT_TRUE(pendulum_followed(run_trace("uc9_pendulum.yaml", {}, "uc9_emulated.yaml")));
 }
 
+// OpenCV's trackers in the closed loop, in DI's place (started on the first ground-truth box): CSRT passes the same
+// checks as DI; with no controller (its twin) the eye never swings.
+TEST(Uc9Pendulum, CsrtInTheLoopPassesTheSameChecks) {
+  EXPECT_TRUE(pendulum_followed(run_trace("uc9_pendulum.yaml", {"tracker=csrt"})));
+}
+
+TEST(Uc9Pendulum, CsrtWithoutAControllerIsNotFollowed) {
+  EXPECT_FALSE(pendulum_followed(run_trace("uc9_pendulum.yaml", {"tracker=csrt", "controller=none"})));
+}
+
+// MIL and KCF run the loop to its end (4 s here). MIL holds the ball within 8 px (its diameter less 2 px) from 1 s
+// on, a coarser tracker than CSRT (its box moves in whole pixels of a sampled search). KCF loses a 10 px ball
+// moving up to 4 px a frame for most frames, but says so: every estimate it does give is within 4 px of the truth.
+TEST(Uc9Pendulum, MilAndKcfRunTheLoopToTheEnd) {
+  const ScenarioTrace mil = run_trace("uc9_pendulum.yaml", {"tracker=mil", "duration=4"});
+  ASSERT_EQ(mil.size(), 120u);
+  EXPECT_GE(share_within(mil, mil.at(1.0), 8.0), 0.9);
+  const ScenarioTrace kcf = run_trace("uc9_pendulum.yaml", {"tracker=kcf", "duration=4"});
+  ASSERT_EQ(kcf.size(), 120u);
+  size_t given = 0;
+  for (size_t k = 0; k < kcf.size(); ++k) {
+    if (std::isnan(kcf["left_est_x"][k])) continue;
+    ++given;
+    EXPECT_LE(centre_error(kcf, k), 4.0) << "at " << kcf["t"][k];
+  }
+  EXPECT_GE(given, 5u);
+}
+
 // Sec. 4.2's alternative: a tracker per eye, the right one sharing the left one's models, each eye on its own
 // error and the neck on their mean. Both eyes then hold the ball alike: the right tracker within 4 px on 95% of
 // frames, and the two eyes' gaze errors within 3 deg of each other on every frame. (A conjugate right eye misses

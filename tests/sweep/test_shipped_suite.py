@@ -5,12 +5,16 @@ JSON parser. The longest test of the suite: about 13 minutes on these 2-core mac
 runs, 30-40 s simulated on two 640x480 cameras, take 5-7 minutes each)."""
 
 import glob
+import html
 import json
 import os
+import re
 import subprocess
 import tempfile
 import unittest
 import xml.etree.ElementTree as ET
+
+import yaml
 
 BINARY = os.environ["GAZELAB_BINARY"]
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -43,6 +47,9 @@ class ShippedSuite(unittest.TestCase):
                 for f in found:
                     with self.subTest(json=os.path.relpath(f, runs)), open(f) as fh:
                         strict_json(fh.read())
+            for folder in folders:
+                with self.subTest(report=os.path.basename(folder)):
+                    self.check_report_fits_the_run(folder)
             root = ET.parse(junit).getroot()
             cases = list(root.iter("testcase"))
             self.assertEqual(len(cases), len(files))
@@ -59,6 +66,35 @@ class ShippedSuite(unittest.TestCase):
             with self.subTest(expect=os.path.basename(f)):
                 with open(f) as fh:
                     self.assertIn("\nexpect:\n", fh.read())
+
+    def check_report_fits_the_run(self, folder):
+        """The whole report (pictures and page) of one shipped run: step figures only where the stimulus steps,
+        oscillation figures only for a periodic stimulus, no saccades in uc9_pendulum's pursuit, no empty panel
+        (report.py marks each picture's empty panels; test_report.py's twin shows the check finds one)."""
+        p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "report", "report.py"), folder],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(folder, "scenario.yaml")) as f:
+            scenario = yaml.safe_load(f)
+        with open(os.path.join(folder, "metrics.json")) as f:
+            m = strict_json(f.read())
+        stimulus = scenario.get("stimulus") or {}
+        kind, motion = stimulus.get("type"), stimulus.get("motion")
+        steps = kind == "step" or (kind == "person" and motion == "step")
+        periodic = kind == "pendulum" or (kind == "person" and motion == "sine")
+        if "step_response" in m:
+            self.assertTrue(steps, f"step figures for a {kind} {motion or ''} stimulus")
+        if "oscillation" in m:
+            self.assertTrue(periodic, f"oscillation figures for a {kind} {motion or ''} stimulus")
+        if scenario.get("name") == "uc9_pendulum":
+            self.assertEqual(m["saccades"], [], "pursuit counted as saccades")
+            self.assertIn("oscillation", m)
+        with open(os.path.join(folder, "report.html")) as f:
+            page = f.read()
+        panels = re.findall(r"<figure data-empty-panels='([^']*)'>", page)
+        self.assertEqual(len(panels), page.count("<img "))
+        for empty in panels:
+            self.assertEqual(json.loads(html.unescape(empty)), [])
 
     def test_the_strict_parser_refuses_what_python_writes_for_nan(self):
         # The twin: the check above fails on a figure written as NaN, as metrics.json was before it wrote null.

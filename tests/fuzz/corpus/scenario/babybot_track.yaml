@@ -14,8 +14,8 @@ controller: {type: sensorimotor, preset: best, learn_jacobian: false, learn_sacc
 # Not expected here: the issue's gaze within 2 deg on 90% of frames (99% by left_gaze_err_deg, which
 # test_babybot.cpp checks) has no figure in metrics.json.
 expect:
-  - that: -7.7 <= step_response.visual_error_px.y_final <= 7.7
+  - that: -7.7 <= gaze.visual_error_px.final <= 7.7
     why: "the left eye ends on the toy: its mean horizontal offset over the last 3 s within the issue's 2 deg
       (7.7 px at f = 221.7 px)"
-  - that: step_response.neck_deviation_deg.peak >= 3
+  - that: gaze.neck_deviation_deg.peak >= 3
     why: "the neck follows the eyes (eqs. 11 and 14) by several degrees (test_babybot.cpp: over 3 deg)"

@@ -20,10 +20,10 @@ controller:
   binocular: vergence
   gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
-record: {video: true, frames: true}
+record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
   - that: tracking.precision_10px >= 0.9
     why: "the estimate stays on the face while the distractor crosses: within 8 px on 90% of frames
       (test_uc9_tracking.cpp), so within 10 px on at least as many"
-  - that: step_response.neck_deviation_deg.peak >= 1
+  - that: gaze.neck_deviation_deg.peak >= 1
     why: "the head tracks after the first second: the neck turns by over 1 deg (test_uc9_tracking.cpp)"

@@ -24,7 +24,7 @@ controller:
   # closes a 7 deg vergence error by 15% a frame; twice that converges within 10 frames without overshoot.
   gains: {vergence: [0.15, 0.1]}
 rig: rigs/sim.yaml
-record: {video: true, frames: true}
+record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
   - that: step_response.visual_error_px.settling_time <= 1.5
     why: "the gaze settles within 1.5 s of switch-on (test_uc9_tracking.cpp); the 2% band here (1.5 px, 1 deg) is
