@@ -39,7 +39,8 @@ target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc 
 
 add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
   scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp
-  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp scenario/catalogue.cpp)
+  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp scenario/catalogue.cpp
+  scenario/reference.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml opencv_imgcodecs opencv_imgproc)

@@ -18,6 +18,7 @@
 #include "gazelab/scenario/components.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/head_file.hpp"
+#include "gazelab/scenario/reference.hpp"
 #include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/scenario/runner.hpp"
@@ -225,6 +226,16 @@ int main(int argc, char** argv) {
   for (const auto& k : component_kinds()) list_kinds += ", " + k;
   list->add_option("what", list_what, "one of " + list_kinds + " (default: every registered component)");
   list->add_option("--head", list_head, "with joints: the head (a name, a folder or a head.yaml)");
+  CLI::App* schema_cmd = app.add_subcommand(
+      "schema", "every key of the scenario format and of each component: type, default, unit and meaning");
+  std::string schema_what;
+  bool schema_markdown = false;
+  schema_cmd->add_option("component", schema_what, "scenario, or a component's name (default: all of them)");
+  schema_cmd->add_flag("--markdown", schema_markdown, "as Markdown (docs/scenario-reference.md is this)");
+  CLI::App* init = app.add_subcommand("init", "write a commented starting scenario for a head");
+  std::string init_file, init_head;
+  init->add_option("scenario", init_file, "the scenario file to write (must not exist)")->required();
+  init->add_option("--head", init_head, "the head (gazelab list heads)")->required();
   CLI::App* help = app.add_subcommand("help", "the commands, or one command's options");
   std::string help_on;
   help->add_option("command", help_on, "a command");
@@ -253,6 +264,28 @@ int main(int argc, char** argv) {
       for (const CLI::App* c : app.get_subcommands({}))
         if (c != help) known += (known.empty() ? "" : ", ") + c->get_name();
       throw ConfigError("help", 0, "", "no command '" + help_on + "' (the commands: " + known + ")");
+    }
+    if (init->parsed()) {
+      if (fs::exists(init_file)) throw ConfigError(init_file, 0, "", "already exists: init writes a new file");
+      const std::string text = starting_scenario(init_head, init_file);
+      const fs::path tmp = init_file + ".partial";
+      {
+        std::ofstream f(tmp);
+        f << text;
+        if (!f.flush()) throw ConfigError(init_file, 0, "", "cannot write it");
+      }
+      fs::rename(tmp, init_file);
+      std::cout << init_file << ": a starting scenario for head " << init_head << "; gazelab check " << init_file
+                << " validates it\n";
+      return 0;
+    }
+    if (schema_cmd->parsed()) {
+      try {
+        std::cout << schema_reference(schema_what, schema_markdown);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError("schema", 0, "", e.what());
+      }
+      return 0;
     }
     if (list->parsed()) {
       const fs::path here = fs::current_path();

@@ -61,62 +61,103 @@ Schema<NoseChoice> nose_schema() {
             o.o = NO::preset(o.preset_name);
           },
           [](YAML::Emitter& out, const NoseChoice& o) { out << o.preset_name; })
+      .type("paper | best")
+      .doc("",
+           "the starting values: the stages as the paper prints them, or best's departures; the keys after it adjust "
+           "them")
       .text("cascade_dir", [](auto& o) -> std::string& { return o.o.cascade_dir; })
+      .doc("",
+           "folder holding haarcascade_frontalface_default.xml and haarcascade_profileface.xml (Debian opencv-data's)")
       .number(
           "scale_factor", [](auto& o) -> double& { return o.o.scale_factor; }, 1.0, 4.0, true)
+      .doc("", "Viola-Jones scale step between detection passes (detectMultiScale's scaleFactor; the paper gives none)")
       .number(
           "min_neighbors", [](auto& o) -> int& { return o.o.min_neighbors; }, 0.0, 100.0)
+      .doc("", "hit number: overlapping detections a head needs to count (detectMultiScale's minNeighbors)")
       .number(
           "min_size", [](auto& o) -> int& { return o.o.min_size; }, 1.0, 4096.0)
+      .doc("px", "smallest head searched, square (the cascades' own windows are 24 frontal, 20 profile)")
       .choice(
           "profile", [](auto& o) -> NO::Profile& { return o.o.profile; },
           std::vector<std::pair<std::string, NO::Profile>>{
               {"always", NO::Profile::always}, {"frontal_miss", NO::Profile::frontal_miss}, {"off", NO::Profile::off}})
+      .doc("",
+           "when the profile cascade runs (on the image and its mirror): always (the paper), where the frontal one "
+           "misses, never")
       .flag("search_window", [](auto& o) -> bool& { return o.o.search_window; })
+      .doc("",
+           "search the last head's box and the blocks of its size around it (3w x 3h, Fig. 1); false: the whole image")
       .number(
           "close_share", [](auto& o) -> double& { return o.o.close_share; }, 0.0, 9.0)
+      .doc("",
+           "a search window covering more than this share of the image (a close head) searches the whole image instead")
       .number(
           "scale_band", [](auto& o) -> double& { return o.o.scale_band; }, 0.0, 100.0)
+      .doc("",
+           "in a window, heads are searched between the last head's size / this and size * this; 0: every size from "
+           "min_size")
       .number(
           "nose_region", [](auto& o) -> double& { return o.o.nose_region; }, 0.0, 1.0, true)
+      .doc("", "share of the head box's width and height, centred, searched for the nose (the paper's 33%)")
       .number(
           "gradient_kernel", [](auto& o) -> int& { return o.o.gradient_kernel; }, 1.0, 31.0)
+      .doc("px", "size (odd) of the morphological gradient's kernel on the L*a*b* b channel (Fig. 2)")
       .choice(
           "gradient_shape", [](auto& o) -> NO::Kernel& { return o.o.gradient_shape; },
           std::vector<std::pair<std::string, NO::Kernel>>{
               {"ellipse", NO::Kernel::ellipse}, {"rect", NO::Kernel::rect}, {"cross", NO::Kernel::cross}})
+      .doc("", "shape of the morphological gradient's kernel")
       .number(
           "clusters", [](auto& o) -> int& { return o.o.clusters; }, 2.0, 64.0)
+      .doc("",
+           "k-means K over the nose region's pixels (the paper's 4); the nose cluster is the one of highest mean a*")
       .number(
           "kmeans_attempts", [](auto& o) -> int& { return o.o.kmeans_attempts; }, 1.0, 100.0)
+      .doc("", "k-means restarts from random centres, the most compact clustering kept (the paper: one)")
       .number(
           "kmeans_max_iterations", [](auto& o) -> int& { return o.o.kmeans_max_iterations; }, 1.0, 1e6)
+      .doc("", "k-means iteration cap (a guard: it stops on kmeans_epsilon first on these images)")
       .number(
           "kmeans_epsilon", [](auto& o) -> double& { return o.o.kmeans_epsilon; }, 0.0, 255.0)
+      .doc("", "k-means stops once no centre moves more than this (in feature units)")
       .choice(
           "feature", [](auto& o) -> NO::Feature& { return o.o.feature; },
           std::vector<std::pair<std::string, NO::Feature>>{{"processed", NO::Feature::processed},
                                                            {"chroma", NO::Feature::chroma}})
+      .doc("",
+           "what k-means clusters: processed (the ANDed BGR image and b's gradient) or chroma (raw a*, b* and weighted "
+           "L*)")
       .number(
           "lightness_weight", [](auto& o) -> double& { return o.o.lightness_weight; }, 0.0, 100.0)
-      .flag("nose_stage", [](auto& o) -> bool& { return o.o.nose_stage; });
+      .doc("",
+           "chroma features only: the weight of L* beside a* and b* (0: none, so the nose's own shading does not split "
+           "it)")
+      .flag("nose_stage", [](auto& o) -> bool& { return o.o.nose_stage; })
+      .doc("", "false: no nose stage, the tip is the head box's centre (the twin that shows what the nose stage adds)");
 }
 
 struct NoOptions {};
 
 TrackerRegistry build_trackers() {
   TrackerRegistry r("tracker");
-  r.add<TruthTrackerOptions>("truth", "the simulator's ground truth, optionally noisy and delayed", {},
-                             Schema<TruthTrackerOptions>()
-                                 .number(
-                                     "noise_px", [](auto& o) -> double& { return o.noise_px; }, 0.0)
-                                 .number(
-                                     "delay", [](auto& o) -> double& { return o.delay; }, 0.0, 5.0)
-                                 .flag("every_camera", [](auto& o) -> bool& { return o.every_camera; })
-                                 .flag("beyond_image", [](auto& o) -> bool& { return o.beyond_image; }),
-                             [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
-                               return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
-                             });
+  r.add<TruthTrackerOptions>(
+      "truth", "the simulator's ground truth, optionally noisy and delayed", {},
+      Schema<TruthTrackerOptions>()
+          .number(
+              "noise_px", [](auto& o) -> double& { return o.noise_px; }, 0.0)
+          .doc("px", "standard deviation of the Gaussian noise added to each pixel coordinate")
+          .number(
+              "delay", [](auto& o) -> double& { return o.delay; }, 0.0, 5.0)
+          .doc("s", "processing delay: each frame is answered with the truth of the newest frame at least this old")
+          .flag("every_camera", [](auto& o) -> bool& { return o.every_camera; })
+          .doc("", "one tracker per camera (for a stereo controller), not only the dominant camera's")
+          .flag("beyond_image", [](auto& o) -> bool& { return o.beyond_image; })
+          .doc("",
+               "report where the target projects even outside the image (in front of the camera): a sensor without an "
+               "edge"),
+      [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
+        return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
+      });
   r.add<DemocraticChoice>(
       "democratic", "Democratic Integration: motion, colour, shape and prediction cues", {},
       Schema<DemocraticChoice>()
@@ -135,6 +176,10 @@ TrackerRegistry build_trackers() {
                 }
               },
               [](YAML::Emitter& out, const DemocraticChoice& o) { out << o.target; })
+          .type("ball | face")
+          .doc("",
+               "the paper's settings per experiment: blur sizes 5x5/3x3 or 7x7/5x5 and the colour prior (tennis ball "
+               "or skin)")
           .custom(
               "color",
               [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
@@ -145,9 +190,14 @@ TrackerRegistry build_trackers() {
                 out << YAML::Flow << YAML::BeginSeq << o.d.color.rgb[0] << o.d.color.rgb[1] << o.d.color.rgb[2]
                     << YAML::EndSeq;
               })
+          .type("[r, g, b], each 0..255")
+          .doc("",
+               "the colour cue's initial model, which it relaxes back to without a target (target: face starts it at "
+               "skin colour)")
           .choice(
               "eyes", [](auto& o) -> bool& { return o.both_eyes; },
               std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
+          .doc("", "both: a tracker per camera, the second sharing the dominant one's object models (Sec. 4.2)")
           .custom(
               "disable",
               [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
@@ -163,14 +213,22 @@ TrackerRegistry build_trackers() {
                 }
               },
               [](YAML::Emitter& out, const DemocraticChoice& o) { out << YAML::Flow << o.disabled_cues; })
+          .type("list of cue names (motion, color, shape, prediction)")
+          .doc("", "cues switched off: their reliability stays 0")
           .number(
               "alpha_reliability", [](auto& o) -> double& { return o.d.alpha_reliability; }, 0.0, 1.0)
+          .doc("", "eq. 4's α_rel: how fast each cue's reliability follows its normalised quality (per frame)")
           .number(
               "alpha_cue", [](auto& o) -> double& { return o.d.alpha_cue; }, 0.0, 1.0)
+          .doc("",
+               "eq. 5's α_cue: how fast the colour and shape cues' object models follow the features at the estimate")
           .number(
               "threshold", [](auto& o) -> double& { return o.d.detection_threshold; }, 0.0, 4.0)
+          .doc("", "eq. 2's T: the result map's maximum must exceed it for a target to be detected")
           .number(
-              "width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0),
+              "width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0)
+          .doc("px",
+               "tracking resolution: frames are resized to this width, the height keeping the camera's aspect ratio"),
       [](const DemocraticChoice& o, const TrackerContext& ctx) {
         DemocraticOptions d = o.d;
         // The tracking image keeps the camera's aspect ratio at the chosen width.
@@ -185,46 +243,86 @@ TrackerRegistry build_trackers() {
           .choice(
               "eyes", [](auto& o) -> bool& { return o.both_eyes; },
               std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
+          .doc("", "both: a tracker per camera, each bootstrapping its own object model")
           .flag("logpolar", [](auto& o) -> bool& { return o.c.logpolar; })
+          .doc(
+              "",
+              "segment the log-polar image (rings x sectors, the paper's 32 x 64); false: the Cartesian image at width")
           .number(
               "width", [](auto& o) -> int& { return o.c.width; }, 8.0, 4096.0)
+          .doc("px", "logpolar false: the working image's width (area-averaged, the height keeping the aspect ratio)")
           .number(
               "rings", [](auto& o) -> int& { return o.c.sampler.rings; }, 2.0, 1024.0)
+          .doc("", "log-polar rings R (the paper's 32); on a log-polar camera its own layout is used instead")
           .number(
               "sectors", [](auto& o) -> int& { return o.c.sampler.sectors; }, 4.0, 4096.0)
+          .doc("", "log-polar sectors N (the paper's 64); on a log-polar camera its own layout is used instead")
           .number(
               "fovea_rings", [](auto& o) -> int& { return o.c.sampler.fovea_rings; }, -1.0, 1000.0)
+          .doc("",
+               "rings of the linear fovea F; -1: floor(λ/(λ-1)) as robotology's logpolar library (10 for 64 sectors)")
           .number(
               "hue_bins", [](auto& o) -> int& { return o.c.hue_bins; }, 2.0, 360.0)
+          .doc("", "hue bins of the HS histograms over 0..360 deg, circular (the paper's 14)")
           .number(
               "sat_bins", [](auto& o) -> int& { return o.c.sat_bins; }, 2.0, 100.0)
+          .doc("", "saturation bins of the HS histograms over 0..1 (the paper's 10)")
           .choice(
               "saturation", [](auto& o) -> Sat& { return o.c.saturation; },
               std::vector<std::pair<std::string, Sat>>{{"hsi", Sat::hsi}, {"printed", Sat::printed}})
+          .doc("",
+               "hsi: S = 1 - 3 min/(R+G+B) in 0..1; printed: eq. 4 as printed, which spans only 2/3..1 (kept to show "
+               "the trap)")
           .number(
               "min_saturation", [](auto& o) -> double& { return o.c.min_saturation; }, 0.0, 1.0)
+          .doc("",
+               "pixels below this HSI saturation (undefined hue) enter no histogram and are never segmented; 0: none "
+               "dropped")
           .number(
               "min_intensity", [](auto& o) -> double& { return o.c.min_intensity; }, 0.0, 255.0)
+          .doc("grey levels",
+               "pixels darker than this mean (R+G+B)/3 enter no histogram and are never segmented; 0: none dropped")
           .number(
               "motion_threshold", [](auto& o) -> double& { return o.c.motion_threshold; }, 0.0, 255.0)
+          .doc("grey levels",
+               "a pixel moves when its grey level changes by more than this between consecutive working images")
           .number(
               "region_fraction", [](auto& o) -> double& { return o.c.region_fraction; }, 0.0, 1.0)
+          .doc("",
+               "the object region grows from the histogram's peak bin over neighbours holding at least this share of "
+               "the peak")
           .number(
               "background_rate", [](auto& o) -> double& { return o.c.background_rate; }, 0.0, 1.0)
+          .doc("",
+               "per frame, the background histogram moves this share towards the still pixels' (head still, nothing "
+               "tracked)")
           .number(
               "start_distance", [](auto& o) -> double& { return o.c.start_distance; }, 0.0, 1.0)
+          .doc("", "tracking starts once the Bhattacharyya distance between object model and background reaches this")
           .number(
               "min_still_frames", [](auto& o) -> int& { return o.c.min_still_frames; }, 0.0, 1e6)
+          .doc("",
+               "tracking starts only once the head has also been still this many frames (the background sees what the "
+               "object uncovers)")
           .number(
               "min_moving_pixels", [](auto& o) -> int& { return o.c.min_moving_pixels; }, 0.0, 1e7)
+          .doc("",
+               "tracking starts only once this many moving pixels with a defined hue have also entered the object "
+               "histogram")
           .number(
               "min_contrast", [](auto& o) -> double& { return o.c.min_contrast; }, 0.0, 1e6)
+          .doc("",
+               "tracking starts only once the object's colours are also this many times more frequent among moving "
+               "pixels than in the background; 0: off")
           .number(
               "backproject_threshold", [](auto& o) -> double& { return o.c.backproject_threshold; }, 0.0, 1.0)
+          .doc("", "pixels whose back-projection (bin count over the model's peak) exceeds this are segmented")
           .number(
               "min_pixels", [](auto& o) -> int& { return o.c.min_pixels; }, 1.0, 1e7)
+          .doc("", "fewer segmented working pixels than this: no target this frame")
           .number(
-              "lost_frames", [](auto& o) -> int& { return o.c.lost_frames; }, 0.0, 1e6),
+              "lost_frames", [](auto& o) -> int& { return o.c.lost_frames; }, 0.0, 1e6)
+          .doc("", "this many frames in a row without a target: forget the object and bootstrap again; 0: never"),
       [](const ColourChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
         ColourTrackerOptions c = o.c;
         // On a log-polar camera the tracker sees what its sensor gives: the camera's rings and sectors.
@@ -265,25 +363,34 @@ TrackerRegistry build_trackers() {
 Schema<ScriptStep> step_schema() {
   return Schema<ScriptStep>()
       .joint("joint", [](auto& s) -> JointName& { return s.joint; })
+      .doc("", "the joint that steps")
       .number(
           "t", [](auto& s) -> double& { return s.t; }, 0.0)
-      .degrees("deg", [](auto& s) -> double& { return s.angle; });
+      .doc("s", "when the joint is commanded to the new angle")
+      .degrees("deg", [](auto& s) -> double& { return s.angle; })
+      .doc("", "the absolute angle it holds from t on (sines add to it)");
 }
 
 Schema<ScriptSine> sine_schema() {
   return Schema<ScriptSine>()
       .joint("joint", [](auto& s) -> JointName& { return s.joint; })
+      .doc("", "the joint that oscillates")
       .degrees("amplitude_deg", [](auto& s) -> double& { return s.amplitude; })
+      .doc("", "amplitude of the sine added to the joint's stepped (or initial) angle")
       .number(
           "freq_hz", [](auto& s) -> double& { return s.frequency; }, 0.0, 50.0, true)
+      .doc("Hz", "frequency of the sine")
       .number(
           "start", [](auto& s) -> double& { return s.start; }, 0.0)
+      .doc("s", "when the sine begins, at phase 0")
       .custom(
           "stop",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, ScriptSine& s) {
             s.stop = c.r.checked(n, k, s.start);  // read after start: a sine stops no earlier than it starts
           },
-          [](YAML::Emitter& out, const ScriptSine& s) { out << s.stop; });
+          [](YAML::Emitter& out, const ScriptSine& s) { out << s.stop; })
+      .type("number >= start")
+      .doc("s", "when the sine ends (no earlier than start)");
 }
 
 // The PTZ controller's options and the preset they started from.
@@ -309,8 +416,9 @@ struct PtzChoice {
 Schema<PtzChoice> ptz_schema() {
   using L = PtzOptions::Law;
   using T = PtzOptions::Triangulation;
-  auto range = [](const char* key, std::array<double, 2> PtzOptions::*member, double lo, double hi) {
-    return std::tuple{std::string(key), member, lo, hi};
+  auto range = [](const char* key, std::array<double, 2> PtzOptions::*member, double lo, double hi, const char* unit,
+                  const char* meaning) {
+    return std::tuple{std::string(key), member, lo, hi, std::string(unit), std::string(meaning)};
   };
   Schema<PtzChoice> s;
   s.custom(
@@ -322,46 +430,75 @@ Schema<PtzChoice> ptz_schema() {
          o.o = PtzChoice::preset(o.preset_name);
        },
        [](YAML::Emitter& out, const PtzChoice& o) { out << o.preset_name; })
+      .type("paper | best")
+      .doc("",
+           "the starting values: eqs. 3-7 as written, or best's departures (absolute law, general triangulation, "
+           "fallback, prediction)")
       .number(
           "kc", [](auto& c) -> double& { return c.o.kc; }, -100.0, 100.0)
+      .doc("", "eq. 7's proportional gain Kc (`gazelab check` prints the interval it is stable in)")
       .choice(
           "law", [](auto& c) -> L& { return c.o.law; },
           std::vector<std::pair<std::string, L>>{{"auto", L::automatic},
                                                  {"plant_input", L::plant_input},
                                                  {"increment", L::increment},
                                                  {"absolute", L::absolute}})
+      .doc("",
+           "the law's output: plant_input Kc e (the paper), increment q + Kc e, absolute (q + e) / G(0); auto: "
+           "plant_input or increment")
       .number(
           "dc_gain", [](auto& c) -> double& { return c.o.dc_gain; }, 0.0, 1e3)
+      .doc("",
+           "G(0) the absolute law divides by; 0: the head's actuator model's (k / a0 of an identified plant, else 1)")
       .choice(
           "triangulation", [](auto& c) -> T& { return c.o.triangulation; },
           std::vector<std::pair<std::string, T>>{
               {"parallel", T::parallel}, {"rectified", T::rectified}, {"general", T::general}})
+      .doc("",
+           "the 3-D point: eqs. 3-6 on raw pixels (parallel) or on images rectified for the cameras' rotations, or the "
+           "rays' midpoint")
       .flag("monocular_fallback", [](auto& c) -> bool& { return c.o.monocular_fallback; })
+      .doc("", "a camera that alone still sees the target keeps aiming by its own pixel")
       .number(
           "predict_s", [](auto& c) -> double& { return c.o.predict_s; }, -1.0, 5.0)
+      .doc("s",
+           "extrapolate the target's direction by its rate over this horizon; 0: off; below 0: the loop's own latency")
       .number(
           "speed_deg_s", [](auto& c) -> double& { return c.o.speed_deg_s; }, 0.0, 1000.0)
+      .doc(
+          "deg/s",
+          "above 0: the cameras move at this speed (position-and-speed commands, a VISCA camera's); 0: plain positions")
       .flag("zoom_hold", [](auto& c) -> bool& { return c.o.zoom_hold; })
+      .doc("", "each camera's zoom keeps the face at face_fraction of the image height")
       .number(
           "face_fraction", [](auto& c) -> double& { return c.o.face_fraction; }, 0.01, 1.0)
+      .doc("", "the face's height the zoom hold aims at, as a share of the image height")
       .number(
           "zoom_gain", [](auto& c) -> double& { return c.o.zoom_gain; }, 0.0, 1.0)
+      .doc("", "share of the face's log size error the zoom closes per frame (an integral law: 0.3 and above ring)")
       .number(
-          "zoom_dead_band", [](auto& c) -> double& { return c.o.zoom_dead_band; }, 0.0, 10.0);
-  for (const auto& [key, member, lo, hi] : {range("pan_range_deg", &PtzOptions::pan_range_deg, -180, 180),
-                                            range("tilt_range_deg", &PtzOptions::tilt_range_deg, -180, 180),
-                                            range("zoom_range", &PtzOptions::zoom_range, 0, 1)})
+          "zoom_dead_band", [](auto& c) -> double& { return c.o.zoom_dead_band; }, 0.0, 10.0)
+      .doc("", "relative face-size errors below this leave the zoom alone");
+  for (const auto& [key, member, lo, hi, unit, meaning] :
+       {range("pan_range_deg", &PtzOptions::pan_range_deg, -180, 180, "deg",
+              "the range the pan reference is held in (the paper's experiment: -40 to 60)"),
+        range("tilt_range_deg", &PtzOptions::tilt_range_deg, -180, 180, "deg",
+              "the range the tilt reference is held in (the paper's experiment: -10 to 45)"),
+        range("zoom_range", &PtzOptions::zoom_range, 0, 1, "",
+              "the range the zoom hold's command is held in (normalised: 0 wide, 1 full optical tele)")})
     s.custom(
-        key,
-        [member = member, lo = lo, hi = hi](const ReadContext& c, const YAML::Node& n, const std::string& k,
-                                            PtzChoice& o) {
-          if (!n.IsSequence() || n.size() != 2) c.r.fail(n, k, "expected [low, high]");
-          for (int i = 0; i < 2; ++i) (o.o.*member)[i] = c.r.checked(n[i], k, lo, hi);
-          if ((o.o.*member)[0] >= (o.o.*member)[1]) c.r.fail(n, k, "low must be below high");
-        },
-        [member = member](YAML::Emitter& out, const PtzChoice& o) {
-          out << YAML::Flow << YAML::BeginSeq << (o.o.*member)[0] << (o.o.*member)[1] << YAML::EndSeq;
-        });
+         key,
+         [member = member, lo = lo, hi = hi](const ReadContext& c, const YAML::Node& n, const std::string& k,
+                                             PtzChoice& o) {
+           if (!n.IsSequence() || n.size() != 2) c.r.fail(n, k, "expected [low, high]");
+           for (int i = 0; i < 2; ++i) (o.o.*member)[i] = c.r.checked(n[i], k, lo, hi);
+           if ((o.o.*member)[0] >= (o.o.*member)[1]) c.r.fail(n, k, "low must be below high");
+         },
+         [member = member](YAML::Emitter& out, const PtzChoice& o) {
+           out << YAML::Flow << YAML::BeginSeq << (o.o.*member)[0] << (o.o.*member)[1] << YAML::EndSeq;
+         })
+        .type("[low, high]")
+        .doc(unit, meaning);
   return s;
 }
 
@@ -438,36 +575,59 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
   Schema<SensorimotorChoice> rls;
   rls.number(
          "p0", [](auto& c) -> double& { return c.o.rls.p0; }, 0.0, 1e12, true)
+      .doc("",
+           "initial covariance P = p0 I: the inverse of the prior's weight on C = 0 (large: the prior fades in a few "
+           "samples)")
       .number(
-          "forgetting", [](auto& c) -> double& { return c.o.rls.lambda_f; }, 0.0, 1.0, true);
+          "forgetting", [](auto& c) -> double& { return c.o.rls.lambda_f; }, 0.0, 1.0, true)
+      .doc("",
+           "forgetting factor λ_f: a sample k steps old weighs λ_f^k; 1: the plain least-squares fit of every sample");
   Schema<SensorimotorChoice> exploration;
   exploration.degrees("sigma0_deg_s", [](auto& c) -> double& { return c.o.exploration.sigma0; })
+      .doc("deg/s",
+           "eq. 9's σ at the first step: the standard deviation of the uniform noise added to each eye joint's rate")
       .number("half_life", [](auto& c) -> double& { return c.o.exploration.half_life; })
-      .degrees("floor_deg_s", [](auto& c) -> double& { return c.o.exploration.floor; });
+      .doc("", "control steps (frames) for σ to halve; 0 or less: σ stays at sigma0")
+      .degrees("floor_deg_s", [](auto& c) -> double& { return c.o.exploration.floor; })
+      .doc("deg/s", "σ never drops below this (0: exploration ends)");
   Schema<SensorimotorChoice> map;
   map.number(
          "units", [](auto& c) -> int& { return c.o.map.units; }, 1.0, 10000.0)
+      .doc("", "number of neural-gas units per eye's saccade map")
       .flag("local_linear", [](auto& c) -> bool& { return c.o.map.local_linear; })
+      .doc("",
+           "each unit also holds a local Jacobian, so the map interpolates between units; false: each gives a constant")
       .number(
           "anneal_samples", [](auto& c) -> int& { return c.o.map.anneal_samples; }, 1.0, 1e9)
+      .doc("", "t_max: training pairs over which ε and λ anneal from their initial to their final values")
       .number(
           "epsilon_initial", [](auto& c) -> double& { return c.o.map.epsilon_initial; }, 0.0, 1.0)
+      .doc("", "the neural gas's learning rate ε at the first training pair")
       .number(
           "epsilon_final", [](auto& c) -> double& { return c.o.map.epsilon_final; }, 0.0, 1.0)
+      .doc("", "the learning rate ε after anneal_samples pairs")
       .number(
           "lambda_initial", [](auto& c) -> double& { return c.o.map.lambda_initial; }, 0.0, 1e4)
+      .doc("", "the neighbourhood range λ, in ranks, at the first training pair")
       .number(
-          "lambda_final", [](auto& c) -> double& { return c.o.map.lambda_final; }, 0.0, 1e4);
+          "lambda_final", [](auto& c) -> double& { return c.o.map.lambda_final; }, 0.0, 1e4)
+      .doc("", "the neighbourhood range λ, in ranks, after anneal_samples pairs");
   Schema<SensorimotorChoice> vor;
   vor.number(
          "gain", [](auto& c) -> double& { return c.o.vor_options.gain; }, 0.0, 2.0)
+      .doc("", "g: the eye rate is -g times the head's rotation rate about its axis (1 cancels it)")
       .flag("learn_gain", [](auto& c) -> bool& { return c.o.vor_options.learn_gain; })
+      .doc("", "adapt g from the retinal slip; no effect yet: the sensorimotor controller feeds the VOR no slip")
       .number(
           "timeout", [](auto& c) -> double& { return c.o.vor_options.timeout; }, 0.0, std::nullopt, true)
+      .doc("s",
+           "no new gyro sample for this long: the gyro has stalled and the VOR fades out (iCub's 0.04; .inf: never)")
       .number(
           "freeze_samples", [](auto& c) -> int& { return c.o.vor_options.freeze_samples; }, 0.0, 1e6)
+      .doc("", "this many bit-identical gyro samples in a row: stalled (0: never, else at least 2)")
       .number(
-          "fade", [](auto& c) -> double& { return c.o.vor_options.fade; }, 0.0, 60.0, true);
+          "fade", [](auto& c) -> double& { return c.o.vor_options.fade; }, 0.0, 60.0, true)
+      .doc("s", "time constant of the VOR's fade out once the gyro stalls");
   return Schema<SensorimotorChoice>()
       .custom(
           "preset",
@@ -478,46 +638,81 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
             o.o = SensorimotorChoice::preset(o.preset_name);
           },
           [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.preset_name; })
+      .type("paper | best")
+      .doc(
+          "",
+          "the starting values: the method as the paper states it, or best's departures; the keys after it adjust them")
       .number(
           "gain", [](auto& c) -> double& { return c.o.gain; }, 0.0, 1000.0)
+      .doc("1/s", "eq. 7's λ: each eye's closed loop q' = -λ C s (the paper gives none)")
       .number(
           "pursuit", [](auto& c) -> double& { return c.o.pursuit; }, 0.0, 1.0)
+      .doc("",
+           "feed the target's own rate forward, its estimate smoothed by this share per frame (1: unsmoothed); 0: off")
       .flag("learn_jacobian", [](auto& c) -> bool& { return c.o.learn_jacobian; })
+      .doc("",
+           "learn C, the inverse image Jacobian, from C = 0 by recursive least squares under exploration noise (eq. 9)")
       .nested(
           "rls", [](auto& c) -> SensorimotorChoice& { return c; }, rls)
+      .doc("", "the recursive least squares that learns C")
       .nested(
           "exploration", [](auto& c) -> SensorimotorChoice& { return c; }, exploration)
+      .doc("", "eq. 9's exploration noise η(0, σ) on the eye rates while C is learned, σ halving on a schedule")
       .number(
           "min_change_px", [](auto& c) -> double& { return c.o.min_change_px; }, 0.0)
+      .doc("px",
+           "C learns only from steps whose retinal error changes by at least this (below it the tracker's jitter is "
+           "the signal)")
       .degrees("learn_until_sigma_deg_s", [](auto& c) -> double& { return c.o.learn_until_sigma; })
+      .doc("deg/s", "C is learned only until the exploration's σ falls below this (later pairs bias C towards 0)")
       .flag("saccades", [](auto& c) -> bool& { return c.o.saccades; })
+      .doc("", "fire saccades from the map (eq. 10) once it has map_min_samples training pairs")
       .flag("learn_saccades", [](auto& c) -> bool& { return c.o.learn_saccades; })
+      .doc("", "train the saccade map on each foveation: the error at onset and the whole joint motion")
       .number(
           "saccade_threshold_px", [](auto& c) -> double& { return c.o.saccade_threshold_px; }, 0.0)
+      .doc("px", "a retinal error above this (or a new target) starts a trial and, once the map is trained, a saccade")
       .number(
           "foveated_px", [](auto& c) -> double& { return c.o.foveated_px; }, 0.0, std::nullopt, true)
+      .doc("px", "a retinal error below this counts as zeroed: the trial ends and gives a training pair")
       .number(
           "map_min_samples", [](auto& c) -> int& { return c.o.map_min_samples; }, 0.0, 1e9)
+      .doc("", "the saccade map fires only after this many training pairs")
       .number(
           "max_trial_steps", [](auto& c) -> int& { return c.o.max_trial_steps; }, 1.0, 1e9)
+      .doc("", "a trial not foveated within this many frames is dropped (75: 3 s at 25 Hz)")
       .number(
           "saccade_step_gain", [](auto& c) -> double& { return c.o.saccade_step_gain; }, 0.0, 2.0, true)
+      .doc("", "per frame, this share of the saccade's remaining motion is commanded as a rate (not ballistic)")
       .number(
           "saccade_steps", [](auto& c) -> int& { return c.o.saccade_steps; }, 1.0, 100.0)
+      .doc("", "frames a saccade is commanded for (ballistic: 2 more, as a cap)")
       .flag("ballistic_saccades", [](auto& c) -> bool& { return c.o.ballistic_saccades; })
+      .doc("",
+           "run each saccade on a braking curve renewed at the gyro's rate from the encoders, not one rate per frame")
       .flag("map_residual", [](auto& c) -> bool& { return c.o.map_residual; })
+      .doc("", "a training pair's motion includes, through C, the error still left when it counts as foveated")
       .degrees("saccade_accel_deg_s2", [](auto& c) -> double& { return c.o.saccade_accel; })
+      .doc("deg/s^2", "the acceleration a ballistic saccade plans its braking curve with (below the eye drives' own)")
       .nested(
           "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)
+      .doc("", "each eye's saccade map Δq = f(s) (eq. 10), a neural gas")
       .flag("neck", [](auto& c) -> bool& { return c.o.neck; })
+      .doc("", "the neck follows the eyes: its pan the eyes' mean pan (eq. 11), its tilt the eye tilt (eq. 14)")
       .pair("neck_pan_pd", [](auto& c) -> Eigen::Vector2d& { return c.o.neck_pan_pd; })
+      .doc("[1/s, s]", "[kp, kd] of eq. 11's PD: the neck pan's rate from the eyes' mean pan (the paper gives none)")
       .pair("neck_tilt_pd", [](auto& c) -> Eigen::Vector2d& { return c.o.neck_tilt_pd; })
+      .doc("[1/s, s]", "[kp, kd] of eq. 14's PD: the neck tilt's rate from the eye tilt (the paper gives none)")
       .flag("vor", [](auto& c) -> bool& { return c.o.vor; })
+      .doc("", "a VOR: eye rates that counter-rotate the head's rotation as the gyro measures it, at the gyro's rate")
       .number(
           "vor_from", [](auto& c) -> double& { return c.o.vor_from; }, 0.0)
+      .doc("s", "the VOR acts from this time on (a run can show the eyes without it first)")
       .nested(
           "vor_options", [](auto& c) -> SensorimotorChoice& { return c; }, vor)
+      .doc("", "the VOR's gain and how it fades out when the gyro stalls")
       .flag("second_eye", [](auto& c) -> bool& { return c.o.second_eye; })
+      .doc("", "drive the second camera's pan too, with its own C and map; false: the dominant eye only")
       .custom(
           "load",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
@@ -527,7 +722,11 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
             if (!detail::is_file(file)) c.r.fail(n, k, "learned state not found: " + file.string());
             o.o.load = file.string();
           },
-          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << portable_path(o.o.load); });
+          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << portable_path(o.o.load); })
+      .type("a file path")
+      .doc("",
+           "a learned.json (a run folder's) to start from, looked up like the scenario's other paths; empty: learn "
+           "from nothing");
 }
 
 ControllerRegistry build_controllers() {
@@ -540,48 +739,73 @@ ControllerRegistry build_controllers() {
       "script", "open-loop joint steps and sines, for actuator characterisation", {},
       Schema<ScriptOptions>()
           .list("steps", [](auto& o) -> std::vector<ScriptStep>& { return o.steps; }, step_schema(), {"joint", "deg"})
+          .doc("",
+               "position steps: each joint holds its initial angle until its first step's t, then each step's angle")
           .list("sines", [](auto& o) -> std::vector<ScriptSine>& { return o.sines; }, sine_schema(),
-                {"joint", "amplitude_deg", "freq_hz"}),
+                {"joint", "amplitude_deg", "freq_hz"})
+          .doc("", "sines added to the joints' stepped angles between their start and stop"),
       [](const ScriptOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
         return std::make_unique<ScriptController>(o.steps, o.sines, ctx.initial);
       });
 
-  auto gains = [](const char* key, PdGains PartitionedOptions::*m) {
-    return std::pair<std::string, PdGains PartitionedOptions::*>{key, m};
+  auto gains = [](const char* key, PdGains PartitionedOptions::*m, const char* meaning) {
+    return std::tuple<std::string, PdGains PartitionedOptions::*, std::string>{key, m, meaning};
   };
-  const std::vector<std::pair<std::string, PdGains PartitionedOptions::*>> gain_keys{
-      gains("eye_horizontal", &PartitionedOptions::eye_horizontal),
-      gains("neck_horizontal", &PartitionedOptions::neck_horizontal),
-      gains("eye_vertical", &PartitionedOptions::eye_vertical),
-      gains("neck_vertical", &PartitionedOptions::neck_vertical), gains("vergence", &PartitionedOptions::vergence)};
+  const std::vector<std::tuple<std::string, PdGains PartitionedOptions::*, std::string>> gain_keys{
+      gains("eye_horizontal", &PartitionedOptions::eye_horizontal,
+            "eq. 6's [K_P, K_D] of the eye pans: tracking-image px of error to servo ticks per frame"),
+      gains("neck_horizontal", &PartitionedOptions::neck_horizontal,
+            "eq. 8's [K_P, K_D] of the neck pan: the eye's estimated deviation in eye ticks to neck ticks per frame"),
+      gains("eye_vertical", &PartitionedOptions::eye_vertical,
+            "eq. 6's [K_P, K_D] of the eye tilts: tracking-image px of error to servo ticks per frame"),
+      gains("neck_vertical", &PartitionedOptions::neck_vertical,
+            "eq. 8's [K_P, K_D] of the neck tilt: the eye's estimated deviation in eye ticks to neck ticks per frame"),
+      gains("vergence", &PartitionedOptions::vergence,
+            "[K_P, K_D] of vergence: disparity in native-resolution px to second-eye pan ticks per frame")};
   Schema<PartitionedOptions> gain_schema;
-  for (const auto& [key, m] : gain_keys)
-    gain_schema.custom(
-        key,
-        [m = m](const ReadContext& c, const YAML::Node& n, const std::string& k, PartitionedOptions& o) {
-          const Eigen::Vector2d v = c.r.pair(n, k);
-          o.*m = {v.x(), v.y()};
-        },
-        [m = m](YAML::Emitter& out, const PartitionedOptions& o) {
-          out << YAML::Flow << YAML::BeginSeq << (o.*m).kp << (o.*m).kd << YAML::EndSeq;
-        });
+  for (const auto& [key, m, meaning] : gain_keys)
+    gain_schema
+        .custom(
+            key,
+            [m = m](const ReadContext& c, const YAML::Node& n, const std::string& k, PartitionedOptions& o) {
+              const Eigen::Vector2d v = c.r.pair(n, k);
+              o.*m = {v.x(), v.y()};
+            },
+            [m = m](YAML::Emitter& out, const PartitionedOptions& o) {
+              out << YAML::Flow << YAML::BeginSeq << (o.*m).kp << (o.*m).kd << YAML::EndSeq;
+            })
+        .type("[kp, kd]")
+        .doc("", meaning);
   using B = PartitionedOptions::Binocular;
   r.add<PartitionedOptions>(
       "partitioned", "Kim, Lau & Triesch eq. 6-8: eye PD, neck PD after it, predictor, vergence", {},
       Schema<PartitionedOptions>()
           .flag("predictor", [](auto& o) -> bool& { return o.predictor; })
+          .doc("", "the linear predictor in front (Fig. 4): the visual error extrapolated one frame ahead")
           .flag("neck", [](auto& o) -> bool& { return o.neck; })
+          .doc("", "false: eyes only, the neck still (the first step of the paper's tuning rule)")
           .flag("neck_compensation", [](auto& o) -> bool& { return o.neck_compensation; })
+          .doc("", "an efference copy of each neck command counter-rotates the eyes by as much")
           .choice(
               "binocular", [](auto& o) -> B& { return o.binocular; },
               std::vector<std::pair<std::string, B>>{
                   {"vergence", B::vergence}, {"both_eyes", B::both_eyes}, {"none", B::none}})
+          .doc("",
+               "how the second eye follows: vergence on Gabor-jet disparity, its own tracker (Sec. 4.2), or conjugate "
+               "only")
           .number(
               "dead_zone_px", [](auto& o) -> double& { return o.dead_zone_px; }, 0.0)
+          .doc("px",
+               "F1: visual errors below this, in pixels of the dominant camera's native resolution, are left alone "
+               "(the paper's 2)")
           .number(
               "dead_zone_ticks", [](auto& o) -> double& { return o.dead_zone_ticks; }, 0.0)
+          .doc(
+              "ticks",
+              "F2: the eye's estimated deviations below this, in eye servo ticks, do not move the neck (the paper's 1)")
           .nested(
-              "gains", [](auto& o) -> PartitionedOptions& { return o; }, gain_schema),
+              "gains", [](auto& o) -> PartitionedOptions& { return o; }, gain_schema)
+          .doc("", "Table 2's PD gains, each [K_P, K_D], in the paper's servo ticks per frame"),
       [](const PartitionedOptions& options, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
         PartitionedOptions o = options;
         const size_t dom = ctx.head.dominant_index();
@@ -730,11 +954,14 @@ ControllerRegistry build_controllers() {
       Schema<CentringOptions>()
           .number(
               "gain", [](auto& o) -> double& { return o.gain; }, 0.0, 1000.0, true)
+          .doc("1/s", "share of the angular error off the optical axis closed per second")
           .number(
               "dead_zone_deg", [](auto& o) -> double& { return o.dead_zone_deg; }, 0.0, 90.0)
+          .doc("deg", "angular errors off the optical axis smaller than this are left alone")
           .choice(
               "mode", [](auto& o) -> M& { return o.mode; },
-              std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}}),
+              std::vector<std::pair<std::string, M>>{{"position", M::position}, {"velocity", M::velocity}})
+          .doc("", "position: the error times gain integrated into position commands; velocity: sent as joint rates"),
       [](const CentringOptions& o, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
         const JointName& pan = ctx.needed.at(0);
         const JointName& tilt = ctx.needed.at(1);
@@ -764,19 +991,24 @@ ControllerRegistry build_controllers() {
 Schema<FaceSpec> face_path_schema(PathType type) {
   Schema<FaceSpec> s;
   if (type == PathType::line)
-    s.pair("from", [](auto& f) -> Eigen::Vector2d& { return f.from; }).pair("to", [](auto& f) -> Eigen::Vector2d& {
-      return f.to;
-    });
+    s.pair("from", [](auto& f) -> Eigen::Vector2d& { return f.from; })
+        .doc("m", "the line's first end [u, v] in the face's plane (u right, v up)")
+        .pair("to", [](auto& f) -> Eigen::Vector2d& { return f.to; })
+        .doc("m", "the line's other end [u, v]");
   else
     s.pair("centre", [](auto& f) -> Eigen::Vector2d& { return f.centre; })
+        .doc("m", "the circle's or the random walk's centre [u, v] in the face's plane (u right, v up)")
         .number(
-            "radius", [](auto& f) -> double& { return f.radius; }, 0.0, 2.0);
+            "radius", [](auto& f) -> double& { return f.radius; }, 0.0, 2.0)
+        .doc("m", "circle: its radius; random walk: the distance from centre it stays within");
   if (type == PathType::random_walk)
     s.number(
-        "speed", [](auto& f) -> double& { return f.speed; }, 0.0, 5.0);
+         "speed", [](auto& f) -> double& { return f.speed; }, 0.0, 5.0)
+        .doc("m/s", "the random walk's rms speed");
   else
     s.number(
-        "period", [](auto& f) -> double& { return f.period; }, 0.0, std::nullopt, true);
+         "period", [](auto& f) -> double& { return f.period; }, 0.0, std::nullopt, true)
+        .doc("s", "line: one there-and-back; circle: one turn");
   return s;
 }
 
@@ -794,124 +1026,181 @@ auto stimulus_of(StimulusType type, O StimulusSpec::*slot) {
 
 StimulusRegistry build_stimuli() {
   StimulusRegistry r("stimulus");
-  r.add<PendulumSpec>("pendulum", "a tennis ball on a string, swinging across the dominant camera's view", {},
-                      Schema<PendulumSpec>()
-                          .number(
-                              "length", [](auto& o) -> double& { return o.length; }, 0.05, 5.0)
-                          .number(
-                              "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
-                          .number("amplitude_px", [](auto& o) -> double& { return o.amplitude_px; })
-                          .pair("centre_px", [](auto& o) -> Eigen::Vector2d& { return o.centre_px; }),
-                      stimulus_of(StimulusType::pendulum, &StimulusSpec::pendulum));
-  r.add<StepSpec>("step", "a ball placed at a pixel offset, sliding into place", {},
-                  Schema<StepSpec>()
-                      .number(
-                          "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
-                      .pair("offset_px", [](auto& o) -> Eigen::Vector2d& { return o.offset_px; })
-                      .pair("approach_px", [](auto& o) -> Eigen::Vector2d& { return o.approach_px; })
-                      .number(
-                          "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0),
-                  stimulus_of(StimulusType::step, &StimulusSpec::step));
-  const auto path_type = Schema<FaceSpec>().choice(
-      "type", [](auto& f) -> PathType& { return f.path; },
-      std::vector<std::pair<std::string, PathType>>{
-          {"line", PathType::line}, {"circle", PathType::circle}, {"random_walk", PathType::random_walk}});
-  r.add<FaceSpec>("face", "a textured face on a head-sized body following a path", {},
-                  Schema<FaceSpec>()
-                      .number(
-                          "distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
-                      .custom(
-                          "path",
-                          [path_type](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
-                            // The type first (its keys decide the rest), then the keys of that path alone.
-                            path_type.read(c, n, k, f, {"from", "to", "centre", "radius", "speed", "period"});
-                            face_path_schema(f.path).read(c, n, k, f, {"type"});
-                          },
-                          [path_type](YAML::Emitter& out, const FaceSpec& f) {
-                            out << YAML::BeginMap;
-                            path_type.write_keys(out, f);
-                            face_path_schema(f.path).write_keys(out, f);
-                            out << YAML::EndMap;
-                          }),
-                  stimulus_of(StimulusType::face, &StimulusSpec::face));
+  r.add<PendulumSpec>(
+      "pendulum", "a tennis ball on a string, swinging across the dominant camera's view", {},
+      Schema<PendulumSpec>()
+          .number(
+              "length", [](auto& o) -> double& { return o.length; }, 0.05, 5.0)
+          .doc("m", "the string's length, pivot to ball centre")
+          .number(
+              "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+          .doc("m", "the ball's rest position along the dominant camera's optical axis (at the initial pose)")
+          .number("amplitude_px", [](auto& o) -> double& { return o.amplitude_px; })
+          .doc("px", "the initial sideways swing, in the dominant camera's pixels")
+          .pair("centre_px", [](auto& o) -> Eigen::Vector2d& { return o.centre_px; })
+          .doc("px", "the rest position's offset from the image centre (x right, y down)"),
+      stimulus_of(StimulusType::pendulum, &StimulusSpec::pendulum));
+  r.add<StepSpec>(
+      "step", "a ball placed at a pixel offset, sliding into place", {},
+      Schema<StepSpec>()
+          .number(
+              "distance", [](auto& o) -> double& { return o.distance; }, 0.1, 3.0)
+          .doc("m", "the ball's distance along the dominant camera's optical axis (at the initial pose)")
+          .pair("offset_px", [](auto& o) -> Eigen::Vector2d& { return o.offset_px; })
+          .doc("px", "where the ball comes to rest: offset from the image centre (x right, y down)")
+          .pair("approach_px", [](auto& o) -> Eigen::Vector2d& { return o.approach_px; })
+          .doc("px", "it slides in from offset_px + approach_px (motion lets a motion-bootstrapped tracker find it)")
+          .number(
+              "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0)
+          .doc("s", "how long the slide takes, from t = 0"),
+      stimulus_of(StimulusType::step, &StimulusSpec::step));
+  const auto path_type =
+      Schema<FaceSpec>()
+          .choice(
+              "type", [](auto& f) -> PathType& { return f.path; },
+              std::vector<std::pair<std::string, PathType>>{
+                  {"line", PathType::line}, {"circle", PathType::circle}, {"random_walk", PathType::random_walk}})
+          .doc("", "the path's shape: there and back along a line, round a circle, or a bounded random walk");
+  r.add<FaceSpec>(
+      "face", "a textured face on a head-sized body following a path", {},
+      Schema<FaceSpec>()
+          .number(
+              "distance", [](auto& o) -> double& { return o.distance; }, 0.3, 3.0)
+          .doc("m", "the plane the face moves in: this far along the dominant camera's optical axis")
+          .custom(
+              "path",
+              [path_type](const ReadContext& c, const YAML::Node& n, const std::string& k, FaceSpec& f) {
+                // The type first (its keys decide the rest), then the keys of that path alone.
+                path_type.read(c, n, k, f, {"from", "to", "centre", "radius", "speed", "period"});
+                face_path_schema(f.path).read(c, n, k, f, {"type"});
+              },
+              [path_type](YAML::Emitter& out, const FaceSpec& f) {
+                out << YAML::BeginMap;
+                path_type.write_keys(out, f);
+                face_path_schema(f.path).write_keys(out, f);
+                out << YAML::EndMap;
+              })
+          .type("{type: line, from, to, period} | {type: circle, centre, radius, period} | "
+                "{type: random_walk, centre, radius, speed}")
+          .doc("", "the face's path in its plane (metres, u right, v up, s) and the keys of that path alone"),
+      stimulus_of(StimulusType::face, &StimulusSpec::face));
   using TM = ToySpec::Motion;
-  r.add<ToySpec>("toy", "a coloured ball that holds still, sweeps, jumps to random places or wanders in 3-D", {},
-                 Schema<ToySpec>()
-                     .choice(
-                         "motion", [](auto& o) -> TM& { return o.motion; },
-                         std::vector<std::pair<std::string, TM>>{
-                             {"still", TM::still}, {"sweep", TM::sweep}, {"jumps", TM::jumps}, {"wander", TM::wander}})
-                     .custom(
-                         "rgb",
-                         [](const ReadContext& c, const YAML::Node& n, const std::string& k, ToySpec& o) {
-                           if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [r, g, b] in 0..1");
-                           for (int i = 0; i < 3; ++i) o.rgb[i] = c.r.checked(n[i], k, 0.0, 1.0);
-                         },
-                         [](YAML::Emitter& out, const ToySpec& o) {
-                           out << YAML::Flow << YAML::BeginSeq << o.rgb[0] << o.rgb[1] << o.rgb[2] << YAML::EndSeq;
-                         })
-                     .number(
-                         "radius", [](auto& o) -> double& { return o.radius; }, 0.005, 0.5)
-                     .number(
-                         "distance", [](auto& o) -> double& { return o.distance; }, 0.2, 5.0)
-                     .pair("at_deg", [](auto& o) -> Eigen::Vector2d& { return o.at_deg; })
-                     .number(
-                         "amplitude_deg", [](auto& o) -> double& { return o.amplitude_deg; }, 0.0, 80.0)
-                     .number(
-                         "period", [](auto& o) -> double& { return o.period; }, 0.0, 3600.0, true)
-                     .number(
-                         "field_deg", [](auto& o) -> double& { return o.field_deg; }, 0.0, 80.0)
-                     .number(
-                         "interval", [](auto& o) -> double& { return o.interval; }, 0.0, 3600.0, true)
-                     .number(
-                         "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0)
-                     .number(
-                         "first_hold", [](auto& o) -> double& { return o.first_hold; }, 0.0, 3600.0)
-                     .number(
-                         "speed_deg_s", [](auto& o) -> double& { return o.speed_deg_s; }, 0.0, 500.0)
-                     .number(
-                         "depth_range", [](auto& o) -> double& { return o.depth_range; }, 0.0, 3.0)
-                     .number(
-                         "depth_period", [](auto& o) -> double& { return o.depth_period; }, 0.0, 3600.0, true),
-                 stimulus_of(StimulusType::toy, &StimulusSpec::toy));
+  r.add<ToySpec>(
+      "toy", "a coloured ball that holds still, sweeps, jumps to random places or wanders in 3-D", {},
+      Schema<ToySpec>()
+          .choice(
+              "motion", [](auto& o) -> TM& { return o.motion; },
+              std::vector<std::pair<std::string, TM>>{
+                  {"still", TM::still}, {"sweep", TM::sweep}, {"jumps", TM::jumps}, {"wander", TM::wander}})
+          .doc("",
+               "holds still, sweeps along x, jumps to a random place every interval, or wanders (random walk, sine in "
+               "depth)")
+          .custom(
+              "rgb",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, ToySpec& o) {
+                if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [r, g, b] in 0..1");
+                for (int i = 0; i < 3; ++i) o.rgb[i] = c.r.checked(n[i], k, 0.0, 1.0);
+              },
+              [](YAML::Emitter& out, const ToySpec& o) {
+                out << YAML::Flow << YAML::BeginSeq << o.rgb[0] << o.rgb[1] << o.rgb[2] << YAML::EndSeq;
+              })
+          .type("[r, g, b], each 0..1")
+          .doc("", "the ball's colour")
+          .number(
+              "radius", [](auto& o) -> double& { return o.radius; }, 0.005, 0.5)
+          .doc("m", "the ball's radius")
+          .number(
+              "distance", [](auto& o) -> double& { return o.distance; }, 0.2, 5.0)
+          .doc("m", "the ball's distance from the reference camera (wander: the middle of its swing in depth)")
+          .pair("at_deg", [](auto& o) -> Eigen::Vector2d& { return o.at_deg; })
+          .doc("deg",
+               "direction from the reference camera at the initial pose (x right, y up): still's place, the others' "
+               "centre")
+          .number(
+              "amplitude_deg", [](auto& o) -> double& { return o.amplitude_deg; }, 0.0, 80.0)
+          .doc("deg", "sweep: from -amplitude to +amplitude along x")
+          .number(
+              "period", [](auto& o) -> double& { return o.period; }, 0.0, 3600.0, true)
+          .doc("s", "sweep: one there-and-back")
+          .number(
+              "field_deg", [](auto& o) -> double& { return o.field_deg; }, 0.0, 80.0)
+          .doc("deg", "jumps: the radius of the disc it lands in; wander: the bound of its walk")
+          .number(
+              "interval", [](auto& o) -> double& { return o.interval; }, 0.0, 3600.0, true)
+          .doc("s", "jumps: the time between landings")
+          .number(
+              "approach_time", [](auto& o) -> double& { return o.approach_time; }, 0.0, 60.0)
+          .doc("s", "jumps, wander: the first place is reached by sliding in from the field's edge over this long")
+          .number(
+              "first_hold", [](auto& o) -> double& { return o.first_hold; }, 0.0, 3600.0)
+          .doc("s", "jumps: the first place is held this much longer (a still target to learn C on)")
+          .number(
+              "speed_deg_s", [](auto& o) -> double& { return o.speed_deg_s; }, 0.0, 500.0)
+          .doc("deg/s", "wander: the random walk's rms angular speed")
+          .number(
+              "depth_range", [](auto& o) -> double& { return o.depth_range; }, 0.0, 3.0)
+          .doc("m", "wander: the distance swings by this much either way")
+          .number(
+              "depth_period", [](auto& o) -> double& { return o.depth_period; }, 0.0, 3600.0, true)
+          .doc("s", "wander: the period of that swing in depth"),
+      stimulus_of(StimulusType::toy, &StimulusSpec::toy));
   using PM = PersonSpec::Motion;
-  auto triple = [](const char* key, Eigen::Vector3d PersonSpec::*member) {
-    return std::pair{std::string(key), member};
+  auto triple = [](const char* key, Eigen::Vector3d PersonSpec::*member, const char* meaning) {
+    return std::tuple{std::string(key), member, std::string(meaning)};
   };
   Schema<PersonSpec> person;
-  person.choice(
-      "motion", [](auto& o) -> PM& { return o.motion; },
-      std::vector<std::pair<std::string, PM>>{{"still", PM::still},
-                                              {"step", PM::step},
-                                              {"line", PM::line},
-                                              {"sine", PM::sine},
-                                              {"circle", PM::circle},
-                                              {"walk", PM::walk}});
-  for (const auto& [key, member] :
-       {triple("from", &PersonSpec::from), triple("to", &PersonSpec::to), triple("centre", &PersonSpec::centre)})
-    person.custom(
-        key,
-        [member = member](const ReadContext& c, const YAML::Node& n, const std::string& k, PersonSpec& o) {
-          if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [x, y, z] in metres (rig frame)");
-          for (int i = 0; i < 3; ++i) (o.*member)[i] = c.r.checked(n[i], k, -20.0, 20.0);
-          if ((o.*member).z() <= 0.2) c.r.fail(n[2], k, "z is the distance in front of the rig: more than 0.2 m");
-        },
-        [member = member](YAML::Emitter& out, const PersonSpec& o) {
-          out << YAML::Flow << YAML::BeginSeq << (o.*member)[0] << (o.*member)[1] << (o.*member)[2] << YAML::EndSeq;
-        });
+  person
+      .choice(
+          "motion", [](auto& o) -> PM& { return o.motion; },
+          std::vector<std::pair<std::string, PM>>{{"still", PM::still},
+                                                  {"step", PM::step},
+                                                  {"line", PM::line},
+                                                  {"sine", PM::sine},
+                                                  {"circle", PM::circle},
+                                                  {"walk", PM::walk}})
+      .doc("",
+           "still (at from), step (from to to at step_time), line or sine (between from and to), circle or walk "
+           "(around centre)");
+  for (const auto& [key, member, meaning] :
+       {triple("from", &PersonSpec::from,
+               "the head's place in the rig frame: still's place, step's start, one end of line and sine"),
+        triple("to", &PersonSpec::to, "step's place from step_time on, the other end of line and sine"),
+        triple("centre", &PersonSpec::centre,
+               "circle: its start, nearest the rig (the circle's middle lies radius farther in z); walk: its centre")})
+    person
+        .custom(
+            key,
+            [member = member](const ReadContext& c, const YAML::Node& n, const std::string& k, PersonSpec& o) {
+              if (!n.IsSequence() || n.size() != 3) c.r.fail(n, k, "expected [x, y, z] in metres (rig frame)");
+              for (int i = 0; i < 3; ++i) (o.*member)[i] = c.r.checked(n[i], k, -20.0, 20.0);
+              if ((o.*member).z() <= 0.2) c.r.fail(n[2], k, "z is the distance in front of the rig: more than 0.2 m");
+            },
+            [member = member](YAML::Emitter& out, const PersonSpec& o) {
+              out << YAML::Flow << YAML::BeginSeq << (o.*member)[0] << (o.*member)[1] << (o.*member)[2] << YAML::EndSeq;
+            })
+        .type("[x, y, z] (x right, y down, z forward from the reference camera)")
+        .doc("m", meaning);
   person
       .number(
           "radius", [](auto& o) -> double& { return o.radius; }, 0.0, 10.0)
+      .doc("m", "circle: its radius (in the horizontal plane); walk: the distance from centre it stays within")
       .number(
           "period", [](auto& o) -> double& { return o.period; }, 0.0, 3600.0, true)
+      .doc("s", "line, sine: one there-and-back; circle: one turn")
       .number(
           "speed", [](auto& o) -> double& { return o.speed; }, 0.0, 5.0)
+      .doc("m/s", "walk: the random walk's rms speed (a walking person's 0.5-1.5)")
       .number(
           "step_time", [](auto& o) -> double& { return o.step_time; }, 0.0)
+      .doc("s", "step: when the head jumps from from to to")
       .number(
           "turn_deg", [](auto& o) -> double& { return o.turn_deg; }, 0.0, 180.0)
+      .doc(
+          "deg",
+          "the face turns this far either way about the vertical, away from the reference camera (90: through profile)")
       .number(
-          "turn_period", [](auto& o) -> double& { return o.turn_period; }, 0.0, 3600.0, true);
+          "turn_period", [](auto& o) -> double& { return o.turn_period; }, 0.0, 3600.0, true)
+      .doc("s", "the period of that turn, a sine");
   r.add<PersonSpec>("person",
                     "a person's head in 3-D (face texture, a nose that stands out) moving on a path, turning "
                     "between frontal and profile; the target is the nose tip",
@@ -933,16 +1222,23 @@ ActuatorModelRegistry build_actuator_models() {
       Schema<HobbyServoOptions>()
           .number(
               "resolution_deg", [](auto& o) -> double& { return o.resolution_deg; }, 0.0, 90.0, true)
+          .doc("deg", "average joint angle per servo tick (the joint's range needs 1 to 127 ticks either side)")
           .number(
               "max_speed_deg_s", [](auto& o) -> double& { return o.max_speed_deg_s; }, 0.0, 1e5, true)
+          .doc("deg/s", "the servo shaft's speed limit")
           .number(
               "max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .doc("deg/s^2", "the servo shaft's acceleration limit")
           .number(
               "linkage", [](auto& o) -> double& { return o.linkage; }, 0.0, 0.499)
+          .doc("", "cubic share of the four-bar linkage's shaft-to-joint map (0: linear)")
           .number(
               "neutral_tick", [](auto& o) -> int& { return o.neutral_tick; }, 0.0, 254.0)
+          .doc("", "the tick (of the servo's 0..254) at the middle of the joint's range")
           .number(
-              "update_period", [](auto& o) -> double& { return o.update_period; }, 0.0, 1.0, true),
+              "update_period", [](auto& o) -> double& { return o.update_period; }, 0.0, 1.0, true)
+          .doc("s",
+               "time between this servo's updates on the shared serial line (the joints' slots staggered along it)"),
       [](const HobbyServoOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<HobbyServo>(o, ctx);
       });
@@ -951,14 +1247,20 @@ ActuatorModelRegistry build_actuator_models() {
       Schema<DcVelocityOptions>()
           .number(
               "max_velocity_deg_s", [](auto& o) -> double& { return o.max_velocity_deg_s; }, 0.0, 1e5, true)
+          .doc("deg/s", "the joint's velocity limit")
           .number(
               "max_accel_deg_s2", [](auto& o) -> double& { return o.max_accel_deg_s2; }, 0.0, 1e7, true)
+          .doc("deg/s^2", "the joint's acceleration limit")
           .number(
               "encoder_counts_per_rev", [](auto& o) -> double& { return o.encoder_counts_per_rev; }, 0.0)
+          .doc("", "encoder counts per revolution the position readout is quantised to; 0: exact readout")
           .number(
               "control_period", [](auto& o) -> double& { return o.control_period; }, 0.0, 1.0, true)
+          .doc("s",
+               "the drive's own loop period: command rounds reach the head's drives once per the shortest such period")
           .number(
-              "position_gain", [](auto& o) -> double& { return o.position_gain; }, 0.0, 1e4, true),
+              "position_gain", [](auto& o) -> double& { return o.position_gain; }, 0.0, 1e4, true)
+          .doc("1/s", "position commands go through a P loop of this gain on the velocity drive"),
       [](const DcVelocityOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<DcVelocityDrive>(o, ctx);
       });
@@ -968,12 +1270,16 @@ ActuatorModelRegistry build_actuator_models() {
       Schema<IdentifiedOptions>()
           .number(
               "k", [](auto& o) -> double& { return o.k; }, -1e6, 1e6)
+          .doc("", "the input gain k of a2 q'' + a1 q' + a0 q = k u (eq. 9's G(s) numerator, the paper's 2.38)")
           .number(
               "a2", [](auto& o) -> double& { return o.a2; }, 0.0, 1e6, true)
+          .doc("s^2", "a2, the q'' coefficient (the paper's 0.84; the joint's armature in MuJoCo)")
           .number(
               "a1", [](auto& o) -> double& { return o.a1; }, 0.0, 1e6)
+          .doc("s", "a1, the q' coefficient (the paper's 1)")
           .number(
-              "a0", [](auto& o) -> double& { return o.a0; }, 0.0, 1e6),
+              "a0", [](auto& o) -> double& { return o.a0; }, 0.0, 1e6)
+          .doc("", "a0, the q coefficient (the paper's 1.74); the DC gain is k / a0"),
       [](const IdentifiedOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<IdentifiedPlantDrive>(o, ctx);
       });
@@ -983,16 +1289,22 @@ ActuatorModelRegistry build_actuator_models() {
       Schema<ViscaDriveOptions>()
           .number(
               "speed_deg_s", [](auto& o) -> double& { return o.speed_deg_s; }, 0.0, 1000.0, true)
+          .doc("deg/s", "the speed of a plain position command's move (a position-and-speed command brings its own)")
           .number(
               "max_speed_deg_s", [](auto& o) -> double& { return o.max_speed_deg_s; }, 0.0, 1000.0, true)
+          .doc("deg/s", "the camera's fastest move: every move's speed is capped here (the D70's pan 100, tilt 90)")
           .number(
               "accel_deg_s2", [](auto& o) -> double& { return o.accel_deg_s2; }, 0.0, 1e6, true)
+          .doc("deg/s^2", "the camera's own acceleration ramp")
           .number(
               "round_trip_s", [](auto& o) -> double& { return o.round_trip_s; }, 0.0, 10.0)
+          .doc("s", "a move starts this long after its command: one VISCA command and ACK (18.7 ms at 9600 baud)")
           .number(
               "counts_per_degree", [](auto& o) -> double& { return o.counts_per_degree; }, 0.0, 1e4)
+          .doc("1/deg", "position counts per degree the readout is quantised to (the D70's 0.075 deg); 0: exact")
           .number(
-              "stiffness", [](auto& o) -> double& { return o.stiffness; }, 0.0, 1e7, true),
+              "stiffness", [](auto& o) -> double& { return o.stiffness; }, 0.0, 1e7, true)
+          .doc("N m/rad", "stiffness of the MuJoCo position servo that stands in for the camera's motor loop"),
       [](const ViscaDriveOptions& o, const DriveContext& ctx) -> std::unique_ptr<JointDrive> {
         return std::make_unique<ViscaDrive>(o, ctx);
       });

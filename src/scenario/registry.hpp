@@ -51,6 +51,7 @@ class Registry {
                        const std::vector<std::string>& extra)>
         read;
     std::function<void(YAML::Emitter&, const std::any&)> write_keys;
+    std::function<std::vector<KeyDoc>()> keys;  // every option key with its default, for `gazelab schema`
     std::function<Made(const std::any&, const Ctx&)> make;
   };
 
@@ -67,6 +68,11 @@ class Registry {
     e.read = [s](const ReadContext& c, const YAML::Node& n, const std::string& key, std::any& o,
                  const std::vector<std::string>& extra) { s->read(c, n, key, std::any_cast<O&>(o), extra); };
     e.write_keys = [s](YAML::Emitter& out, const std::any& o) { s->write_keys(out, std::any_cast<const O&>(o)); };
+    e.keys = [s, defaults] {
+      std::vector<KeyDoc> out;
+      s->describe(defaults, "", out);
+      return out;
+    };
     e.make = [make](const std::any& o, const Ctx& ctx) { return make(std::any_cast<const O&>(o), ctx); };
     entries_.push_back(std::move(e));
     return entries_.back();
@@ -131,6 +137,9 @@ using TrackerRegistry = Registry<std::unique_ptr<Tracker>, TrackerContext, Track
 using ControllerRegistry = Registry<std::unique_ptr<GazeController>, ControllerContext, ControllerTraits>;
 using StimulusRegistry = Registry<StimulusSpec, DistractorSpec>;
 using ActuatorModelRegistry = Registry<std::unique_ptr<JointDrive>, DriveContext>;
+
+// The scenario file's own keys (components' options aside), with the defaults of a Scenario{}.
+std::vector<KeyDoc> scenario_keys();
 
 const TrackerRegistry& trackers();
 const ControllerRegistry& controllers();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <set>
+#include <sstream>
 
 #include "gazelab/core/units.hpp"
 #include "gazelab/scenario/head_file.hpp"
@@ -65,10 +66,13 @@ Schema<Scenario> scenario_schema() {
   cameras
       .number(
           "width", [](auto& c) -> int& { return c.width; }, 1.0)
+      .doc("px", "every camera's rendered width (default: the dominant camera's native one)")
       .number(
           "height", [](auto& c) -> int& { return c.height; }, 1.0)
+      .doc("px", "every camera's rendered height (default: the dominant camera's native one)")
       .number(
           "fps", [](auto& c) -> double& { return c.fps; }, 0.0, 1000.0, true)
+      .doc("Hz", "the loop's frame rate, and every camera's unless rates gives it a slower one")
       .custom(
           "rates",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, CameraSettings& s) {
@@ -85,30 +89,45 @@ Schema<Scenario> scenario_schema() {
             out << YAML::Flow << YAML::BeginMap;
             for (const auto& [name, hz] : s.rates) out << YAML::Key << name << YAML::Value << hz;
             out << YAML::EndMap;
-          });
+          })
+      .type("mapping of camera: Hz")
+      .doc("Hz", "cameras that render less often than the loop, by name (each at most fps)");
   Schema<DistractorSpec> distractor;
   distractor.flag("enabled", [](auto& d) -> bool& { return d.enabled; })
+      .doc("", "a skin-coloured ellipsoid crossing the view; naming a distractor switches it on unless this is false")
       .number(
           "distance", [](auto& d) -> double& { return d.distance; }, 0.2, 3.0)
+      .doc("m", "its plane's distance along the dominant camera's optical axis (at the initial pose)")
       .number(
           "start", [](auto& d) -> double& { return d.start; }, 0.0)
+      .doc("s", "when it sets off")
       .number(
           "speed", [](auto& d) -> double& { return d.speed; }, 0.0)
+      .doc("m/s", "its speed along u, in its plane")
       .number("from_u", [](auto& d) -> double& { return d.from_u; })
+      .doc("m", "where it starts, along the camera's image right in its plane (0: on the optical axis)")
       .number("to_u", [](auto& d) -> double& { return d.to_u; })
-      .number("v", [](auto& d) -> double& { return d.v; });
+      .doc("m", "where it stops, the same way")
+      .number("v", [](auto& d) -> double& { return d.v; })
+      .doc("m", "its height in its plane, along the camera's image up");
   Schema<DisturbanceSine> sine;
   sine.degrees("amplitude_deg", [](auto& d) -> double& { return d.amplitude; })
+      .doc("", "the sine's amplitude")
       .number(
           "freq_hz", [](auto& d) -> double& { return d.frequency; }, 0.0, 50.0, true)
+      .doc("Hz", "its frequency")
       .number(
           "start", [](auto& d) -> double& { return d.start; }, 0.0)
+      .doc("s", "when it starts")
       .number(
-          "stop", [](auto& d) -> double& { return d.stop; }, 0.0);
+          "stop", [](auto& d) -> double& { return d.stop; }, 0.0)
+      .doc("s", "when it stops");
   Schema<DisturbanceStep> step;
   step.number(
           "t", [](auto& d) -> double& { return d.t; }, 0.0)
-      .degrees("deg", [](auto& d) -> double& { return d.angle; });
+      .doc("s", "when the move starts")
+      .degrees("deg", [](auto& d) -> double& { return d.angle; })
+      .doc("", "where it ends");
   Schema<DisturbanceSpec> disturbance;
   disturbance
       .custom(
@@ -123,26 +142,38 @@ Schema<Scenario> scenario_schema() {
               c.r.fail(n, k, "the MJCF " + c.head.mjcf.string() + " has no limited hinge named '" + d.joint + "'");
           },
           [](YAML::Emitter& out, const DisturbanceSpec& d) { out << d.joint; })
+      .type("a world joint of the MJCF")
+      .doc("", "the joint it moves: one the head does not drive (the Babybot's torso under its head)")
       .list("sines", [](auto& d) -> std::vector<DisturbanceSine>& { return d.sines; }, sine,
             {"amplitude_deg", "freq_hz"})
+      .doc("", "sines added to the joint's path")
       .list("steps", [](auto& d) -> std::vector<DisturbanceStep>& { return d.steps; }, step, {"t", "deg"})
+      .doc("", "steps of the joint, each a minimum-jerk move")
       .number(
-          "step_time", [](auto& d) -> double& { return d.step_time; }, 0.0, 60.0, true);
+          "step_time", [](auto& d) -> double& { return d.step_time; }, 0.0, 60.0, true)
+      .doc("s", "each step's move time (a real torso motor cannot jump)");
   Schema<GyroSettings> gyro;
   gyro.number(
           "noise_deg_s", [](auto& g) -> double& { return g.noise_deg_s; }, -1.0, 1000.0)
+      .doc("deg/s", "white noise per axis (standard deviation); < 0: the head's own (head.yaml)")
       .number(
           "stall_at", [](auto& g) -> double& { return g.stall_at; }, -1.0)
+      .doc("s", "when the gyro fails; < 0: never")
       .choice(
           "stall", [](auto& g) -> GyroSettings::Stall& { return g.stall; },
           std::vector<std::pair<std::string, GyroSettings::Stall>>{{"freeze", GyroSettings::Stall::freeze},
                                                                    {"drop", GyroSettings::Stall::drop}})
+      .doc("", "how it fails: freeze repeats its last reading, drop goes silent")
       .number(
           "spike_at", [](auto& g) -> double& { return g.spike_at; }, -1.0)
+      .doc("s", "when one sample is off by spike_deg_s on every axis (a glitch on its bus); < 0: never")
       .number(
           "spike_deg_s", [](auto& g) -> double& { return g.spike_deg_s; }, -1e5, 1e5)
+      .doc("deg/s", "how far off that sample is")
       .number(
-          "max_accel_deg_s2", [](auto& g) -> double& { return g.max_accel_deg_s2; }, 0.0, 1e7, true);
+          "max_accel_deg_s2", [](auto& g) -> double& { return g.max_accel_deg_s2; }, 0.0, 1e7, true)
+      .doc("deg/s^2",
+           "the sensing guard's bound: a sample further from the last good one than this allows is a glitch");
   Schema<SensingFault> fault;
   fault
       .choice(
@@ -150,6 +181,8 @@ Schema<Scenario> scenario_schema() {
           std::vector<std::pair<std::string, SensingFault::Kind>>{{"freeze", SensingFault::Kind::freeze},
                                                                   {"stop", SensingFault::Kind::stop},
                                                                   {"nan", SensingFault::Kind::nan}})
+      .doc("",
+           "freeze: the camera hands over its last frame again; stop: it delivers nothing; nan: the estimate is NaN")
       .custom(
           "camera",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensingFault& f) {
@@ -162,20 +195,29 @@ Schema<Scenario> scenario_schema() {
             c.r.fail(n, k, "head " + c.head.name + " has no camera '" + f.camera + "' (cameras: " + names + ")");
           },
           [](YAML::Emitter& out, const SensingFault& f) { out << f.camera; })
+      .type("a camera of the head")
+      .doc("", "the camera it hits (default: the dominant one)")
       .number(
           "at", [](auto& f) -> double& { return f.at; }, 0.0)
+      .doc("s", "when it starts")
       .number(
-          "seconds", [](auto& f) -> double& { return f.seconds; }, 0.0, 1e6, true);
+          "seconds", [](auto& f) -> double& { return f.seconds; }, 0.0, 1e6, true)
+      .doc("s", "how long it lasts");
   Schema<Scenario> physics;
-  physics.number(
-      "timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true);
+  physics
+      .number(
+          "timestep", [](auto& s) -> double& { return s.timestep; }, 0.0, 0.01, true)
+      .doc("s", "MuJoCo's physics step");
   Schema<Scenario> record;
-  record.flag("video", [](auto& s) -> bool& { return s.record_video; }).flag("frames", [](auto& s) -> bool& {
-    return s.record_frames;
-  });
+  record.flag("video", [](auto& s) -> bool& { return s.record_video; })
+      .doc("", "write video.avi: the cameras side by side with the image centre, truth and estimate marked")
+      .flag("frames", [](auto& s) -> bool& { return s.record_frames; })
+      .doc("",
+           "write each camera's frames as PNG with their intrinsics and truth (frames/; gazelab replay reads them)");
 
   Schema<Scenario> s;
   s.text("name", [](auto& s) -> std::string& { return s.name; })
+      .doc("", "the run's name (default: the file's name); run folders are named after it")
       .custom(
           "head",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -188,6 +230,8 @@ Schema<Scenario> scenario_schema() {
             s.cameras = {dom.width, dom.height, dom.fps, {}};
           },
           [](YAML::Emitter& out, const Scenario& s) { out << portable_path(s.head.description); })
+      .type("a head name or folder")
+      .doc("", "the head to run on: a name under models/heads/ (gazelab list heads), a head folder or its head.yaml")
       .custom(
           "actuator_override",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -246,6 +290,10 @@ Schema<Scenario> scenario_schema() {
             }
             out << YAML::EndMap;
           })
+      .type("{axes: [pan, tilt, ...], model: NAME, options...}")
+      .doc(
+          "",
+          "another actuator model for every joint of the head on these axes, with its options (gazelab list actuators)")
       .custom(
           "initial_pose",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -267,8 +315,12 @@ Schema<Scenario> scenario_schema() {
             for (const auto& [joint, q] : s.initial_pose) out << YAML::Key << joint << YAML::Value << rad2deg(q);
             out << YAML::EndMap;
           })
+      .type("mapping of joint: deg")
+      .doc("deg", "where joints start, by name (others at the head's rest pose)")
       .custom("stimulus", component_reader(detail::stimuli(), &Scenario::stimulus, "pendulum"),
               component_writer(detail::stimuli(), &Scenario::stimulus))
+      .type("a stimulus: NAME or {type: NAME, options...}")
+      .doc("", "what the head looks at (each stimulus and its options: gazelab schema, gazelab list stimuli)")
       .custom(
           "distractor",
           [distractor](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -276,6 +328,8 @@ Schema<Scenario> scenario_schema() {
             distractor.read(c, n, k, s.distractor);
           },
           [distractor](YAML::Emitter& out, const Scenario& s) { distractor.write(out, s.distractor); })
+      .with_keys([](auto& s) -> DistractorSpec& { return s.distractor; }, distractor)
+      .doc("", "a skin-coloured distractor crossing the view")
       .custom(
           "disturbance",
           [disturbance](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -288,6 +342,8 @@ Schema<Scenario> scenario_schema() {
             else
               out << YAML::Flow << YAML::BeginMap << YAML::EndMap;  // none
           })
+      .with_keys([](auto& s) -> DisturbanceSpec& { return s.disturbance; }, disturbance)
+      .doc("", "a world joint moved along a set path (the torso under the head); {}: none")
       .custom(
           "gyro",
           [gyro](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -296,36 +352,55 @@ Schema<Scenario> scenario_schema() {
               c.r.fail(n, k, "head " + s.head.name + " has no gyro (head.yaml: sensors)");
           },
           [gyro](YAML::Emitter& out, const Scenario& s) { gyro.write(out, s.gyro); })
+      .with_keys([](auto& s) -> GyroSettings& { return s.gyro; }, gyro)
+      .doc("", "the head's gyro in this run: noise and injected faults (simulation only)")
       .list("faults", [](auto& s) -> std::vector<SensingFault>& { return s.faults; }, fault, {"fault", "at"})
+      .doc("", "faults injected into the cameras and the tracker")
       .flag("sensing_guard", [](auto& s) -> bool& { return s.sensing_guard; })
+      .doc("", "do not act on a stale or missing frame, a NaN estimate or a gyro glitch (false: let faults through)")
       .nested(
           "cameras", [](auto& s) -> CameraSettings& { return s.cameras; }, cameras)
+      .doc("", "the size and rate every camera renders at")
       .nested(
           "physics", [](auto& s) -> Scenario& { return s; }, physics)
+      .doc("", "the simulator's settings")
       .number(
           "latency", [](auto& s) -> double& { return s.latency; }, 0.0, 1.0)
+      .doc("s", "processing delay from a frame to the command it causes (a delay line)")
       .number(
           "duration", [](auto& s) -> double& { return s.duration; }, 0.0, 3600.0, true)
+      .doc("s", "simulated time the run lasts")
       .number(
           "controller_start", [](auto& s) -> double& { return s.controller_start; }, 0.0)
+      .doc("s", "before it the tracker runs but the loop is open (the head holds still)")
       .custom(
           "seed",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             s.seed = c.r.scalar<std::uint64_t>(n, k, "a non-negative integer");
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.seed; })
+      .type("whole number >= 0")
+      .doc("",
+           "seeds everything random, each from its own stream: stimulus paths, truth noise, gyro noise, line faults")
       .custom("tracker", component_reader(detail::trackers(), &Scenario::tracker, "truth"),
               component_writer(detail::trackers(), &Scenario::tracker))
+      .type("a tracker: NAME or {type: NAME, options...}")
+      .doc("", "what finds the target in the images (each tracker and its options: gazelab list trackers)")
       .custom("controller", component_reader(detail::controllers(), &Scenario::controller, "none"),
               component_writer(detail::controllers(), &Scenario::controller))
+      .type("a controller: NAME or {type: NAME, options...}")
+      .doc("", "what turns targets into joint commands (each controller and its options: gazelab list controllers)")
       .custom(
           "rig",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             s.rig = resolve_data_path(c.r.scalar<std::string>(n, k, "a rig file"), c.r.file());
           },
           [](YAML::Emitter& out, const Scenario& s) { out << s.rig.string(); })
+      .type("a rig file")
+      .doc("", "where commands go and images come from (rigs/sim.yaml: the simulator); --rig overrides it")
       .nested(
           "record", [](auto& s) -> Scenario& { return s; }, record)
+      .doc("", "what the run folder records besides log.csv")
       .custom(
           "expect",
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
@@ -371,7 +446,11 @@ Schema<Scenario> scenario_schema() {
               }
             }
             out << YAML::EndSeq;
-          });
+          })
+      .type("list of FIGURE OP NUMBER, or {that: ..., why: ...}")
+      .doc("",
+           "what the run must show, checked by gazelab test against metrics.json (figures: "
+           "scripts/report/figures.yaml)");
   return s;
 }
 
@@ -380,7 +459,24 @@ const Schema<Scenario>& schema() {
   return s;
 }
 
+// What a scenario file that names only its head holds: a pendulum, the truth tracker, no controller.
+Scenario default_scenario() {
+  Scenario s;
+  s.stimulus = detail::stimuli().defaults("pendulum");
+  s.tracker = detail::trackers().defaults("truth");
+  s.controller = detail::controllers().defaults("none");
+  return s;
+}
+
 }  // namespace
+
+std::vector<detail::KeyDoc> detail::scenario_keys() {
+  Scenario s = default_scenario();
+  s.rig = "rigs/sim.yaml";
+  std::vector<KeyDoc> out;
+  schema().describe(s, "", out);
+  return out;
+}
 
 fs::path data_dir() {
   if (const char* env = std::getenv("GAZELAB_DATA_DIR"); env && *env) return env;
@@ -444,16 +540,13 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
       throw ConfigError(file.string(), 0, e.key(), std::string(e.what()).substr(std::string("--set: ").size()));
     }
   }
-  Scenario s;
+  Scenario s = default_scenario();
   s.file = file;
   s.name = file.stem().string();
   s.rig = resolve_data_path("rigs/sim.yaml", file);
   const YAML::Node head_node = root["head"] ? root["head"] : root;
   if (!root["head"]) r.fail(root, "head", "missing: the head to run on (a name under models/heads/, or a folder)");
   const ReadContext ctx{r, s.head};
-  s.stimulus = detail::stimuli().defaults("pendulum");
-  s.tracker = detail::trackers().defaults("truth");
-  s.controller = detail::controllers().defaults("none");
   schema().read(ctx, root, "", s);
 
   const YAML::Node c = root["cameras"];
@@ -493,6 +586,36 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
     }
   if (!detail::is_file(s.rig)) r.fail(root["rig"] ? root["rig"] : root, "rig", "rig file not found: " + s.rig.string());
   return s;
+}
+
+std::string starting_scenario(const std::string& head, const fs::path& file) {
+  Scenario s = default_scenario();
+  s.name = file.stem().string();
+  s.head = load_head(head, file);
+  if (s.head.cameras.empty()) throw ConfigError("--head", 0, head, "head " + s.head.name + " has no camera");
+  const auto& dom = s.head.dominant();
+  s.cameras = {dom.width, dom.height, dom.fps, {}};
+  s.rig = "rigs/sim.yaml";
+  std::map<std::string, std::string> meaning;
+  for (const auto& k : detail::scenario_keys())
+    if (k.key.find('.') == std::string::npos && k.key.find('[') == std::string::npos)
+      meaning[k.key] = k.meaning + (k.unit.empty() ? "" : " (" + k.unit + ")");
+  std::string out = "# A starting scenario for head " + s.head.name +
+                    ", written by `gazelab init`: every key at its default. Run it with\n#   gazelab run " +
+                    file.string() +
+                    "\n# Every key, with its type, default and unit: gazelab schema (docs/scenario-reference.md); "
+                    "the\n# trackers, controllers and stimuli to choose from: gazelab list.\n";
+  std::istringstream yaml(to_yaml(s));
+  std::string line;
+  while (std::getline(yaml, line)) {
+    const auto colon = line.find(':');
+    const std::string key = line.substr(0, colon);
+    if (colon != std::string::npos && !key.empty() && key[0] != ' ' && key[0] != '-' && meaning.count(key))
+      out += "\n# " + meaning[key] + "\n";
+    if (key == "head") line = "head: " + head;  // as the user named it, found from wherever the file goes
+    out += line + "\n";
+  }
+  return out;
 }
 
 std::string to_yaml(const Scenario& s) {

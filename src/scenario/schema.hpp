@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -28,6 +29,16 @@ struct ReadContext {
   const HeadSpec& head;
 };
 
+// What one key is, for `gazelab schema` and docs/scenario-reference.md: its dotted path, type, default (YAML),
+// unit and meaning, all from the one description that also reads and writes it.
+struct KeyDoc {
+  std::string key;
+  std::string type;
+  std::string fallback;
+  std::string unit;
+  std::string meaning;
+};
+
 template <class T>
 class Schema {
  public:
@@ -36,14 +47,62 @@ class Schema {
 
   // Any key: its own reader of the value node and its own writer of the value.
   Schema& custom(std::string key, Reader read, Writer write) {
-    fields_.push_back({std::move(key), std::move(read), std::move(write)});
+    fields_.push_back({std::move(key), std::move(read), std::move(write), "see its meaning", {}, {}, {}});
     return *this;
+  }
+
+  // The last key's unit and one line of meaning, for `gazelab schema`. An empty unit keeps the builder's (degrees
+  // know theirs).
+  Schema& doc(std::string unit, std::string meaning) {
+    if (!unit.empty()) fields_.back().unit = std::move(unit);
+    fields_.back().meaning = std::move(meaning);
+    return *this;
+  }
+  // The last key's type, where the builder cannot tell it (a custom key).
+  Schema& type(std::string text) {
+    fields_.back().type = std::move(text);
+    return *this;
+  }
+
+  // The last key's own keys, for the reference: a custom key that reads a mapping with `inner` (what get gives).
+  template <class Get, class U>
+  Schema& with_keys(Get get, Schema<U> inner) {
+    auto shared = std::make_shared<Schema<U>>(std::move(inner));
+    fields_.back().expand = [=](const T& o, const std::string& path, std::vector<KeyDoc>& out) {
+      shared->describe(get(const_cast<T&>(o)), path + ".", out);
+    };
+    return type("mapping");
+  }
+
+  // Every key with its default (from `defaults`), nested and listed keys under their parent's path.
+  void describe(const T& defaults, const std::string& prefix, std::vector<KeyDoc>& out) const {
+    for (const auto& f : fields_) {
+      YAML::Emitter e;
+      e.SetDoublePrecision(6);
+      e << YAML::Flow;
+      f.write(e, defaults);
+      out.push_back({prefix + f.key, f.type, e.c_str(), f.unit, f.meaning});
+      if (f.expand) f.expand(defaults, prefix + f.key, out);
+    }
   }
 
   template <class Get>
   Schema& number(std::string key, Get get, std::optional<double> min = std::nullopt,
                  std::optional<double> max = std::nullopt, bool min_exclusive = false) {
-    return custom(
+    using V = std::remove_reference_t<decltype(get(std::declval<T&>()))>;
+    std::string kind = std::is_integral_v<V> ? "whole number" : "number";
+    auto bound = [](double v) {
+      std::ostringstream o;
+      o << v;
+      return o.str();
+    };
+    if (min && max)
+      kind += " in " + std::string(min_exclusive ? "(" : "[") + bound(*min) + ", " + bound(*max) + "]";
+    else if (min)
+      kind += std::string(min_exclusive ? " > " : " >= ") + bound(*min);
+    else if (max)
+      kind += " <= " + bound(*max);
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           using V = std::remove_reference_t<decltype(get(o))>;
@@ -52,17 +111,19 @@ class Schema {
           get(o) = static_cast<V>(v);
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+    return type(kind);
   }
 
   // A scalar of type V (bool, std::string, ...), `what` naming it in messages.
   template <class V, class Get>
   Schema& scalar(std::string key, Get get, const char* what) {
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           get(o) = c.r.template scalar<V>(n, k, what);
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+    return type(what);
   }
   template <class Get>
   Schema& flag(std::string key, Get get) {
@@ -76,18 +137,20 @@ class Schema {
   // Degrees in the file, radians inside.
   template <class Get>
   Schema& degrees(std::string key, Get get) {
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           get(o) = deg2rad(c.r.checked(n, k));
         },
         [=](YAML::Emitter& out, const T& o) { out << rad2deg(get(const_cast<T&>(o))); });
+    type("number");
+    return doc("deg", "");
   }
 
   // The name of one of the head's joints.
   template <class Get>
   Schema& joint(std::string key, Get get) {
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           const auto name = c.r.template scalar<std::string>(n, k, "a joint name");
@@ -96,12 +159,13 @@ class Schema {
           get(o) = name;
         },
         [=](YAML::Emitter& out, const T& o) { out << get(const_cast<T&>(o)); });
+    return type("a joint of the head");
   }
 
   // One of a fixed set of words, each standing for a value.
   template <class Get, class V>
   Schema& choice(std::string key, Get get, std::vector<std::pair<std::string, V>> words) {
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           const auto w = c.r.template scalar<std::string>(n, k, "a word");
@@ -119,34 +183,42 @@ class Schema {
           for (const auto& [name, v] : words)
             if (get(const_cast<T&>(o)) == v) out << name;
         });
+    std::string list;
+    for (const auto& [name, v] : words) list += (list.empty() ? "" : " | ") + name;
+    return type(list);
   }
 
   // [x, y] into an Eigen::Vector2d.
   template <class Get>
   Schema& pair(std::string key, Get get) {
-    return custom(
+    custom(
         key, [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) { get(o) = c.r.pair(n, k); },
         [=](YAML::Emitter& out, const T& o) {
           const Eigen::Vector2d v = get(const_cast<T&>(o));
           out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
         });
+    return type("[x, y]");
   }
 
   // A nested mapping described by its own schema.
   template <class Get, class U>
   Schema& nested(std::string key, Get get, Schema<U> inner) {
     auto shared = std::make_shared<Schema<U>>(std::move(inner));
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) { shared->read(c, n, k, get(o)); },
         [=](YAML::Emitter& out, const T& o) { shared->write(out, get(const_cast<T&>(o))); });
+    fields_.back().expand = [=](const T& o, const std::string& path, std::vector<KeyDoc>& out) {
+      shared->describe(get(const_cast<T&>(o)), path + ".", out);
+    };
+    return type("mapping");
   }
 
   // A list of mappings, each read by its own schema; `required` keys must be present in each.
   template <class Get, class U>
   Schema& list(std::string key, Get get, Schema<U> item, std::vector<std::string> required = {}) {
     auto shared = std::make_shared<Schema<U>>(std::move(item));
-    return custom(
+    custom(
         key,
         [=](const ReadContext& c, const YAML::Node& n, const std::string& k, T& o) {
           if (!n.IsSequence()) c.r.fail(n, k, "expected a list");
@@ -169,6 +241,10 @@ class Schema {
           }
           out << YAML::EndSeq;
         });
+    fields_.back().expand = [=](const T&, const std::string& path, std::vector<KeyDoc>& out) {
+      shared->describe(U{}, path + "[].", out);
+    };
+    return type("list of mappings");
   }
 
   // Reads the keys of map (refusing any other, except those in also_allowed) into out; keys absent keep out's value.
@@ -209,6 +285,10 @@ class Schema {
     std::string key;
     Reader read;
     Writer write;
+    std::string type;
+    std::string unit;
+    std::string meaning;
+    std::function<void(const T&, const std::string&, std::vector<KeyDoc>&)> expand;  // nested and listed keys
   };
   std::vector<Field> fields_;
 };

@@ -11,6 +11,7 @@
 
 #include "gazelab/core/version.hpp"
 #include "gazelab/scenario/head_file.hpp"
+#include "gazelab/scenario/reference.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -172,4 +173,84 @@ TEST(Cli, ARunsScenarioRerunsInAnotherCloneWithTheSameLog) {
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_TRUE(has(refused.output, (b / "rigs/sim.yaml").string() + ":1: actuators")) << refused.output;
   fs::remove_all(b);
+}
+
+// gazelab schema: every key of the scenario and of each component, with type, default, unit and meaning. The
+// defaults are the ones a scenario that leaves a key out runs with.
+TEST(Cli, SchemaListsEveryKeyWithItsDefaultAndMeaning) {
+  const auto p = test::run_gazelab("schema scenario");
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_TRUE(has(p.output, "  latency: number in [0, 1], default 0, s\n")) << p.output;
+  EXPECT_TRUE(has(p.output, "  cameras.fps: number in (0, 1000], default 30, Hz\n")) << p.output;
+  EXPECT_TRUE(has(p.output, "  gyro.stall: freeze | drop, default freeze\n")) << p.output;
+  const auto di = test::run_gazelab("schema democratic");
+  ASSERT_EQ(di.exit_code, 0) << di.output;
+  EXPECT_TRUE(has(di.output, "tracker democratic (scenario: tracker: {type: NAME, ...})")) << di.output;
+  EXPECT_TRUE(has(di.output, "  alpha_reliability: ")) << di.output;
+  EXPECT_FALSE(has(di.output, "controller ")) << "one component only:\n" << di.output;
+  const auto bad = test::run_gazelab("schema democratik");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(has(bad.output, "no component 'democratik'") && has(bad.output, "democratic, ")) << bad.output;
+  // Every key says what it is: a key added without .doc() fails here.
+  const auto keys = undocumented_keys();
+  EXPECT_TRUE(keys.empty()) << keys.size() << " keys without a meaning, the first: " << keys.front();
+}
+
+// docs/scenario-reference.md is what the program says (scripts/gen_reference.sh writes it); changing a key's
+// description without regenerating it fails here.
+TEST(Cli, TheReferenceIsNotStale) {
+  const auto p = test::run_gazelab("schema --markdown");
+  ASSERT_EQ(p.exit_code, 0);
+  const std::string file = test::read_file(kSource / "docs/scenario-reference.md");
+  EXPECT_EQ(file, p.output) << "docs/scenario-reference.md is stale: run scripts/gen_reference.sh";
+  // Its twin: the comparison tells a reference with one key's meaning changed apart.
+  std::string changed = file;
+  const auto at = changed.find("| `latency` |");
+  ASSERT_NE(at, std::string::npos);
+  changed.insert(changed.find(" |\n", at), " (edited)");
+  EXPECT_NE(changed, p.output);
+}
+
+// gazelab init: a commented starting scenario for every head, which check accepts as it is.
+TEST(Cli, InitWritesAStartingScenarioThatChecks) {
+  const fs::path dir = test::scratch_dir("init");
+  for (const auto& e : fs::directory_iterator(kSource / "models/heads")) {
+    if (!fs::is_regular_file(e.path() / "head.yaml")) continue;
+    const std::string head = e.path().filename().string();
+    const fs::path file = dir / (head + ".yaml");
+    const auto p = gazelab_in(kSource, "init " + file.string() + " --head " + head);
+    ASSERT_EQ(p.exit_code, 0) << p.output;
+    const std::string text = test::read_file(file);
+    EXPECT_TRUE(has(text, "\nhead: " + head + "\n")) << text;
+    EXPECT_TRUE(has(text, "\n# simulated time the run lasts (s)\nduration: 10\n")) << text;
+    const auto checked = gazelab_in(kSource, "check " + file.string());
+    EXPECT_EQ(checked.exit_code, 0) << head << ": " << checked.output;
+    // A second init over it is refused and leaves it as it was.
+    const auto again = gazelab_in(kSource, "init " + file.string() + " --head " + head);
+    EXPECT_EQ(again.exit_code, 2);
+    EXPECT_EQ(test::read_file(file), text);
+  }
+  const auto bad = test::run_gazelab("init " + (dir / "x.yaml").string() + " --head nohead");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "x.yaml"));
+  fs::remove_all(dir);
+}
+
+// Progress off a terminal (a CI log, a pipe): one line per 10% of the run, never a carriage return; on a terminal
+// (script(1) gives the run one) it updates in place.
+TEST(Cli, ProgressIsOneLinePerTenPercentOffATerminal) {
+  const fs::path dir = test::scratch_dir("progress");
+  const std::string args = "run " + (kSource / "scenarios/uc9_step.yaml").string() + " --set duration=1 --no-report";
+  const auto piped = test::run_gazelab(args + " --out " + (dir / "piped").string());
+  ASSERT_EQ(piped.exit_code, 0) << piped.output;
+  EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
+  size_t lines = 0;
+  for (size_t at = 0; (at = piped.output.find("] t = ", at)) != std::string::npos; ++at) ++lines;
+  EXPECT_GE(lines, 10u) << piped.output;  // 0%, 10%, ..., the last frame
+  EXPECT_LE(lines, 12u) << piped.output;
+  const auto tty = shell("script -qec \"" + std::string(GAZELAB_BINARY) + " " + args + " --out " +
+                         (dir / "tty").string() + "\" /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.output;
+  EXPECT_NE(tty.output.find("\r["), std::string::npos) << "no in-place update on a terminal:\n" << tty.output;
+  fs::remove_all(dir);
 }

@@ -115,4 +115,8 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
 // The resolved scenario, every default filled in, as YAML: written from the same descriptions that read it.
 std::string to_yaml(const Scenario& scenario);
 
+// A commented starting scenario for a head, to be written to `file` (`gazelab init`): every key at its default
+// (a pendulum, the truth tracker, no controller), each top-level key under a comment saying what it is.
+std::string starting_scenario(const std::string& head, const std::filesystem::path& file);
+
 }  // namespace gazelab
