@@ -600,8 +600,8 @@ def summary_rows(run, m):
         that = str(e.get("that", "")) if isinstance(e, dict) else str(e)
         why = str(e.get("why", "")) if isinstance(e, dict) else ""
         for name in dict.fromkeys(FIGURE_PATH.findall(that)):
-            if name in flat:
-                rows.append((name, flat[name], that, why))
+            # A figure the run did not produce is shown as missing: the summary never hides a failing check.
+            rows.append((name, flat[name] if name in flat else "missing", that, why))
     if rows:
         return rows
     for section, keys in HEADLINE.items():

@@ -73,7 +73,7 @@ std::pair<Scenario, Rig> load(const Inputs& in) {
   std::vector<std::string> sets = in.sets;
   if (in.seed >= 0) sets.push_back("seed=" + std::to_string(in.seed));
   Scenario s = load_scenario(in.scenario, sets);
-  if (!in.rig.empty()) s.rig = in.rig;
+  if (!in.rig.empty()) s.rig = fs::absolute(in.rig);
   Rig rig = load_rig(s.rig);
   check_rig(s, rig);
   return {s, rig};
@@ -266,7 +266,9 @@ int main(int argc, char** argv) {
       throw ConfigError("help", 0, "", "no command '" + help_on + "' (the commands: " + known + ")");
     }
     if (init->parsed()) {
-      if (fs::exists(init_file)) throw ConfigError(init_file, 0, "", "already exists: init writes a new file");
+      std::error_code ec;
+      if (fs::exists(init_file, ec) || ec)
+        throw ConfigError(init_file, 0, "", "already exists: init writes a new file");
       const std::string text = starting_scenario(init_head, init_file);
       const fs::path tmp = init_file + ".partial";
       {
@@ -274,7 +276,8 @@ int main(int argc, char** argv) {
         f << text;
         if (!f.flush()) throw ConfigError(init_file, 0, "", "cannot write it");
       }
-      fs::rename(tmp, init_file);
+      fs::rename(tmp, init_file, ec);
+      if (ec) throw ConfigError(init_file, 0, "", "cannot write it: " + ec.message());
       std::cout << init_file << ": a starting scenario for head " << init_head << "; gazelab check " << init_file
                 << " validates it\n";
       return 0;

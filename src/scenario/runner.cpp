@@ -228,7 +228,9 @@ std::vector<std::string> log_prefixes(const HeadSpec& head) {
 // The scenes and textures of the working tree that holds the head (installed data's when none does).
 std::filesystem::path models_folder(const Scenario& s) {
   const auto tree = working_tree(s.head.mjcf);
-  return (tree.empty() ? data_dir() : tree) / "models";
+  // A folder that only holds heads (models/heads/NAME beside a scenario) has no scenes: the installed ones then.
+  std::error_code ec;
+  return (tree.empty() || !fs::is_directory(tree / "models/scenes", ec) ? data_dir() : tree) / "models";
 }
 
 // The simulated side of a run: the world, its stimuli, rendered cameras and drives.
@@ -790,10 +792,12 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
   create_output_dir(partial, "--out", out);
   try {
     // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
-    // Its scenario names the rig as the working tree's file when it is one (so it reruns in any clone), else the
+    // When the run folder lies in the working tree its files came from, the scenario names them relative to that
+    // tree, the rig included (so it reruns in any clone); elsewhere it names the head absolutely and the rig as the
     // copy beside it.
     Scenario as_run = scenario;
-    as_run.rig = working_tree(scenario.rig).empty() ? fs::path("rig.yaml") : fs::path(portable_path(scenario.rig));
+    const PortablePaths portable(out);
+    if (working_tree(scenario.rig).empty() || working_tree(scenario.rig) != working_tree(out)) as_run.rig = "rig.yaml";
     write_text(partial / "scenario.yaml", to_yaml(as_run));
     write_text(partial / "rig.yaml", to_yaml(rig));
     write_text(partial / "head.json",

@@ -395,7 +395,10 @@ Schema<Scenario> scenario_schema() {
           [](const ReadContext& c, const YAML::Node& n, const std::string& k, Scenario& s) {
             s.rig = resolve_data_path(c.r.scalar<std::string>(n, k, "a rig file"), c.r.file());
           },
-          [](YAML::Emitter& out, const Scenario& s) { out << s.rig.string(); })
+          // A relative rig is a run folder's own copy, beside its scenario.yaml.
+          [](YAML::Emitter& out, const Scenario& s) {
+            out << (s.rig.is_relative() ? s.rig.string() : portable_path(s.rig));
+          })
       .type("a rig file")
       .doc("", "where commands go and images come from (rigs/sim.yaml: the simulator); --rig overrides it")
       .nested(
@@ -485,7 +488,8 @@ fs::path data_dir() {
 
 fs::path working_tree(const fs::path& file) {
   std::error_code ec;
-  fs::path dir = fs::absolute(file, ec).lexically_normal();
+  // No file: the working folder's tree.
+  fs::path dir = (file.empty() ? fs::current_path(ec) : fs::absolute(file, ec)).lexically_normal();
   if (ec) return {};
   if (!detail::is_folder(dir)) dir = dir.parent_path();
   for (; !dir.empty(); dir = dir.parent_path()) {
@@ -512,19 +516,35 @@ std::vector<fs::path> data_folders(const fs::path& file) {
 
 fs::path resolve_data_path(const fs::path& value, const fs::path& file) {
   if (value.is_absolute()) return value;
-  const fs::path beside = file.parent_path() / value;
-  if (detail::exists(beside)) return beside;
+  std::error_code ec;
+  const fs::path beside = fs::absolute(file.parent_path() / value, ec).lexically_normal();
+  if (!ec && detail::exists(beside)) return beside;
   const auto folders = data_folders(file);
   for (const auto& d : folders)
     if (detail::exists(d / value)) return d / value;
   return folders.front() / value;
 }
 
+namespace {
+thread_local fs::path portable_for;  // the folder PortablePaths writes for; empty: none
+}  // namespace
+
+PortablePaths::PortablePaths(const fs::path& folder) : previous_(portable_for) {
+  std::error_code ec;
+  portable_for = fs::absolute(folder, ec).lexically_normal();
+}
+PortablePaths::~PortablePaths() { portable_for = previous_; }
+
 std::string portable_path(const fs::path& p) {
-  if (p.is_relative()) return p.string();
-  const fs::path tree = working_tree(p);
-  if (tree.empty()) return p.string();
-  return p.lexically_normal().lexically_relative(tree).string();
+  if (p.empty()) return {};
+  std::error_code ec;
+  const fs::path full = fs::absolute(p, ec).lexically_normal();
+  if (ec) return p.string();
+  if (portable_for.empty()) return full.string();
+  const fs::path tree = working_tree(full);
+  // Relative only where the folder written for lies in the same tree: anywhere else the tree is not found again.
+  if (tree.empty() || working_tree(portable_for) != tree) return full.string();
+  return full.lexically_relative(tree).string();
 }
 
 Scenario load_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
@@ -612,7 +632,11 @@ std::string starting_scenario(const std::string& head, const fs::path& file) {
     const std::string key = line.substr(0, colon);
     if (colon != std::string::npos && !key.empty() && key[0] != ' ' && key[0] != '-' && meaning.count(key))
       out += "\n# " + meaning[key] + "\n";
-    if (key == "head") line = "head: " + head;  // as the user named it, found from wherever the file goes
+    if (key == "head") {  // as the user named it, found from wherever the file goes
+      YAML::Emitter value;
+      value << head;
+      line = std::string("head: ") + value.c_str();
+    }
     out += line + "\n";
   }
   return out;

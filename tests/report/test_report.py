@@ -66,8 +66,8 @@ class Report(unittest.TestCase):
         cls.runs = {}
         for name in ("uc9_step", "uc9_pendulum"):
             out = os.path.join(cls.tmp, name)
-            subprocess.run([BINARY, "run", os.path.join(ROOT, "scenarios", name + ".yaml"), "--out", out,
-                            "--set", "record.frames=false"], check=True, capture_output=True)
+            subprocess.run([BINARY, "run", os.path.join(ROOT, "scenarios", name + ".yaml"), "--out", out],
+                           check=True, capture_output=True)
             cls.runs[name] = out
 
     @classmethod
@@ -187,6 +187,17 @@ class Report(unittest.TestCase):
             ax.set_title(title)
         self.assertEqual(report.empty_panels(fig), ["guide", "nan"])
         plt.close(fig)
+
+    def test_the_default_scenarios_run_folder_is_small(self):
+        # uc9_pendulum as the README runs it (video, report; frames on request): at most 3 MB.
+        def size(folder):
+            return sum(os.path.getsize(os.path.join(d, f)) for d, _, files in os.walk(folder) for f in files)
+        self.assertLessEqual(size(self.runs["uc9_pendulum"]), 3 * 1024 * 1024)
+        # The twin: with its frames recorded (as it was by default) the same run is over the bound.
+        out = os.path.join(self.tmp, "with_frames")
+        subprocess.run([BINARY, "run", os.path.join(ROOT, "scenarios", "uc9_pendulum.yaml"), "--out", out,
+                        "--no-report", "--set", "record.frames=true"], check=True, capture_output=True)
+        self.assertGreater(size(out), 3 * 1024 * 1024)
 
     def test_report_of_a_folder_that_is_no_run_fails_clearly(self):
         p = subprocess.run([BINARY, "report", self.tmp], capture_output=True, text=True)

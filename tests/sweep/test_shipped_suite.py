@@ -71,7 +71,8 @@ class ShippedSuite(unittest.TestCase):
         """The whole report (pictures and page) of one shipped run: step figures only where the stimulus steps,
         oscillation figures only for a periodic stimulus, no saccades in uc9_pendulum's pursuit, no empty panel
         (report.py marks each picture's empty panels; test_report.py's twin shows the check finds one)."""
-        p = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "report", "report.py"), folder],
+        p = subprocess.run([os.environ.get("GAZELAB_PYTHON", "/usr/bin/python3"),
+                            os.path.join(ROOT, "scripts", "report", "report.py"), folder],
                            capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)
         with open(os.path.join(folder, "scenario.yaml")) as f:

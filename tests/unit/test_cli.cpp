@@ -69,7 +69,8 @@ TEST(Cli, VersionIsTheLibrarysAndTheCommitTheSourceIsAt) {
 TEST(Cli, HelpForEveryCommandAndTheChoicesForAnUnknownOne) {
   const auto all = test::run_gazelab("help");
   EXPECT_EQ(all.exit_code, 0) << all.output;
-  for (const char* cmd : {"run", "view", "check", "replay", "hw", "report", "test", "sweep", "list"}) {
+  for (const char* cmd :
+       {"run", "view", "check", "replay", "hw", "report", "test", "sweep", "list", "schema", "init", "help"}) {
     EXPECT_TRUE(has(all.output, std::string("  ") + cmd + " ")) << cmd << " missing from:\n" << all.output;
   }
   const auto run = test::run_gazelab("help run");
@@ -167,12 +168,45 @@ TEST(Cli, ARunsScenarioRerunsInAnotherCloneWithTheSameLog) {
   const auto again = gazelab_in(b, "run mine/again.yaml --no-report --out runs/again");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(test::read_file(b / "runs/again/log.csv"), log);
-  // It read the second clone's rig: broken there, the copy is refused naming it.
+  // It read the second clone's head and rig: broken there, the copy is refused naming each.
+  const std::string head = test::read_file(b / "models/heads/uc9/head.yaml");
+  std::ofstream(b / "models/heads/uc9/head.yaml") << "joints: {}\n";
+  const auto no_head = gazelab_in(b, "check mine/again.yaml");
+  EXPECT_EQ(no_head.exit_code, 2);
+  EXPECT_TRUE(has(no_head.output, (b / "models/heads/uc9/head.yaml").string())) << no_head.output;
+  std::ofstream(b / "models/heads/uc9/head.yaml") << head;
   std::ofstream(b / "rigs/sim.yaml") << "actuators: {type: sim_typo}\n";
   const auto refused = gazelab_in(b, "check mine/again.yaml");
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_TRUE(has(refused.output, (b / "rigs/sim.yaml").string() + ":1: actuators")) << refused.output;
   fs::remove_all(b);
+}
+
+// A run folder outside the tree its files came from names them absolutely (and the rig as its own copy), so it
+// reloads there; a rig given relative to a subfolder of the tree is named relative to the tree.
+TEST(Cli, RunFoldersOutsideTheTreeAndRelativeRigsReloadAsTheyRan) {
+  const fs::path a = make_clone("clone-out");
+  const fs::path outside = test::scratch_dir("outside");
+  const auto run =
+      gazelab_in(a / "scenarios", "run uc9_step.yaml --set duration=1.5 --no-report --out " + (outside / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string as_run = test::read_file(outside / "r/scenario.yaml");
+  EXPECT_TRUE(has(as_run, "\nhead: " + (a / "models/heads/uc9/head.yaml").string() + "\n")) << as_run;
+  EXPECT_TRUE(has(as_run, "\nrig: rig.yaml\n")) << as_run;
+  const auto again = gazelab_in(fs::temp_directory_path(), "run " + (outside / "r/scenario.yaml").string() +
+                                                               " --no-report --out " + (outside / "again").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(test::read_file(outside / "again/log.csv"), test::read_file(outside / "r/log.csv"));
+
+  const auto relative = gazelab_in(a / "scenarios",
+                                   "run uc9_step.yaml --set duration=1.5 --no-report "
+                                   "--rig ../rigs/uc9_emulated.yaml --out ../runs/rel");
+  ASSERT_EQ(relative.exit_code, 0) << relative.output;
+  const std::string rel = test::read_file(a / "runs/rel/scenario.yaml");
+  EXPECT_TRUE(has(rel, "\nrig: rigs/uc9_emulated.yaml\n")) << rel;
+  EXPECT_EQ(gazelab_in(fs::temp_directory_path(), "check " + (a / "runs/rel/scenario.yaml").string()).exit_code, 0);
+  fs::remove_all(a);
+  fs::remove_all(outside);
 }
 
 // gazelab schema: every key of the scenario and of each component, with type, default, unit and meaning. The

@@ -3,7 +3,8 @@
 
 namespace gazelab {
 
-const char* version();     // e.g. "0.1.0"
-const char* git_commit();  // `git describe --always --dirty` of the source tree at build time, or "unknown"
+const char* version();  // e.g. "0.1.0"
+const char*
+git_commit();  // the source tree's commit at build time (12 hex digits, "-dirty" with changes), or "unknown"
 
 }  // namespace gazelab

@@ -30,9 +30,21 @@ std::vector<std::filesystem::path> data_folders(const std::filesystem::path& fil
 // exists; when it exists nowhere, where it would be in the first data folder (for the message).
 std::filesystem::path resolve_data_path(const std::filesystem::path& value, const std::filesystem::path& file);
 
-// A path as a run's scenario.yaml stores it: relative to the working tree that holds it (so the run reruns in any
-// clone of that tree), else as it is.
+// A path as to_yaml writes it: absolute, except while a PortablePaths lives: then relative to the working tree
+// that holds both the path and that folder (so a run folder inside a clone reruns in any clone), else absolute.
 std::string portable_path(const std::filesystem::path& p);
+
+// While one lives (on this thread), to_yaml writes paths for a file in `folder` (a run folder's scenario.yaml).
+class PortablePaths {
+ public:
+  explicit PortablePaths(const std::filesystem::path& folder);
+  ~PortablePaths();
+  PortablePaths(const PortablePaths&) = delete;
+  PortablePaths& operator=(const PortablePaths&) = delete;
+
+ private:
+  std::filesystem::path previous_;
+};
 
 // The size and rate every camera renders at (default: the dominant camera's native ones).
 struct CameraSettings {
