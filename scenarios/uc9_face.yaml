@@ -25,5 +25,5 @@ expect:
   - that: tracking.precision_10px >= 0.9
     why: "the estimate stays on the face while the distractor crosses: within 8 px on 90% of frames
       (test_uc9_tracking.cpp), so within 10 px on at least as many"
-  - that: gaze.neck_deviation_deg.peak >= 1
+  - that: gaze.neck_deviation_deg.max_abs >= 1
     why: "the head tracks after the first second: the neck turns by over 1 deg (test_uc9_tracking.cpp)"

@@ -37,7 +37,8 @@ controller:
     - {joint: neck_tilt, t: 11.0, deg: 15}
     - {joint: neck_tilt, t: 11.5, deg: 0}
 rig: rigs/sim.yaml
-# At least, not exactly, 22: the detector finds some steps as two saccades (a dip in speed mid-step).
+# At least, not exactly, 12: the detector finds some steps as two saccades (a dip in speed mid-step).
 expect:
-  - that: saccades.count >= 22
-    why: "each of the 22 scripted steps (5 to 40 deg) moves its joint faster than the 50 deg/s detection threshold"
+  - that: saccades.count >= 12
+    why: "each of the 12 scripted eye steps (5 to 40 deg) is a saccade: faster than 30 deg/s and accelerating beyond
+      8000 deg/s^2 (EyeLink's thresholds); the neck's 10 steps accelerate less and count as head movements"

@@ -142,16 +142,18 @@ def error_summary(t, error, t0, final_fraction=0.1):
 
 
 def excursion(t, position, t0, final_fraction=0.1):
-    """How far a joint went from where it was at t0: the signed largest excursion (peak), and where it ended
-    (final: the mean of the last final_fraction of the record), both from its value at t0."""
+    """How far a joint went from where it was at t0: the signed largest excursion (peak), its size (max_abs: a
+    joint that swings both ways, as in pursuit, goes this far either way), and where it ended (final: the mean of
+    the last final_fraction of the record), all from its value at t0."""
     t = np.asarray(t, float)
     p = np.asarray(position, float)
     sel = t >= t0
     if not sel.any():
-        return {"peak": None, "final": None}
+        return {"peak": None, "max_abs": None, "final": None}
     ts, d = t[sel], p[sel] - p[sel][0]
     last = ts >= ts[-1] - final_fraction * (ts[-1] - ts[0])
-    return {"peak": float(d[np.argmax(np.abs(d))]), "final": float(np.mean(d[last]))}
+    peak = float(d[np.argmax(np.abs(d))])
+    return {"peak": peak, "max_abs": abs(peak), "final": float(np.mean(d[last]))}
 
 
 SACCADE_VELOCITY = 30.0  # deg/s: EyeLink's default saccade velocity threshold (its "cognitive" parser setting)

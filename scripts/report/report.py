@@ -423,7 +423,11 @@ def plot_saccade_learning(run, path):
     trials = learning.saccade_trials(run["saccade_onset"], run["map_samples"], run[run.cam("gaze_err_deg")],
                                      int((run.scenario.get("controller") or {}).get("map_min_samples", 40)))
     both = trials["before"] + trials["after"]
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    learned = os.path.join(run.path, "learned.json")
+    # The map's panel only where the run saved its learned state: no panel without data.
+    with_map = os.path.exists(learned)
+    fig, axes = plt.subplots(1, 2 if with_map else 1, figsize=(11 if with_map else 6, 4), squeeze=False)
+    a = axes[0, 0]
     a.plot(range(len(both)), [x["landing_deg"] for x in both], ".", ms=3)
     a.axvline(len(trials["before"]), color="0.5", lw=0.8, ls="--", label="the map fires")
     a.set_xlabel("trial")
@@ -431,8 +435,8 @@ def plot_saccade_learning(run, path):
     a.set_title("Saccade landing error as the map learns")
     a.legend(fontsize=8)
     a.grid(alpha=0.3)
-    learned = os.path.join(run.path, "learned.json")
-    if os.path.exists(learned):
+    if with_map:
+        b = axes[0, 1]
         gas = json.load(open(learned))["eyes"][0]["map"]
         recent = gas.get("recent", [])
         if recent:

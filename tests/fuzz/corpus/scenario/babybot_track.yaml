@@ -17,5 +17,5 @@ expect:
   - that: -7.7 <= gaze.visual_error_px.final <= 7.7
     why: "the left eye ends on the toy: its mean horizontal offset over the last 3 s within the issue's 2 deg
       (7.7 px at f = 221.7 px)"
-  - that: gaze.neck_deviation_deg.peak >= 3
+  - that: gaze.neck_deviation_deg.max_abs >= 3
     why: "the neck follows the eyes (eqs. 11 and 14) by several degrees (test_babybot.cpp: over 3 deg)"
