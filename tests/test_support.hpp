@@ -82,10 +82,10 @@ struct Process {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the gazelab binary with arguments (shell-quoted by the caller) and collects its output.
-inline Process run_gazelab(const std::string& args) {
+// Runs a shell command line and collects its output (stdout and stderr together) and exit code.
+inline Process run_shell(const std::string& command) {
   Process p;
-  const std::string cmd = std::string(GAZELAB_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = command + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return p;
   std::array<char, 4096> buf{};
@@ -94,5 +94,8 @@ inline Process run_gazelab(const std::string& args) {
   p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return p;
 }
+
+// Runs the gazelab binary with arguments (shell-quoted by the caller) and collects its output.
+inline Process run_gazelab(const std::string& args) { return run_shell(std::string(GAZELAB_BINARY) + " " + args); }
 
 }  // namespace gazelab::test

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -21,17 +20,7 @@ namespace {
 
 const fs::path kSource = fs::path(GAZELAB_TEST_DATA).parent_path().parent_path();
 
-// Runs a shell command and collects its output (stdout and stderr) and exit code.
-test::Process shell(const std::string& cmd) {
-  test::Process p;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return p;
-  std::array<char, 4096> buf{};
-  while (size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) p.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return p;
-}
+test::Process shell(const std::string& cmd) { return test::run_shell(cmd); }
 
 // gazelab run from folder `dir`, with no GAZELAB_DATA_DIR unless `env` sets one.
 test::Process gazelab_in(const fs::path& dir, const std::string& args, const std::string& env = "") {
