@@ -21,6 +21,19 @@ def _crossing(t, y, level, start=0):
     return math.nan
 
 
+def _tail_mean(y, final_fraction):
+    """The mean of the last final_fraction of the samples (at least one): where a record ended."""
+    return float(np.mean(y[-max(1, int(round(final_fraction * len(y)))):]))
+
+
+def _since(t, y, t0):
+    """The samples of y(t) at and after t0 with a finite value."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    keep = (t >= t0 - 1e-9) & np.isfinite(y)
+    return t[keep], y[keep]
+
+
 def step_info(t, y, t0=None, reference=None, final_fraction=0.1, settle=0.02):
     """Step-response figures of y(t) from t0 (default: the first sample).
 
@@ -28,18 +41,11 @@ def step_info(t, y, t0=None, reference=None, final_fraction=0.1, settle=0.02):
     10%-90% time, settling time the first time after which |y - y_final| stays within settle * |step|, overshoot
     is 100 (peak - y_final) / |step| measured in the step's direction, and steady_state_error is reference -
     y_final (reference defaults to y_final, so 0)."""
-    t = np.asarray(t, float)
-    y = np.asarray(y, float)
-    if t0 is not None:
-        keep = t >= t0 - 1e-9
-        t, y = t[keep], y[keep]
-    ok = ~np.isnan(y)
-    t, y = t[ok], y[ok]
+    t, y = _since(t, y, -math.inf if t0 is None else t0)
     if len(y) < 3:
         return {}
     y0 = y[0]
-    tail = y[-max(1, int(round(final_fraction * len(y)))):]
-    y_final = float(np.mean(tail))
+    y_final = _tail_mean(y, final_fraction)
     step = y_final - y0
     out = {"t0": float(t[0]), "y_initial": float(y0), "y_final": float(y_final), "final_fraction": final_fraction}
     if step == 0:
@@ -128,32 +134,25 @@ def tracking(est_x, est_y, truth_x, truth_y, thresholds=(2, 5, 10)):
 
 
 def error_summary(t, error, t0, final_fraction=0.1):
-    """An error signal from t0 on: its mean over the last final_fraction of the record (where it ended), its RMS
-    and its largest magnitude; nan-free samples only."""
-    t = np.asarray(t, float)
-    e = np.asarray(error, float)
-    sel = (t >= t0) & np.isfinite(e)
-    if not sel.any():
+    """An error signal from t0 on: its mean over the last final_fraction of the record (where it ended, as
+    step_info's y_final), its RMS and its largest magnitude; finite samples only."""
+    _, e = _since(t, error, t0)
+    if not len(e):
         return {"final": None, "rms": None, "max_abs": None}
-    ts, es = t[sel], e[sel]
-    last = ts >= ts[-1] - final_fraction * (ts[-1] - ts[0])
-    return {"final": float(np.mean(es[last])), "rms": float(np.sqrt(np.mean(es ** 2))),
-            "max_abs": float(np.max(np.abs(es)))}
+    return {"final": _tail_mean(e, final_fraction), "rms": float(np.sqrt(np.mean(e ** 2))),
+            "max_abs": float(np.max(np.abs(e)))}
 
 
 def excursion(t, position, t0, final_fraction=0.1):
     """How far a joint went from where it was at t0: the signed largest excursion (peak), its size (max_abs: a
     joint that swings both ways, as in pursuit, goes this far either way), and where it ended (final: the mean of
     the last final_fraction of the record), all from its value at t0."""
-    t = np.asarray(t, float)
-    p = np.asarray(position, float)
-    sel = t >= t0
-    if not sel.any():
+    _, p = _since(t, position, t0)
+    if not len(p):
         return {"peak": None, "max_abs": None, "final": None}
-    ts, d = t[sel], p[sel] - p[sel][0]
-    last = ts >= ts[-1] - final_fraction * (ts[-1] - ts[0])
+    d = p - p[0]
     peak = float(d[np.argmax(np.abs(d))])
-    return {"peak": peak, "max_abs": abs(peak), "final": float(np.mean(d[last]))}
+    return {"peak": peak, "max_abs": abs(peak), "final": _tail_mean(d, final_fraction)}
 
 
 SACCADE_VELOCITY = 30.0  # deg/s: EyeLink's default saccade velocity threshold (its "cognitive" parser setting)

@@ -228,7 +228,6 @@ def compute_metrics(run):
 
 LINESTYLES = ("-", "--", ":", "-.")
 MARKERS = ("o", "s", "^", "D")
-EMPTY_PANELS = {}  # picture file -> the titles of its panels that show no data (the page marks them)
 
 
 def _style(runs, run_index, element):
@@ -260,10 +259,12 @@ def empty_panels(fig):
 
 
 def _save(fig, path):
-    EMPTY_PANELS[os.path.basename(path)] = empty_panels(fig)
+    """Writes the picture; returns its empty panels (empty_panels), which the page marks."""
+    empty = empty_panels(fig)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+    return empty
 
 
 def _deviating(runs):
@@ -293,7 +294,7 @@ def plot_deviations(runs, path):
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
     a.set_title(f"{_deviating(runs)} deviation" + (", visual error (as Fig. 6)" if with_error else ""))
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_reliabilities(runs, path):
@@ -307,7 +308,7 @@ def plot_reliabilities(runs, path):
     ax.set_title("Cue reliabilities (as Fig. 7)")
     ax.legend(fontsize=8, ncol=2)
     ax.grid(alpha=0.3)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_truth_estimate(runs, path):
@@ -324,7 +325,7 @@ def plot_truth_estimate(runs, path):
             ax.grid(alpha=0.3)
     b.set_xlabel("t (s)")
     a.set_title("Ground truth and tracker estimate")
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_saliency(run, path):
@@ -347,7 +348,7 @@ def plot_saliency(run, path):
         else:
             ax.set_title(f"frame, t = {info['t']:.2f} s", fontsize=9)
     fig.suptitle("Per-cue saliency maps and the result map (as Fig. 9)", fontsize=10)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_main_sequence(runs, all_metrics, path):
@@ -374,7 +375,7 @@ def plot_main_sequence(runs, all_metrics, path):
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)
     fig.suptitle("Saccade main sequence (" + metrics.SACCADE_CRITERION.split(" (")[0] + ")", fontsize=9)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_logpolar(run, path):
@@ -399,7 +400,7 @@ def plot_logpolar(run, path):
         ax.set_xlabel("saturation")
         ax.set_ylabel("hue (deg)")
     fig.suptitle(f"t = {info['t']:.2f} s, {info['state']}, Bhattacharyya distance {info['distance']:.2f}", fontsize=9)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_jacobian(runs, path):
@@ -414,7 +415,7 @@ def plot_jacobian(runs, path):
     ax.set_title("The inverse image Jacobian learned from C = 0 (as Fig. 8)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_saccade_learning(run, path):
@@ -451,7 +452,7 @@ def plot_saccade_learning(run, path):
         b.set_ylabel("retinal error y (px, up)")
         b.set_title("The saccade map (as Fig. 9)")
         b.legend(fontsize=8)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_slip(runs, path):
@@ -466,7 +467,7 @@ def plot_slip(runs, path):
     ax.set_title("Retinal slip: the VOR off, then on (dashed line)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 NOSE_FIGURES = (("search_window", "head", "nose_region"), ("lab_a_equalised", "and_image", "gradient_b"),
@@ -489,7 +490,7 @@ def plot_nose_stages(run, path):
             img = plt.imread(file)
             ax.imshow(img if img.ndim == 2 else img[..., :3], cmap="gray" if img.ndim == 2 else None)
             ax.set_title(name.replace("_", " "), fontsize=9)
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def plot_ptz_tracking(runs, path):
@@ -516,17 +517,18 @@ def plot_ptz_tracking(runs, path):
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
         axes[1, col].set_xlabel("t (s)")
-    _save(fig, path)
+    return _save(fig, path)
 
 
 def pictures(runs, all_metrics, folder):
-    """Draws every picture the runs have data for; returns [(file, caption)] relative to the report."""
+    """Draws every picture the runs have data for; returns [(file, caption, empty panels)], the file relative to the
+    report."""
     os.makedirs(folder, exist_ok=True)
     made = []
 
     def add(name, caption, draw):
-        draw(os.path.join(folder, name))
-        made.append((os.path.join(os.path.basename(folder), name), caption))
+        empty = draw(os.path.join(folder, name))
+        made.append((os.path.join(os.path.basename(folder), name), caption, empty))
 
     if all(r.head.pan_chain() and r.has(*(f"{j}_pos" for j in r.head.pan_chain())) for r in runs):
         add("deviations.png", f"{_deviating(runs)} deviation from centre with the visual error (Fig. 6)",
@@ -703,8 +705,7 @@ def write_html(path, runs, all_metrics, pics):
                            f"<td class='num'>{s['peak_velocity']:.0f}</td></tr>")
             out.append("</table>")
     out.append("<h2>Pictures</h2>")
-    for file, caption in pics:
-        empty = EMPTY_PANELS.get(os.path.basename(file), [])
+    for file, caption, empty in pics:
         out.append(f"<figure data-empty-panels='{html.escape(json.dumps(empty))}'>"
                    f"<img src='{html.escape(file)}' alt='{html.escape(caption)}'>"
                    f"<figcaption>{html.escape(caption)}</figcaption></figure>")

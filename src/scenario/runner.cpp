@@ -794,10 +794,10 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
     // When the run folder lies in the working tree its files came from, the scenario names them relative to that
     // tree, the rig included (so it reruns in any clone); elsewhere it names the head absolutely and the rig as the
-    // copy beside it.
+    // copy beside it (a rig portable_path cannot make relative).
     Scenario as_run = scenario;
     const PortablePaths portable(out);
-    if (working_tree(scenario.rig).empty() || working_tree(scenario.rig) != working_tree(out)) as_run.rig = "rig.yaml";
+    if (fs::path(portable_path(scenario.rig)).is_absolute()) as_run.rig = "rig.yaml";
     write_text(partial / "scenario.yaml", to_yaml(as_run));
     write_text(partial / "rig.yaml", to_yaml(rig));
     write_text(partial / "head.json",

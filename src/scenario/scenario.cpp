@@ -54,6 +54,16 @@ Schema<Scenario>::Reader component_reader(const R& registry, ComponentChoice Sce
     s.*member = registry.read(c, n, k, fallback);
   };
 }
+// The scenario runs on `head`, every camera at the dominant one's native size and rate until cameras: says
+// otherwise; false (cameras untouched) for a head without a camera.
+bool use_head(Scenario& s, HeadSpec head) {
+  s.head = std::move(head);
+  if (s.head.cameras.empty()) return false;
+  const auto& dom = s.head.dominant();
+  s.cameras = {dom.width, dom.height, dom.fps, {}};
+  return true;
+}
+
 template <class R>
 Schema<Scenario>::Writer component_writer(const R& registry, ComponentChoice Scenario::*member) {
   return [&registry, member](YAML::Emitter& out, const Scenario& s) { registry.write(out, s.*member); };
@@ -224,10 +234,8 @@ Schema<Scenario> scenario_schema() {
             const auto value = c.r.scalar<std::string>(n, k, "a head name or folder");
             const fs::path description = head_description(value, c.r.file());
             if (!detail::is_file(description)) c.r.fail(n, k, "head model not found: " + description.string());
-            s.head = load_head(value, c.r.file());
-            if (s.head.cameras.empty()) c.r.fail(n, k, "head " + s.head.name + " has no camera to run a scenario on");
-            const auto& dom = s.head.dominant();
-            s.cameras = {dom.width, dom.height, dom.fps, {}};
+            if (!use_head(s, load_head(value, c.r.file())))
+              c.r.fail(n, k, "head " + s.head.name + " has no camera to run a scenario on");
           },
           [](YAML::Emitter& out, const Scenario& s) { out << portable_path(s.head.description); })
       .type("a head name or folder")
@@ -611,10 +619,8 @@ Scenario load_scenario(const fs::path& file, const std::vector<std::string>& ove
 std::string starting_scenario(const std::string& head, const fs::path& file) {
   Scenario s = default_scenario();
   s.name = file.stem().string();
-  s.head = load_head(head, file);
-  if (s.head.cameras.empty()) throw ConfigError("--head", 0, head, "head " + s.head.name + " has no camera");
-  const auto& dom = s.head.dominant();
-  s.cameras = {dom.width, dom.height, dom.fps, {}};
+  if (!use_head(s, load_head(head, file)))
+    throw ConfigError("--head", 0, head, "head " + s.head.name + " has no camera");
   s.rig = "rigs/sim.yaml";
   std::map<std::string, std::string> meaning;
   for (const auto& k : detail::scenario_keys())
