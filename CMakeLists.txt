@@ -14,6 +14,7 @@ option(GAZELAB_BUILD_BENCH "Build benchmarks" ON)
 option(GAZELAB_SANITIZE "Build with ASan and UBSan" OFF)
 option(GAZELAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang: the asan preset)" OFF)
 option(GAZELAB_BUILD_SCENARIO_TESTS "Build the closed-loop scenario tests (the asan preset leaves them out)" ON)
+option(GAZELAB_COVERAGE "Count executed lines and branches with gcov (gcc: the coverage preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAZELAB_SANITIZE)
@@ -25,6 +26,16 @@ if(GAZELAB_FUZZ)
     message(FATAL_ERROR "GAZELAB_FUZZ needs clang with libFuzzer (Debian's clang-14): use the asan preset")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(GAZELAB_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "GAZELAB_COVERAGE counts with gcc's gcov (gcovr reads it): use the coverage preset")
+  endif()
+  # The release flags plus counters: the suite runs the same optimised code. Atomic counters, because the loop's
+  # archiving and the sweeps' parallel runs update them from several threads and processes; each process merges its
+  # counts into the .gcda files under build-cov/ when it exits.
+  add_compile_options(--coverage -fprofile-update=atomic -fprofile-abs-path)
+  add_link_options(--coverage)
 endif()
 
 find_package(mujoco REQUIRED)

@@ -14,6 +14,8 @@ packages=(
   libglfw3-dev libcsv-dev xvfb xauth xdotool
   # The asan preset: clang-14 with ASan, UBSan and libFuzzer (libclang-rt-14-dev holds the fuzzer's runtime).
   clang-14 libclang-rt-14-dev
+  # The coverage preset's line and branch figures (gcc's gcov counters, summed by gcovr).
+  gcovr
   python3 python3-numpy python3-matplotlib python3-yaml
   # The sweep tests start their own one-node Slurm cluster (munged, slurmctld, slurmd) under a temporary directory.
   slurm-wlm munge

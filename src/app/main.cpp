@@ -141,12 +141,11 @@ int main(int argc, char** argv) {
   view->add_flag("--no-report", no_report, "skip metrics.json, the pictures and report.html");
   long view_frames = -1;
   std::string screenshot;
-  CLI::Option* frames_opt = view->add_option("--frames", view_frames,
-                                             "show this many frames (or up to the run's end) as fast as they come, "
-                                             "then exit")
-                                ->check(CLI::Range(0L, 100000000L));
-  view->add_option("--screenshot", screenshot, "with --frames: save the window here (PNG) before exit")
-      ->needs(frames_opt);
+  view->add_option("--frames", view_frames,
+                   "show this many frames (or up to the run's end) as fast as they come, then exit")
+      ->check(CLI::Range(0L, 100000000L));
+  view->add_option("--screenshot", screenshot,
+                   "save the window's last picture here (PNG) as it closes (with --frames: after that many)");
   bool view_maps = false;
   view->add_flag("--maps", view_maps,
                  "start with the tracker's inner pictures (saliency maps) in place of the "

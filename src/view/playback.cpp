@@ -249,6 +249,8 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
   long last_pictures = 0;
   cv::Mat saved;
   bool failed = false;
+  const std::string name = "gazelab view: " + run_dir.filename().string();
+  std::string title;
   while (true) {
     window.wait(0.01);
     const auto now = Clock::now();
@@ -269,7 +271,13 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
         if (position >= frames - 1 && speed > 0) playing = false;
       }
       pb.wanted = static_cast<long>(position);
-      pb.status = playing ? (speed > 0 ? "playing" : "playing every frame") : "paused";
+      char status[64];
+      std::snprintf(status, sizeof(status), "playing at %gx", speed);
+      pb.status = playing ? (speed > 0 ? status : "playing every frame") : "paused";
+      // The window's title, as the live view's: the frame shown and the state (what a script can read).
+      const std::string now = name + " | frame " + std::to_string(std::max(pb.drawn, 0L)) + " / " +
+                              std::to_string(frames - 1) + " | " + pb.status;
+      if (now != title) window.title(title = now);
     }
     pb.changed.notify_all();
     const bool last = o.frames >= 0 && (pictures >= o.frames || (pictures > 0 && pb.drawn >= frames - 1));

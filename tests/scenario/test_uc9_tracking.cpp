@@ -189,24 +189,48 @@ TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
   for (double e : tr["left_eye_pan_pos"]) ASSERT_LT(std::abs(e), 0.5);
 }
 
-TEST(Uc9Face, MotionCueGivesWayOnceTheHeadMovesAndTheFaceIsHeld) {
-  const ScenarioTrace tr = run_trace("uc9_face.yaml");
-  const size_t on = tr.at(tr.scenario.controller_start);
-  // While the head is still, motion is a useful cue; once it moves, its reliability falls below 0.1 within 1 s
-  // while colour and shape carry the estimate.
-  EXPECT_GT(tr["rel_motion"][on], 0.1);
-  size_t fell = tr.size();
-  for (size_t k = on; k < tr.at(tr.scenario.controller_start + 1.0); ++k)
-    if (tr["rel_motion"][k] < 0.1) {
-      fell = k;
-      break;
-    }
-  ASSERT_LT(fell, tr.size()) << "motion reliability did not fall below 0.1 within 1 s of the head moving";
-  EXPECT_GT(tr["rel_color"][fell] + tr["rel_shape"][fell], 0.5);
-  EXPECT_LE(centre_error(tr, fell), 8.0);
-  EXPECT_GT(std::abs(tr["neck_pan_pos"][tr.at(tr.scenario.controller_start + 3.0)]), 1.0);  // the head did move
+// Fig. 7: the motion cue (difference images) is suppressed "as soon as it becomes useless when the robot head starts
+// to move". Its reliability falls from its initial 0.55 while the head is still too, as the shape and prediction
+// cues bootstrap and take their shares of the normalised qualities (eq. 4), so the head's part is shown against a
+// control run with the head held still (the controller off, the same face and frames until switch-on):
+// - at switch-on the cue still counts: its reliability exceeds the r0 (1 - alpha)^n that eq. 4 leaves a cue whose
+//   quality was zero on every one of the n frames since the start (0.55 * 0.9^30 = 0.023 here);
+// - within 1 s of the head starting to move it falls below the least the head-still control reaches in that second;
+// - at that frame colour and shape together hold more than their equal share of the four cues (2/4);
+// - the head did move (neck over 1 deg by switch-on + 3 s), and the estimate stays on the face throughout (8 px).
+::testing::AssertionResult motion_gives_way(const ScenarioTrace& tr, const ScenarioTrace& still) {
+  const size_t on = tr.at(tr.scenario.controller_start), end = tr.at(tr.scenario.controller_start + 1.0);
+  const double r0 = 0.55, alpha = 0.1;  // Sec. 5: the motion cue's initial reliability and alpha_rel
+  const double useless = r0 * std::pow(1.0 - alpha, static_cast<double>(on));
+  if (!(tr["rel_motion"][on] > useless))
+    return ::testing::AssertionFailure() << "motion reliability " << tr["rel_motion"][on] << " at switch-on";
+  double floor = 1e9;
+  for (size_t k = on; k < end; ++k) floor = std::min(floor, still["rel_motion"][k]);
+  size_t fell = end;
+  for (size_t k = on; k < end && fell == end; ++k)
+    if (tr["rel_motion"][k] < floor) fell = k;
+  if (fell == end)
+    return ::testing::AssertionFailure() << "motion reliability stayed above the head-still run's " << floor;
+  if (!(tr["rel_color"][fell] + tr["rel_shape"][fell] > 0.5))
+    return ::testing::AssertionFailure() << "colour and shape hold " << tr["rel_color"][fell] + tr["rel_shape"][fell];
+  if (!(centre_error(tr, fell) <= 8.0))
+    return ::testing::AssertionFailure() << "estimate " << centre_error(tr, fell) << " px off when motion fell";
+  const double neck = std::abs(tr["neck_pan_pos"][tr.at(tr.scenario.controller_start + 3.0)]);
+  if (!(neck > 1.0)) return ::testing::AssertionFailure() << "the head did not move: neck " << neck << " deg";
   // The estimate stays on the face while the distractor crosses in front of it.
-  EXPECT_GE(share_within(tr, 0, 8.0), 0.9);
+  if (share_within(tr, 0, 8.0) < 0.9)
+    return ::testing::AssertionFailure() << "on the face on " << share_within(tr, 0, 8.0) << " of frames";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Uc9Face, MotionCueGivesWayOnceTheHeadMovesAndTheFaceIsHeld) {
+  EXPECT_TRUE(motion_gives_way(run_trace("uc9_face.yaml"), run_trace("uc9_face.yaml", {"controller=none"})));
+}
+
+// The twin: the head held still is compared with itself: the motion cue does not fall below its own floor.
+TEST(Uc9Face, WithTheHeadStillTheMotionCueDoesNotGiveWay) {
+  const ScenarioTrace still = run_trace("uc9_face.yaml", {"controller=none"});
+  EXPECT_FALSE(motion_gives_way(still, still));
 }
 
 TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
@@ -214,20 +238,45 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   EXPECT_LT(share_within(tr, 0, 8.0), 0.9);
 }
 
-TEST(Uc9Vergence, RightEyeConvergesWithinTenFramesOfLeftFixation) {
-  const ScenarioTrace tr = run_trace("uc9_vergence.yaml");
+// Vergence (Sec. 4.2, Fig. 5) aligns the right image's centre with the left image's centre, so the right eye can look
+// no closer to the ball than the left eye does. The bound on its gaze error, frame by frame, is the budget
+//   left eye's gaze error + one tracking pixel (the disparity's resolution: 0.68 deg at f = 83.9 px)
+//                         + half a tick of the right eye's pan servo (0.17 deg of its 0.33),
+// the pixel and the tick read from the head and the scenario. It must hold within 10 frames of switch-on (the paper's
+// "several frames") and at the end; the left eye must fixate (1 deg) and the right one start off (5 deg).
+::testing::AssertionResult right_eye_converges(const ScenarioTrace& tr) {
+  const HeadSpec& head = tr.scenario.head;
+  const CameraSpec* right = nullptr;
+  for (const auto& c : head.cameras)
+    if (!c.dominant) right = &c;
+  double tick = 0;
+  for (const auto& j : head.joints)
+    if (right && j.camera == right->name && j.axis == Axis::pan) tick = j.resolution;
+  const double f = 0.5 * tr.scenario.cameras.height / std::tan(0.5 * right->fovy);
+  const double slack = rad2deg(std::atan(1.0 / f)) + 0.5 * rad2deg(tick);
+  const auto within = [&](size_t k) { return tr["right_gaze_err_deg"][k] <= tr["left_gaze_err_deg"][k] + slack; };
   const size_t on = tr.at(tr.scenario.controller_start);
-  ASSERT_LT(tr["left_gaze_err_deg"][on], 1.0);   // the left eye already fixates
-  ASSERT_GT(tr["right_gaze_err_deg"][on], 5.0);  // the right one, parallel, does not
-  double best = 1e9;
-  for (size_t k = on; k <= on + 10; ++k) best = std::min(best, tr["right_gaze_err_deg"][k]);
-  EXPECT_LT(best, 1.0);
-  EXPECT_LT(tr["right_gaze_err_deg"].back(), 1.0);
+  if (!(tr["left_gaze_err_deg"][on] < 1.0))
+    return ::testing::AssertionFailure() << "the left eye does not fixate: " << tr["left_gaze_err_deg"][on];
+  if (!(tr["right_gaze_err_deg"][on] > 5.0))
+    return ::testing::AssertionFailure() << "the right eye starts on the ball: " << tr["right_gaze_err_deg"][on];
+  size_t k = on;
+  while (k <= on + 10 && !within(k)) ++k;
+  if (k > on + 10)
+    return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"][on + 10] << " deg off after 10 "
+                                         << "frames, budget " << tr["left_gaze_err_deg"][on + 10] + slack;
+  if (!within(tr.size() - 1))
+    return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"].back() << " deg off at the end";
+  return ::testing::AssertionSuccess();
 }
 
+TEST(Uc9Vergence, RightEyeConvergesWithinTenFramesOfLeftFixation) {
+  EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml")));
+}
+
+// The twin: the same checks with the right eye conjugate with the left (vergence off).
 TEST(Uc9Vergence, WithoutVergenceTheRightEyeStaysOff) {
-  const ScenarioTrace tr = run_trace("uc9_vergence.yaml", {"controller.binocular=none"});
-  EXPECT_GT(tr["right_gaze_err_deg"].back(), 5.0);
+  EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.binocular=none"})));
 }
 
 }  // namespace

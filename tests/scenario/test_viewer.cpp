@@ -393,3 +393,108 @@ TEST(Viewer, KeysPauseStepResetAndQuit) {
     EXPECT_NE(read_file(d / "summary.json").find("\"interrupted\""), std::string::npos) << d;
   }
 }
+
+namespace {
+
+bool has(const Title& t, const std::string& text) { return t.text.find(text) != std::string::npos; }
+
+// Focuses the viewer's window, so the keys typed next reach it.
+void focus(const XServer& x) {
+  const std::string window = x.xdotool({"search", "--name", "gazelab view"});
+  ASSERT_FALSE(window.empty());
+  x.xdotool({"windowfocus", "--sync", window.substr(0, window.find('\n'))});
+}
+
+// How far the loop's time runs on in one second of wall time.
+double advance_in_one_second(const XServer& x) {
+  const Title before = read_title(x);
+  usleep(1000000);
+  return read_title(x).t - before.t;
+}
+
+}  // namespace
+
+// The speed keys, through a real X server: - halves the pace (0.5x: the loop's time runs at most 0.5 s in one second
+// of wall time, give or take the frame each reading of the title may lag by), = doubles it, 0 lets it run as fast as it
+// goes, 1 goes back to real time, each shown in the title; m swaps the camera images for the tracker's maps (the
+// screenshot at Esc, checked as in MapsShowTheTrackersSaliency, whose twin holds the camera images to the same bounds).
+TEST(Viewer, KeysSetTheSpeedAndShowTheMaps) {
+  const XServer x;
+  const fs::path dir = scratch("speed"), shot = scratch("speed.png");
+  const pid_t viewer = spawn(
+      {.argv = {GAZELAB_BINARY, "view", kPendulum, "--no-report", "--out", dir.string(), "--screenshot", shot.string()},
+       .env = {{"DISPLAY", x.display()}},
+       .output = scratch("speed.log")});
+  const Title running = await_title(x, [](const Title& t) { return t.t > 0.3; });
+  ASSERT_GT(running.t, 0.3) << "no frame shown: " << running.text;
+  ASSERT_TRUE(has(running, "| running at 1x real time |")) << running.text;
+  focus(x);
+
+  x.xdotool({"key", "minus"});
+  const Title half = await_title(x, [](const Title& t) { return has(t, "| running at 0.5x real time |"); });
+  ASSERT_TRUE(has(half, "| running at 0.5x real time |")) << half.text;
+  EXPECT_LE(advance_in_one_second(x), 0.5 + 2.0 / 30) << "at half speed";
+
+  x.xdotool({"key", "equal"});
+  x.xdotool({"key", "equal"});
+  const Title twice = await_title(x, [](const Title& t) { return has(t, "| running at 2x real time |"); });
+  EXPECT_TRUE(has(twice, "| running at 2x real time |")) << twice.text;
+  x.xdotool({"key", "0"});
+  const Title fastest = await_title(x, [](const Title& t) { return has(t, "| running as fast as it goes |"); });
+  EXPECT_TRUE(has(fastest, "| running as fast as it goes |")) << fastest.text;
+  x.xdotool({"key", "1"});
+  const Title real = await_title(x, [](const Title& t) { return has(t, "| running at 1x real time |"); });
+  EXPECT_TRUE(has(real, "| running at 1x real time |")) << real.text;
+
+  x.xdotool({"key", "m"});
+  const Title mapped = await_title(x, [&](const Title& t) { return t.frame > real.frame + 3; });
+  EXPECT_GT(mapped.frame, real.frame + 3) << "the loop stopped: " << mapped.text;
+  x.xdotool({"key", "Escape"});
+  ASSERT_EQ(wait_for(viewer), 0) << read_file(scratch("speed.log"));
+  const Darkness maps = darkness(shot);
+  EXPECT_GT(maps.black_share, 0.2) << "the camera images, not the maps";
+  EXPECT_GT(maps.bright_share, 0.0005) << "all black: no saliency drawn";
+}
+
+// Playback's keys, read back from its title ("gazelab view: FOLDER | frame K / LAST | state"): End shows the last
+// frame, Home the first, Right and Left step one frame (paused), - then Space plays at half speed, = twice at 2x,
+// Space pauses, Esc ends it.
+TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
+  const fs::path run = recorded_run();  // 1 s: frames 0..29
+  const XServer x;
+  const pid_t viewer = spawn({.argv = {GAZELAB_BINARY, "view", run.string()},
+                              .env = {{"DISPLAY", x.display()}},
+                              .output = scratch("playback_keys.log")});
+  const auto frame_is = [&](const std::string& which) {
+    return await_title(x, [&](const Title& t) { return has(t, "| frame " + which + " / 29 |"); });
+  };
+  const Title started = await_title(x, [](const Title& t) { return has(t, "| frame "); });
+  ASSERT_TRUE(has(started, "| playing at 1x")) << started.text;
+  focus(x);
+
+  x.xdotool({"key", "End"});
+  const Title last = frame_is("29");
+  EXPECT_TRUE(has(last, "| frame 29 / 29 | paused")) << "the end stops it: " << last.text;
+  x.xdotool({"key", "Home"});
+  EXPECT_TRUE(has(frame_is("0"), "| frame 0 / 29 | paused"));
+  x.xdotool({"key", "Right"});
+  x.xdotool({"key", "Right"});
+  EXPECT_TRUE(has(frame_is("2"), "| frame 2 / 29 | paused"));
+  x.xdotool({"key", "Left"});
+  EXPECT_TRUE(has(frame_is("1"), "| frame 1 / 29 | paused"));
+  usleep(300000);
+  EXPECT_TRUE(has(read_title(x), "| frame 1 / 29 | paused")) << "paused, it stays";
+
+  x.xdotool({"key", "minus"});
+  x.xdotool({"key", "space"});
+  const Title half = await_title(x, [](const Title& t) { return has(t, "| playing at 0.5x"); });
+  EXPECT_TRUE(has(half, "| playing at 0.5x")) << half.text;
+  x.xdotool({"key", "equal"});
+  x.xdotool({"key", "equal"});
+  const Title twice = await_title(x, [](const Title& t) { return has(t, "| playing at 2x"); });
+  EXPECT_TRUE(has(twice, "| playing at 2x")) << twice.text;
+  x.xdotool({"key", "space"});
+  EXPECT_TRUE(has(await_title(x, [](const Title& t) { return has(t, "| paused"); }), "| paused"));
+  x.xdotool({"key", "Escape"});
+  EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch("playback_keys.log"));
+}
