@@ -80,10 +80,12 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     eye.rate.setZero();
     eye.last_direction.reset();
     eye.target_rate.setZero();
+    eye.slip.reset();
     return;
   }
   const Intrinsics& K = p.cameras[eye.camera];
   const Eigen::Vector2d s = p.targets[eye.camera].pixel - K.centre();
+  const std::optional<Eigen::Vector2d> s_before = eye.last_s;
   const double error_deg = std::atan(s.norm() / K.fx) * 180.0 / 3.141592653589793;
   // Eq. 9's learning: the step just made, as (Δs, Δq).
   if (learn_now && eye.last_s && eye.last_q && (s - *eye.last_s).norm() >= o_.min_change_px)
@@ -155,6 +157,12 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     --eye.pursuit_wait;
     eye.last_direction.reset();
   }
+  // The retinal slip: q - C s is where the target lies in joint angles, so with the target still in the world
+  // C s changes at the gaze's rate in space (the eye's rate plus the head's); a frame's jump, a saccade commanded
+  // or just ended, or the eye settling after one is no slip to learn from.
+  eye.slip.reset();
+  if (s_before && p.dt > 0 && !onset && eye.saccade_left == 0 && !eye.landing && eye.pursuit_wait == 0)
+    eye.slip = Eigen::Vector2d(eye.rls.C() * (s - *s_before) / p.dt);
   if (o_.pursuit > 0 && eye.last_direction && p.dt > 0) {
     const Eigen::Vector2d rate = (direction - *eye.last_direction) / p.dt + head_rate;
     eye.target_rate += o_.pursuit * (rate - eye.target_rate);
@@ -183,6 +191,8 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     run_eye(e, p, read.back().q, read.back().v, learn_now, head_rate);
   }
 
+  teach_vor(p.t);
+
   sigma_ = 0.0;
   eta_.setZero();
   // Exploration while there is something to learn from: a target in view.
@@ -197,6 +207,24 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     neck_tilt_rate_ = neck_tilt_pd_.update(read[0].q[1], 0.0, p.dt);  // eq. 14
   }
   return commands(p.t);
+}
+
+void SensorimotorController::teach_vor(double t) {
+  // Only once the VOR acts: before vor_from its output is not added, and the slip would teach it nothing true.
+  if (vor_.empty() || !o_.vor_options.learn_gain || t < o_.vor_from) return;
+  const auto teach = [&](const JointName& joint, const std::optional<Eigen::Vector2d>& slip, int axis) {
+    if (auto v = vor_.find(joint); v != vor_.end() && slip) v->second.on_slip(t, (*slip)[axis]);
+  };
+  const Eye& first = eyes_.front();
+  teach(first.pan, first.slip, 0);
+  teach(joints_.tilt, first.slip, 1);  // the common tilt learns from the dominant eye
+  if (eyes_.size() < 2) return;
+  const Eye& second = eyes_[1];
+  if (second.valid) {
+    teach(second.pan, second.slip, 0);
+  } else if (auto a = vor_.find(first.pan), b = vor_.find(second.pan); a != vor_.end() && b != vor_.end()) {
+    b->second.set_gain(a->second.gain());  // without a target of its own it turns with the first, its VOR too
+  }
 }
 
 void SensorimotorController::combine() {
@@ -299,7 +327,10 @@ std::string SensorimotorController::learned_state() const {
   for (const auto& e : eyes_)
     j["eyes"].push_back(
         {{"pan", e.pan}, {"tilt", joints_.tilt}, {"jacobian", e.rls.to_json()}, {"map", e.map.to_json()}});
-  if (!vor_.empty()) j["vor_gain"] = vor_.at(joints_.pan).gain();
+  if (!vor_.empty()) {
+    j["vor_gains"] = nlohmann::ordered_json::object();
+    for (const auto& [joint, vor] : vor_) j["vor_gains"][joint] = vor.gain();
+  }
   return j.dump(1) + "\n";
 }
 
@@ -314,6 +345,10 @@ void SensorimotorController::load(const std::string& file) {
       eyes_[i].rls = InverseJacobianRls::from_json(eyes[i].at("jacobian"));
       eyes_[i].map = NeuralGas::from_json(eyes[i].at("map"));
     }
+    // A VOR that learns its gain goes on from the gains learned before; a set gain stays as set.
+    if (o_.vor_options.learn_gain && j.contains("vor_gains"))
+      for (auto& [joint, vor] : vor_)
+        if (j["vor_gains"].contains(joint)) vor.set_gain(j["vor_gains"][joint].get<double>());
   } catch (const std::exception& e) {
     throw std::invalid_argument(file + ": not a sensorimotor controller's learned.json (" + e.what() + ")");
   }

@@ -617,7 +617,12 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
          "gain", [](auto& c) -> double& { return c.o.vor_options.gain; }, 0.0, 2.0)
       .doc("", "g: the eye rate is -g times the head's rotation rate about its axis (1 cancels it)")
       .flag("learn_gain", [](auto& c) -> bool& { return c.o.vor_options.learn_gain; })
-      .doc("", "adapt g from the retinal slip; no effect yet: the sensorimotor controller feeds the VOR no slip")
+      .doc("",
+           "adapt g from the retinal slip (the image's rate through C, once vor_from has passed): dg/dt = "
+           "learning_rate * slip * head rate")
+      .number(
+          "learning_rate", [](auto& c) -> double& { return c.o.vor_options.learning_rate; }, 0.0, 1e3)
+      .doc("s/rad^2", "how fast learn_gain adapts g (its time constant: 1 / (learning_rate * mean squared head rate))")
       .number(
           "timeout", [](auto& c) -> double& { return c.o.vor_options.timeout; }, 0.0, std::nullopt, true)
       .doc("s",

@@ -130,6 +130,32 @@ TEST(Babybot, WithoutTheVorTheSlipStays) {
   EXPECT_LT(vor_gain(tr, 23.0, 32.0), 0.9);
 }
 
+// Gain learning (vor_options.learn_gain): the VOR starts at half the gain and adapts it from the slip it leaves, the
+// image's rate through the learned C, while the torso turns with the VOR on (22-32 s). Over the last 4 s of it the
+// eyes must counter-rotate at the 0.9-1.1 and leave at most 20% of the slip without the VOR, as with the set
+// gain of 1 (TheVorCancelsTheTurningTorso); and the VOR must say it learned: its logged gain within 0.1 of 1.
+::testing::AssertionResult learned_its_gain(const test::ScenarioTrace& tr) {
+  const double off = rms(tr, "retinal_slip_deg_s", 13.0, 22.0), on = rms(tr, "retinal_slip_deg_s", 28.0, 32.0);
+  const double gain = vor_gain(tr, 28.0, 32.0), logged = tr["vor_gain"][tr.at(32.0)];
+  if (!(gain >= 0.9 && gain <= 1.1)) return ::testing::AssertionFailure() << "the eyes' gain " << gain;
+  if (!(on <= 0.2 * off)) return ::testing::AssertionFailure() << "slip " << on << " deg/s against " << off;
+  if (!(std::abs(logged - 1.0) <= 0.1)) return ::testing::AssertionFailure() << "the VOR's gain " << logged;
+  return ::testing::AssertionSuccess();
+}
+
+const std::vector<std::string> kHalfGain = {"controller.vor_options.gain=0.5"};
+
+TEST(Babybot, TheVorLearnsItsGainFromTheSlip) {
+  std::vector<std::string> sets = kHalfGain;
+  sets.push_back("controller.vor_options.learn_gain=true");
+  EXPECT_TRUE(learned_its_gain(test::run_trace("babybot_vor.yaml", sets)));
+}
+
+// The twin: the same half gain, not learned.
+TEST(Babybot, AHalfGainVorThatDoesNotLearnLeavesTheSlip) {
+  EXPECT_FALSE(learned_its_gain(test::run_trace("babybot_vor.yaml", kHalfGain)));
+}
+
 // The largest gaze error (deg) over [from, to).
 double worst_gaze(const test::ScenarioTrace& tr, double from, double to) {
   double worst = 0.0;

@@ -238,8 +238,8 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   EXPECT_LT(share_within(tr, 0, 8.0), 0.9);
 }
 
-// Vergence (Sec. 4.2, Fig. 5) aligns the right image's centre with the left image's centre, so the right eye can look
-// no closer to the ball than the left eye does. The bound on its gaze error, frame by frame, is the budget
+// Vergence (Sec. 4.2, Fig. 5) aligns the right image's centre with the left image's centre: the right eye looks where
+// the left eye looks, not at the ball itself. The bound on its gaze error, frame by frame, is the budget
 //   left eye's gaze error + one tracking pixel (the disparity's resolution: 0.68 deg at f = 83.9 px)
 //                         + half a tick of the right eye's pan servo (0.17 deg of its 0.33),
 // the pixel and the tick read from the head and the scenario. It must hold within 10 frames of switch-on (the paper's
@@ -249,9 +249,10 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   const CameraSpec* right = nullptr;
   for (const auto& c : head.cameras)
     if (!c.dominant) right = &c;
+  if (!right) return ::testing::AssertionFailure() << "the head has no second camera";
   double tick = 0;
   for (const auto& j : head.joints)
-    if (right && j.camera == right->name && j.axis == Axis::pan) tick = j.resolution;
+    if (j.camera == right->name && j.axis == Axis::pan) tick = j.resolution;
   const double f = 0.5 * tr.scenario.cameras.height / std::tan(0.5 * right->fovy);
   const double slack = rad2deg(std::atan(1.0 / f)) + 0.5 * rad2deg(tick);
   const auto within = [&](size_t k) { return tr["right_gaze_err_deg"][k] <= tr["left_gaze_err_deg"][k] + slack; };

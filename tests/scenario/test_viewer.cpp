@@ -295,16 +295,24 @@ TEST(Viewer, MapsShowTheTrackersSaliency) {
 namespace {
 
 // A virtual X server of the test's own, and keys typed into the viewer's window through it (Debian's xdotool).
+// Xvfb picks a free display itself and writes its number (-displayfd) once it takes connections, so two tests side
+// by side never share one and none starts before its server is up, however slowly a loaded machine starts it.
 class XServer {
  public:
   XServer() {
-    char name[16];
-    std::snprintf(name, sizeof(name), ":%d", 100 + (getpid() + 7) % 20000);
-    display_ = name;
-    pid_ = spawn({.argv = {"/usr/bin/Xvfb", display_, "-nolisten", "tcp", "-screen", "0", "1280x720x24"},
+    static int servers = 0;
+    const fs::path said = scratch("xvfb-" + std::to_string(servers++) + ".out");
+    pid_ = spawn({.argv = {"/usr/bin/Xvfb", "-displayfd", "1", "-nolisten", "tcp", "-screen", "0", "1280x720x24"},
                   .env = {},
-                  .output = "/dev/null"});
-    for (int i = 0; i < 100 && xdotool({"getdisplaygeometry"}).empty(); ++i) usleep(50000);
+                  .output = said});
+    for (int i = 0; i < 600 && display_.empty(); ++i) {  // up to 30 s
+      std::istringstream lines(read_file(said));
+      for (std::string line; std::getline(lines, line) && display_.empty();)
+        if (!lines.eof() && !line.empty() && line.find_first_not_of("0123456789") == std::string::npos)
+          display_ = ":" + line;
+      if (display_.empty()) usleep(50000);
+    }
+    EXPECT_FALSE(display_.empty()) << "Xvfb did not start: " << read_file(said);
   }
   ~XServer() {
     kill(pid_, SIGTERM);
@@ -497,4 +505,61 @@ TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
   EXPECT_TRUE(has(await_title(x, [](const Title& t) { return has(t, "| paused"); }), "| paused"));
   x.xdotool({"key", "Escape"});
   EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch("playback_keys.log"));
+}
+
+namespace {
+
+// The scene panel of the live view's screenshot at Esc, paused a moment after it starts, with or without the mouse
+// turning (a left drag across the panel) and zooming (three wheel steps) its free camera while paused.
+cv::Mat scene_at_escape(const std::string& name, bool mouse) {
+  const XServer x;
+  const fs::path shot = scratch(name + ".png");
+  const pid_t viewer = spawn({.argv = {GAZELAB_BINARY, "view", kPendulum, "--no-report", "--out",
+                                       scratch(name).string(), "--screenshot", shot.string()},
+                              .env = {{"DISPLAY", x.display()}},
+                              .output = scratch(name + ".log")});
+  const Title running = await_title(x, [](const Title& t) { return t.t > 0.3; });
+  EXPECT_GT(running.t, 0.3) << "no frame shown: " << running.text;
+  focus(x);
+  x.xdotool({"key", "space"});
+  await_title(x, [](const Title& t) { return has(t, "| paused |"); });
+  const ViewLayout layout = live_layout(kWidth, kHeight, 2);
+  if (mouse) {
+    const std::string window = x.xdotool({"search", "--name", "gazelab view"});
+    const std::string id = window.substr(0, window.find('\n'));
+    const cv::Point c = (layout.scene.tl() + layout.scene.br()) / 2;
+    x.xdotool({"mousemove", "--window", id, std::to_string(c.x), std::to_string(c.y), "mousedown", "1", "mousemove",
+               "--window", id, std::to_string(c.x + 300), std::to_string(c.y + 60), "mouseup", "1"});
+    for (int i = 0; i < 3; ++i) x.xdotool({"click", "--window", id, "4"});
+  }
+  usleep(800000);  // the paused loop redraws on each move
+  x.xdotool({"key", "Escape"});
+  EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch(name + ".log"));
+  const cv::Mat img = cv::imread(shot.string());
+  EXPECT_FALSE(img.empty());
+  return img.empty() ? cv::Mat() : img(layout.scene).clone();
+}
+
+// The share of the panel's pixels that differ by more than 40 grey levels between two pictures.
+double changed_share(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d, g;
+  cv::absdiff(a, b, d);
+  cv::cvtColor(d, g, cv::COLOR_BGR2GRAY);
+  return static_cast<double>(cv::countNonZero(g > 40)) / static_cast<double>(g.total());
+}
+
+}  // namespace
+
+// The mouse in the scene: the drag turns the free camera and the wheel zooms it, which moves every edge of the room
+// in the panel; the twin, a second run without the mouse, differs from the first only where the ball and the time
+// and frame text stand (they pause at slightly different frames): under 5% of the panel (the ball covers about 1%).
+// Turned and zoomed, at least twice that bound changes.
+TEST(Viewer, TheMouseTurnsAndZoomsTheScene) {
+  const cv::Mat still = scene_at_escape("still", false), again = scene_at_escape("again", false),
+                turned = scene_at_escape("turned", true);
+  ASSERT_FALSE(still.empty() || again.empty() || turned.empty());
+  const double unmoved = changed_share(still, again), moved = changed_share(still, turned);
+  std::printf("changed: %.4f without the mouse, %.4f with it\n", unmoved, moved);
+  EXPECT_LT(unmoved, 0.05);
+  EXPECT_GT(moved, 0.1);
 }

@@ -13,8 +13,10 @@
 #include <numbers>
 #include <vector>
 
+#include "gazelab/control/sensorimotor_controller.hpp"
 #include "gazelab/control/sensorimotor_learning.hpp"
 #include "gazelab/core/rng.hpp"
+#include "test_support.hpp"
 
 namespace gazelab {
 namespace {
@@ -460,6 +462,32 @@ TEST(SensorimotorPd, NeckHeadsForTheTarget) {
   EXPECT_NEAR(run(3.0, 0.05), 0.4, 1e-3);
   EXPECT_DOUBLE_EQ(run(0.0, 0.0), 0.0);
 }
+
+// learned.json carries each VOR's gain: a later controller whose VOR learns its gain goes on from the saved one (0.7,
+// where its own options say 0.2); the twin, a VOR with a set gain, keeps the 0.2 it is set to.
+double reloaded_vor_gain(bool learn) {
+  SensorimotorOptions o;
+  o.vor = true;
+  o.vor_options.gain = 0.7;
+  o.vor_options.learn_gain = true;
+  const SensorimotorController::Joints joints{
+      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
+  const std::map<JointName, Eigen::Vector3d> axes{{"pan", Eigen::Vector3d::UnitZ()},
+                                                  {"tilt", Eigen::Vector3d::UnitY()}};
+  const SensorimotorController first(o, joints, {0, 0}, axes, {});
+  const auto file = test::scratch_dir("vor_gains") / "learned.json";
+  std::ofstream(file) << first.learned_state();
+  o.vor_options.gain = 0.2;
+  o.vor_options.learn_gain = learn;
+  o.load = file.string();
+  const SensorimotorController later(o, joints, {0, 0}, axes, {});
+  std::filesystem::remove_all(file.parent_path());
+  return later.diagnostics().back();  // vor_gain, the pan VOR's
+}
+
+TEST(SensorimotorVor, ALearningVorGoesOnFromTheGainItSaved) { EXPECT_DOUBLE_EQ(reloaded_vor_gain(true), 0.7); }
+
+TEST(SensorimotorVor, ASetGainIsKeptWhateverWasSaved) { EXPECT_DOUBLE_EQ(reloaded_vor_gain(false), 0.2); }
 
 }  // namespace
 }  // namespace gazelab

@@ -124,12 +124,16 @@ class SensorimotorController : public GazeController {
     Eigen::Vector2d target_rate = Eigen::Vector2d::Zero();
     int pursuit_wait = 0;  // frames before pursuit estimates again
     bool valid = false;
+    // The retinal slip this frame (rad/s, pan and tilt, in the joints' sense): C (s - s_prev) / dt, the gaze's rate
+    // in space less the target's (see teach_vor); none across a jump, a saccade or a lost target.
+    std::optional<Eigen::Vector2d> slip;
   };
   // q, v: the eye's pan and the common tilt as the encoders read them.
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v, bool learn_now,
                const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
-  void combine();  // the eyes' rates (and exploration) into the joints' rates
+  void teach_vor(double t);  // each eye's slip to the VOR of its axes (learn_gain)
+  void combine();            // the eyes' rates (and exploration) into the joints' rates
   // q, v: the eye's pan and tilt as its encoders read them now.
   Eigen::Vector2d ballistic(Eye& eye, double t, const Eigen::Vector2d& q, const Eigen::Vector2d& v);
   void load(const std::string& file);

@@ -12,6 +12,7 @@
 // which unit it is in.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -203,6 +204,7 @@ class Vor {
   bool stalled() const { return stalled_; }  // as of the latest on_gyro/command/on_slip call
   double weight() const { return weight_; }  // the fade factor, 0..1, as of that call
   double gain() const { return gain_; }
+  void set_gain(double g) { gain_ = std::clamp(g, options_.gain_min, options_.gain_max); }
   const VorOptions& options() const { return options_; }
 
  private:
