@@ -18,6 +18,7 @@ rm -rf "$out"
 mkdir -p "$out"
 gcovr --root . --object-directory "$build" --filter 'src/' --filter 'include/' \
   --exclude-throw-branches --exclude-unreachable-branches -j 2 \
-  --json-summary "$out/summary.json" --txt "$out/files.txt" --html-details "$out/index.html" --print-summary
+  --json-summary "$out/summary.json" --txt "$out/files.txt" --html-details "$out/index.html" --print-summary \
+  "$build"  # only this build's counters (build/ and build-asan/ hold none, but another coverage build might)
 /usr/bin/python3 scripts/coverage_modules.py "$out/summary.json" --min-line "${GAZELAB_COVERAGE_MIN:-85}"
 echo "coverage: every file's lines in $out/index.html"

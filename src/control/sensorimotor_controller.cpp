@@ -159,9 +159,10 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   }
   // The retinal slip: q - C s is where the target lies in joint angles, so with the target still in the world
   // C s changes at the gaze's rate in space (the eye's rate plus the head's); a frame's jump, a saccade commanded
-  // or just ended, or the eye settling after one is no slip to learn from.
+  // or just ended, or the eye settling after one is no slip to learn from: as for pursuit, the previous frame's
+  // direction is there only when none of them touched the interval.
   eye.slip.reset();
-  if (s_before && p.dt > 0 && !onset && eye.saccade_left == 0 && !eye.landing && eye.pursuit_wait == 0)
+  if (s_before && eye.last_direction && p.dt > 0 && !onset && eye.saccade_left == 0 && !eye.landing)
     eye.slip = Eigen::Vector2d(eye.rls.C() * (s - *s_before) / p.dt);
   if (o_.pursuit > 0 && eye.last_direction && p.dt > 0) {
     const Eigen::Vector2d rate = (direction - *eye.last_direction) / p.dt + head_rate;

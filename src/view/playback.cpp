@@ -250,7 +250,7 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
   cv::Mat saved;
   bool failed = false;
   const std::string name = "gazelab view: " + run_dir.filename().string();
-  std::string title;
+  std::string title, shown;
   while (true) {
     window.wait(0.01);
     const auto now = Clock::now();
@@ -275,10 +275,10 @@ int view_run(const fs::path& run_dir, const ViewOptions& o) {
       std::snprintf(status, sizeof(status), "playing at %gx", speed);
       pb.status = playing ? (speed > 0 ? status : "playing every frame") : "paused";
       // The window's title, as the live view's: the frame shown and the state (what a script can read).
-      const std::string now = name + " | frame " + std::to_string(std::max(pb.drawn, 0L)) + " / " +
-                              std::to_string(frames - 1) + " | " + pb.status;
-      if (now != title) window.title(title = now);
+      shown = name + " | frame " + std::to_string(std::max(pb.drawn, 0L)) + " / " + std::to_string(frames - 1) + " | " +
+              pb.status;
     }
+    if (shown != title) window.title(title = shown);
     pb.changed.notify_all();
     const bool last = o.frames >= 0 && (pictures >= o.frames || (pictures > 0 && pb.drawn >= frames - 1));
     if (picture.empty() && last) {

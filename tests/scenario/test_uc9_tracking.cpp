@@ -227,10 +227,11 @@ TEST(Uc9Face, MotionCueGivesWayOnceTheHeadMovesAndTheFaceIsHeld) {
   EXPECT_TRUE(motion_gives_way(run_trace("uc9_face.yaml"), run_trace("uc9_face.yaml", {"controller=none"})));
 }
 
-// The twin: the head held still is compared with itself: the motion cue does not fall below its own floor.
-TEST(Uc9Face, WithTheHeadStillTheMotionCueDoesNotGiveWay) {
-  const ScenarioTrace still = run_trace("uc9_face.yaml", {"controller=none"});
-  EXPECT_FALSE(motion_gives_way(still, still));
+// The twin: the same head movement and control run, with eq. 4's re-weighting switched off (alpha_rel 0: every cue
+// keeps its initial reliability), so nothing suppresses the motion cue.
+TEST(Uc9Face, WithoutReweightingTheMotionCueDoesNotGiveWay) {
+  EXPECT_FALSE(motion_gives_way(run_trace("uc9_face.yaml", {"tracker.alpha_reliability=0"}),
+                                run_trace("uc9_face.yaml", {"controller=none"})));
 }
 
 TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
@@ -243,7 +244,8 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
 //   left eye's gaze error + one tracking pixel (the disparity's resolution: 0.68 deg at f = 83.9 px)
 //                         + half a tick of the right eye's pan servo (0.17 deg of its 0.33),
 // the pixel and the tick read from the head and the scenario. It must hold within 10 frames of switch-on (the paper's
-// "several frames") and at the end; the left eye must fixate (1 deg) and the right one start off (5 deg).
+// "several frames") and at the end; the left eye must fixate (1 deg) at switch-on and still at the end (the dead zone
+// plus an eye tick: see uc9_vergence.yaml), and the right one start off (5 deg).
 ::testing::AssertionResult right_eye_converges(const ScenarioTrace& tr) {
   const HeadSpec& head = tr.scenario.head;
   const CameraSpec* right = nullptr;
@@ -266,6 +268,8 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   if (k > on + 10)
     return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"][on + 10] << " deg off after 10 "
                                          << "frames, budget " << tr["left_gaze_err_deg"][on + 10] + slack;
+  if (!(tr["left_gaze_err_deg"].back() < 1.0))
+    return ::testing::AssertionFailure() << "the left eye lost the ball: " << tr["left_gaze_err_deg"].back();
   if (!within(tr.size() - 1))
     return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"].back() << " deg off at the end";
   return ::testing::AssertionSuccess();

@@ -465,8 +465,9 @@ TEST(Viewer, KeysSetTheSpeedAndShowTheMaps) {
 }
 
 // Playback's keys, read back from its title ("gazelab view: FOLDER | frame K / LAST | state"): End shows the last
-// frame, Home the first, Right and Left step one frame (paused), - then Space plays at half speed, = twice at 2x,
-// Space pauses, Esc ends it.
+// frame (where playing stops by itself), Home the first, Right and Left step one frame (paused), - then Space plays
+// at half speed and Space pauses it before the end (28 frames take 1.9 s at 0.5x), = twice sets 2x for the next
+// Space, Esc ends it.
 TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
   const fs::path run = recorded_run();  // 1 s: frames 0..29
   const XServer x;
@@ -497,12 +498,15 @@ TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
   x.xdotool({"key", "space"});
   const Title half = await_title(x, [](const Title& t) { return has(t, "| playing at 0.5x"); });
   EXPECT_TRUE(has(half, "| playing at 0.5x")) << half.text;
+  x.xdotool({"key", "space"});
+  const Title stopped = await_title(x, [](const Title& t) { return has(t, "| paused"); });
+  EXPECT_TRUE(has(stopped, "| paused")) << stopped.text;
+  EXPECT_FALSE(has(stopped, "| frame 29 / 29")) << "it ran to the end instead of pausing: " << stopped.text;
   x.xdotool({"key", "equal"});
   x.xdotool({"key", "equal"});
+  x.xdotool({"key", "space"});
   const Title twice = await_title(x, [](const Title& t) { return has(t, "| playing at 2x"); });
   EXPECT_TRUE(has(twice, "| playing at 2x")) << twice.text;
-  x.xdotool({"key", "space"});
-  EXPECT_TRUE(has(await_title(x, [](const Title& t) { return has(t, "| paused"); }), "| paused"));
   x.xdotool({"key", "Escape"});
   EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch("playback_keys.log"));
 }
