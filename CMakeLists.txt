@@ -31,10 +31,12 @@ if(GAZELAB_COVERAGE)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     message(FATAL_ERROR "GAZELAB_COVERAGE counts with gcc's gcov (gcovr reads it): use the coverage preset")
   endif()
-  # The release flags plus counters: the suite runs the same optimised code. Atomic counters, because the loop's
-  # archiving and the sweeps' parallel runs update them from several threads and processes; each process merges its
-  # counts into the .gcda files under build-cov/ when it exits.
-  add_compile_options(--coverage -fprofile-update=atomic -fprofile-abs-path)
+  # The release flags plus counters: the suite runs the same optimised code; each process merges its counts into the
+  # .gcda files under build-cov/ when it exits. Single-threaded counter updates: gcc can then keep a loop's counter
+  # in a register, where atomic updates made the delay-stability arithmetic 17x slower (282 s for a 16 s test).
+  # Threads racing on one counter may lose increments, but every write is at least 1, so what is covered and what
+  # is not is exact; only the counts may come out low.
+  add_compile_options(--coverage -fprofile-update=single -fprofile-abs-path)
   add_link_options(--coverage)
 endif()
 
