@@ -356,6 +356,26 @@ Title await_title(const XServer& x, Condition ok) {
   return title;
 }
 
+bool has(const Title& t, const std::string& text) { return t.text.find(text) != std::string::npos; }
+
+// Waits (as await_title) for the title to hold this text.
+Title await_text(const XServer& x, const std::string& text) {
+  return await_title(x, [&](const Title& t) { return has(t, text); });
+}
+
+// The viewer's window id (empty when there is none).
+std::string window_of(const XServer& x) {
+  const std::string found = x.xdotool({"search", "--name", "gazelab view"});
+  return found.substr(0, found.find('\n'));
+}
+
+// Focuses the viewer's window, so the keys typed next reach it.
+void focus(const XServer& x) {
+  const std::string window = window_of(x);
+  ASSERT_FALSE(window.empty());
+  x.xdotool({"windowfocus", "--sync", window});
+}
+
 }  // namespace
 
 // The keys a user presses, through a real X server: Space pauses the loop (the twin: before it, time runs on), Right
@@ -369,15 +389,13 @@ TEST(Viewer, KeysPauseStepResetAndQuit) {
                               .output = scratch("keys.log")});
   const Title running = await_title(x, [](const Title& t) { return t.t > 0.3; });
   ASSERT_GT(running.t, 0.3) << "no frame shown: " << running.text;
-  const std::string window = x.xdotool({"search", "--name", "gazelab view"});
-  ASSERT_FALSE(window.empty());
-  x.xdotool({"windowfocus", "--sync", window.substr(0, window.find('\n'))});
+  focus(x);
   usleep(500000);
   const Title later = read_title(x);
   EXPECT_GT(later.t, running.t + 0.2) << "at real time, 0.5 s of wall time runs on about 0.5 s: " << later.text;
 
   x.xdotool({"key", "space"});
-  const Title paused = await_title(x, [](const Title& t) { return t.text.find("| paused |") != std::string::npos; });
+  const Title paused = await_text(x, "| paused |");
   ASSERT_NE(paused.text.find("| paused |"), std::string::npos) << paused.text;
   usleep(500000);
   EXPECT_EQ(read_title(x).t, paused.t) << "paused, the loop waits";
@@ -403,15 +421,6 @@ TEST(Viewer, KeysPauseStepResetAndQuit) {
 }
 
 namespace {
-
-bool has(const Title& t, const std::string& text) { return t.text.find(text) != std::string::npos; }
-
-// Focuses the viewer's window, so the keys typed next reach it.
-void focus(const XServer& x) {
-  const std::string window = x.xdotool({"search", "--name", "gazelab view"});
-  ASSERT_FALSE(window.empty());
-  x.xdotool({"windowfocus", "--sync", window.substr(0, window.find('\n'))});
-}
 
 // How far the loop's time runs on in one second of wall time.
 double advance_in_one_second(const XServer& x) {
@@ -439,19 +448,19 @@ TEST(Viewer, KeysSetTheSpeedAndShowTheMaps) {
   focus(x);
 
   x.xdotool({"key", "minus"});
-  const Title half = await_title(x, [](const Title& t) { return has(t, "| running at 0.5x real time |"); });
+  const Title half = await_text(x, "| running at 0.5x real time |");
   ASSERT_TRUE(has(half, "| running at 0.5x real time |")) << half.text;
   EXPECT_LE(advance_in_one_second(x), 0.5 + 2.0 / 30) << "at half speed";
 
   x.xdotool({"key", "equal"});
   x.xdotool({"key", "equal"});
-  const Title twice = await_title(x, [](const Title& t) { return has(t, "| running at 2x real time |"); });
+  const Title twice = await_text(x, "| running at 2x real time |");
   EXPECT_TRUE(has(twice, "| running at 2x real time |")) << twice.text;
   x.xdotool({"key", "0"});
-  const Title fastest = await_title(x, [](const Title& t) { return has(t, "| running as fast as it goes |"); });
+  const Title fastest = await_text(x, "| running as fast as it goes |");
   EXPECT_TRUE(has(fastest, "| running as fast as it goes |")) << fastest.text;
   x.xdotool({"key", "1"});
-  const Title real = await_title(x, [](const Title& t) { return has(t, "| running at 1x real time |"); });
+  const Title real = await_text(x, "| running at 1x real time |");
   EXPECT_TRUE(has(real, "| running at 1x real time |")) << real.text;
 
   x.xdotool({"key", "m"});
@@ -474,10 +483,8 @@ TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
   const pid_t viewer = spawn({.argv = {GAZELAB_BINARY, "view", run.string()},
                               .env = {{"DISPLAY", x.display()}},
                               .output = scratch("playback_keys.log")});
-  const auto frame_is = [&](const std::string& which) {
-    return await_title(x, [&](const Title& t) { return has(t, "| frame " + which + " / 29 |"); });
-  };
-  const Title started = await_title(x, [](const Title& t) { return has(t, "| frame "); });
+  const auto frame_is = [&](const std::string& which) { return await_text(x, "| frame " + which + " / 29 |"); };
+  const Title started = await_text(x, "| frame ");
   ASSERT_TRUE(has(started, "| playing at 1x")) << started.text;
   focus(x);
 
@@ -496,16 +503,16 @@ TEST(Viewer, PlaybackKeysSeekStepAndSetTheSpeed) {
 
   x.xdotool({"key", "minus"});
   x.xdotool({"key", "space"});
-  const Title half = await_title(x, [](const Title& t) { return has(t, "| playing at 0.5x"); });
+  const Title half = await_text(x, "| playing at 0.5x");
   EXPECT_TRUE(has(half, "| playing at 0.5x")) << half.text;
   x.xdotool({"key", "space"});
-  const Title stopped = await_title(x, [](const Title& t) { return has(t, "| paused"); });
+  const Title stopped = await_text(x, "| paused");
   EXPECT_TRUE(has(stopped, "| paused")) << stopped.text;
   EXPECT_FALSE(has(stopped, "| frame 29 / 29")) << "it ran to the end instead of pausing: " << stopped.text;
   x.xdotool({"key", "equal"});
   x.xdotool({"key", "equal"});
   x.xdotool({"key", "space"});
-  const Title twice = await_title(x, [](const Title& t) { return has(t, "| playing at 2x"); });
+  const Title twice = await_text(x, "| playing at 2x");
   EXPECT_TRUE(has(twice, "| playing at 2x")) << twice.text;
   x.xdotool({"key", "Escape"});
   EXPECT_EQ(wait_for(viewer), 0) << read_file(scratch("playback_keys.log"));
@@ -526,11 +533,10 @@ cv::Mat scene_at_escape(const std::string& name, bool mouse) {
   EXPECT_GT(running.t, 0.3) << "no frame shown: " << running.text;
   focus(x);
   x.xdotool({"key", "space"});
-  await_title(x, [](const Title& t) { return has(t, "| paused |"); });
+  await_text(x, "| paused |");
   const ViewLayout layout = live_layout(kWidth, kHeight, 2);
   if (mouse) {
-    const std::string window = x.xdotool({"search", "--name", "gazelab view"});
-    const std::string id = window.substr(0, window.find('\n'));
+    const std::string id = window_of(x);
     const cv::Point c = (layout.scene.tl() + layout.scene.br()) / 2;
     x.xdotool({"mousemove", "--window", id, std::to_string(c.x), std::to_string(c.y), "mousedown", "1", "mousemove",
                "--window", id, std::to_string(c.x + 300), std::to_string(c.y + 60), "mouseup", "1"});
