@@ -15,6 +15,10 @@ option(GAZELAB_SANITIZE "Build with ASan and UBSan" OFF)
 option(GAZELAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang: the asan preset)" OFF)
 option(GAZELAB_BUILD_SCENARIO_TESTS "Build the closed-loop scenario tests (the asan preset leaves them out)" ON)
 option(GAZELAB_COVERAGE "Count executed lines and branches with gcov (gcc: the coverage preset)" OFF)
+# The test programs' own code (the test bodies, the fuzz harnesses) is not what the suite measures, and is cold; the
+# coverage and asan presets compile it with less optimisation (these options come after the build type's), which
+# takes a third to a half off each test file's compile. The libraries and the gazelab binary keep the build type's.
+set(GAZELAB_TEST_OPTIMIZE "" CACHE STRING "compile options for the test programs' own code, e.g. -O1 (default: the build type's)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAZELAB_SANITIZE)
@@ -31,7 +35,8 @@ if(GAZELAB_COVERAGE)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     message(FATAL_ERROR "GAZELAB_COVERAGE counts with gcc's gcov (gcovr reads it): use the coverage preset")
   endif()
-  # The release flags plus counters: the suite runs the same optimised code; each process merges its counts into the
+  # Optimised code plus counters (the coverage preset: -O2, which compiles a quarter faster than the release -O3 and
+  # runs the suite as fast: its time goes to OpenCV, Mesa and MuJoCo); each process merges its counts into the
   # .gcda files under build-cov/ when it exits. Single-threaded counter updates: gcc can then keep a loop's counter
   # in a register, where atomic updates made the delay-stability arithmetic 17x slower (282 s for a 16 s test).
   # Threads racing on one counter may lose increments, but every write is at least 1, so what is covered and what

@@ -5,6 +5,7 @@ function(gazelab_test name label)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE gazelab_scenario GTest::gtest_main ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
   target_compile_definitions(${name} PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
                                              GAZELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})

@@ -10,6 +10,7 @@ set(corpus ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
 foreach(t ${GAZELAB_FUZZ_TARGETS})
   add_executable(replay_fuzz_${t} fuzz_${t}.cpp replay_main.cpp)
   target_link_libraries(replay_fuzz_${t} PRIVATE gazelab_scenario)
+  target_compile_options(replay_fuzz_${t} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
   add_test(NAME fuzz.replay_${t} COMMAND replay_fuzz_${t} ${corpus}/${t})
   # Leaks are looked for here (the asan preset turns LeakSanitizer off for the suites that render: Mesa's driver
   # leaves allocations behind from a module it has unloaded, which LeakSanitizer can neither attribute nor suppress).
@@ -17,6 +18,7 @@ foreach(t ${GAZELAB_FUZZ_TARGETS})
   if(GAZELAB_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE gazelab_scenario)
+    target_compile_options(fuzz_${t} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     add_test(NAME fuzz.search_${t}
              COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh $<TARGET_FILE:fuzz_${t}> ${corpus}/${t}

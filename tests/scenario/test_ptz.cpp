@@ -1,13 +1,16 @@
 // The PTZ stereo rig (models/heads/ptz_stereo/) through its shipped scenarios, judged on the simulator's ground
 // truth: the paper's P loop around the identified plant settles at the type-0 level, the nose found within 4 px and
 // triangulated within 2% on frontal frames, a walking person kept in both cameras' views, the zoom holding the
-// face's size; and the same step through emulated VISCA cameras. Each behaviour has its switched-off twin.
+// face's size; and the same step through emulated VISCA cameras (the loop alone, on the truth tracker). Each behaviour
+// has its switched-off twin.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
+#include <vector>
 
 #include "scenario_trace.hpp"
 
@@ -40,8 +43,19 @@ void expect_type_zero_level(const test::ScenarioTrace& tr, double kc) {
   EXPECT_LT(span_of(tr["left_pan_pos"], from, end), 0.5);  // settled: still within half a degree
 }
 
+// The loop is studied here, not the vision: the truth tracker on 160x120 renders (the same 4:3 frame and field of
+// view as 640x480, 16 times fewer pixels). The shipped ptz_step, nose tracker and 640x480 cameras, holds the same
+// level in its expect: list (tests/sweep/test_shipped_suite.py runs it).
+const std::vector<std::string> loop_only = {"tracker={type: truth, every_camera: true}", "cameras.width=160",
+                                            "cameras.height=120"};
+
+std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
+  overrides.insert(overrides.end(), more.begin(), more.end());
+  return overrides;
+}
+
 TEST(Ptz, ThePaperLoopSettlesAtTheTypeZeroLevel) {
-  const auto tr = test::run_trace("ptz_step.yaml");
+  const auto tr = test::run_trace("ptz_step.yaml", loop_only);
   expect_type_zero_level(tr, 0.5);
   // The continuous-time and sampled-data intervals the controller computed for this loop.
   EXPECT_NEAR(tr["kc_lower"][0], -0.7311, 1e-4);
@@ -53,14 +67,14 @@ TEST(Ptz, TheSameStepThroughEmulatedViscaCamerasSettlesAtTheSameLevel) {
   // Every command as real VISCA bytes at 9600 baud to an emulated chain of two EVI-D70s whose decoded absolute moves
   // drive the identified plants. The line adds its own dead time (two cameras' moves and ACKs fill most of a
   // frame), so the loop rings longer: 45 s instead of 30.
-  const auto tr = test::run_trace("ptz_step.yaml", {"duration=45", "tracker.preset=best", "record.video=false"},
-                                  "ptz_emulated.yaml");
+  const auto tr =
+      test::run_trace("ptz_step.yaml", with(loop_only, {"duration=45", "record.video=false"}), "ptz_emulated.yaml");
   expect_type_zero_level(tr, 0.5);
 }
 
 TEST(Ptz, AGainAboveTheSampledBoundDoesNotSettle) {
   // The twin: Kc = 1.05 (inside the paper's continuous interval, outside this loop's) oscillates ever wider.
-  const auto tr = test::run_trace("ptz_step.yaml", {"controller.kc=1.05", "tracker={type: truth, every_camera: true}"});
+  const auto tr = test::run_trace("ptz_step.yaml", with(loop_only, {"controller.kc=1.05"}));
   const double early = span_of(tr["left_pan_pos"], tr.at(5.0), tr.at(11.4));
   const double late = span_of(tr["left_pan_pos"], tr.at(20.0), tr.at(26.4));
   EXPECT_GT(late, 1.2 * early) << early << " " << late;
