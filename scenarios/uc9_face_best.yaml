@@ -1,5 +1,6 @@
 # uc9_face (Sec. 5.4, Fig. 7 and 8 of Kim, Lau & Triesch) with the best preset's departures from the paper, each a
-# named option (uc9_pendulum_best.yaml says what each does): the tracker's sub-pixel read-out (tracker.subpixel;
+# named option (uc9_pendulum_best.yaml says what each does): the tracker's estimate and shape start
+# (tracker.estimate, tracker.shape_start), its sub-pixel read-out (tracker.subpixel;
 # while the skin-coloured distractor crosses in front, the region it merges with is set aside and the last offset
 # from eq. 2's estimate stands in), predictive pursuit (controller.predictive) and the neck's efference copy
 # (controller.neck_compensation). `gazelab replay RUN --tracker democratic` scores the read-out on its frames
@@ -16,7 +17,7 @@ latency: 0.02
 duration: 10
 controller_start: 1.0
 seed: 1
-tracker: {type: democratic, target: face, subpixel: true}
+tracker: {type: democratic, target: face, estimate: centroid, shape_start: whole, subpixel: true}
 controller:
   type: partitioned
   predictive: true       # see uc9_pendulum_best.yaml

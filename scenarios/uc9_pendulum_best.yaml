@@ -6,6 +6,9 @@
 # - controller.predictive: a Kalman filter per axis follows the ball's direction (the measured gaze plus the retinal
 #   error) and the eyes go where it will be lead_s ahead, in eq. 6's place. lead_s 0.06 s: the 20 ms latency, half
 #   the 33 ms frame and about 25 ms for the eye servo to make a frame's step (swept in the README);
+# - tracker.estimate: centroid (eq. 2's estimate the centroid of the result map's top 10%, not its argmax) and
+#   tracker.shape_start: whole (the shape template taken whole from an agreed, still patch, not blended in from an
+#   arbitrary one): DI's defaults, which the paper preset (uc9_step.yaml) sets back;
 # - controller.neck_compensation: the neck's efference copy;
 # - each eye its own tracker and its own pursuit (binocular: both_eyes, the paper's Sec. 4.2), since vergence on
 #   the disparity at the left image's centre acts only on a still target.
@@ -21,7 +24,7 @@ latency: 0.02
 duration: 10
 controller_start: 0.5
 seed: 1
-tracker: {type: democratic, target: ball, subpixel: true, eyes: both}
+tracker: {type: democratic, target: ball, estimate: centroid, shape_start: whole, subpixel: true, eyes: both}
 controller:
   type: partitioned
   predictive: true

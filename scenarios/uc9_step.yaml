@@ -1,7 +1,13 @@
-# Step response (Fig. 6 left of Kim, Lau & Triesch). The ball slides into place near the image edge, 75 px right
-# of centre at 160 px width, while the head holds still and the tracker bootstraps its cues on the motion; the
-# loop is switched on at controller_start (t = 1 s here, "t = 0" of the figure): the eye moves first, the neck
-# after it.
+# Step response (Fig. 6 left of Kim, Lau & Triesch), the paper preset: the paper as written. The ball slides into
+# place near the image edge, 75 px right of centre at 160 px width, while the head holds still and the tracker
+# bootstraps its cues on the motion; the loop is switched on at controller_start (t = 1 s here, "t = 0" of the
+# figure): the eye moves first, the neck after it, the eye turns back against the neck near the end of the move and
+# the visual error overshoots there. The paper's choices: the shape template blended in by eq. 5 from an arbitrary
+# start (tracker.shape_start), eq. 7 without the neck's efference copy (controller.neck_compensation), Table 2's
+# gains for all five loops (vergence 0.075 included: the defaults). One departure remains, the estimate (below).
+# uc9_step_best.yaml takes the best preset's departures. The field of view: the paper's 100 deg diagonal (4 mm lens) gives a
+# focal length of 83.9 px at 160x120, where its "+-80 px (+-35 deg)" would mean 114 px; the head keeps the lens it
+# names.
 head: uc9
 stimulus:
   type: step
@@ -15,24 +21,25 @@ latency: 0.02             # s of processing between a frame and its command
 duration: 6
 controller_start: 1.0
 seed: 1
-tracker: {type: democratic, target: ball}
+# eq. 2's bare argmax (estimate: argmax) loses the ball here 0.6 s after it comes to rest: a rendered ball at
+# rest leaves no difference image, and at the argmax (the motion cue's trailing edge) the shape cue earns no
+# reliability while it moves, so once motion fades colour alone (0.45) is under T. The centroid stays, a departure.
+tracker: {type: democratic, target: ball, estimate: centroid, shape_start: blend}
 controller:
   type: partitioned
   predictor: true
+  neck_compensation: false
   binocular: vergence
-  # Table 2, except vergence: its K_P = 0.075 (right-eye ticks per full-resolution pixel of disparity per frame)
-  # closes a 7 deg vergence error by 15% a frame; twice that converges within 10 frames without overshoot.
-  gains: {vergence: [0.15, 0.1]}
 rig: rigs/sim.yaml
 record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
-  - that: step_response.visual_error_px.settling_time <= 1.5
-    why: "the gaze settles within 1.5 s of switch-on (test_uc9_tracking.cpp); the 2% band here (1.5 px, 1 deg) is
-      the tighter test"
-  - that: step_response.visual_error_px.peak >= -5
-    why: "at most 5 px past the centre, the bound the paper tuned its eye gains to with the neck off; here the neck's
-      efference copy (neck_compensation, a departure from eq. 7) keeps it; the paper's own controller overshoots"
-  - that: step_response.eye_deviation_deg.peak <= -10
+  - that: step_response.visual_error_px.peak < -5
+    why: "the paper: \"There is an overshoot in the visual error at the end of the movement\": past the 5 px the
+      paper tuned its eye gains to with the neck off, as the neck's own motion carries the eye past the ball
+      (6.5 px; test_uc9_tracking.cpp; the efference copy of uc9_step_best removes it)"
+  - that: step_response.visual_error_px.settling_time <= 4
+    why: "and settles into the 2% band (1.5 px, 1 deg) within 4 s of switch-on (3.3 s)"
+  - that: gaze.eye_deviation_deg.peak <= -10
     why: "the eye moves first and far toward the ball on the right (negative pan): over 10 deg (test_uc9_tracking.cpp)"
   - that: step_response.eye_deviation_deg.y_final between -2 and 2
     why: "then comes back near the centre as the neck takes over: within 20% of that 10 deg (test_uc9_tracking.cpp)"

@@ -1,8 +1,9 @@
 # uc9_step (Fig. 6 left of Kim, Lau & Triesch) with the best preset's departures from the paper, each a named
-# option (uc9_pendulum_best.yaml says what each does): the tracker's sub-pixel read-out (tracker.subpixel),
+# option (uc9_pendulum_best.yaml says what each does): the tracker's estimate and shape start (tracker.estimate,
+# tracker.shape_start), its sub-pixel read-out (tracker.subpixel),
 # predictive pursuit (controller.predictive) and the neck's efference copy (controller.neck_compensation). The eye
 # goes to where the filter puts the ball at once instead of closing eq. 6's PD on the error: the gaze settles in
-# 0.52 s instead of 1.28 s (README).
+# 0.52 s instead of 3.3 s (uc9_step, the paper preset; 1.34 s with the efference copy alone; README).
 head: uc9
 stimulus:
   type: step
@@ -16,7 +17,7 @@ latency: 0.02             # s of processing between a frame and its command
 duration: 6
 controller_start: 1.0
 seed: 1
-tracker: {type: democratic, target: ball, subpixel: true}
+tracker: {type: democratic, target: ball, estimate: centroid, shape_start: whole, subpixel: true}
 controller:
   type: partitioned
   predictive: true       # see uc9_pendulum_best.yaml

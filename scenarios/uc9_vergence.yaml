@@ -1,6 +1,8 @@
 # Vergence (Sec. 4.2, Fig. 5 of Kim, Lau & Triesch): a ball 0.4 m in front of the left eye, which already fixates it
 # when the loop is switched on; the right eye starts parallel, 9 deg off the ball, and the Gabor-jet disparity
-# steers it onto the left eye's target.
+# steers it onto the left eye's target. The paper preset (see uc9_step.yaml): Table 2's K_P = 0.075 (right-eye ticks
+# per full-resolution pixel of disparity per frame) converges in "several frames"; twice it, within 10
+# (test_uc9_tracking.cpp).
 head: uc9
 stimulus:
   type: step
@@ -14,11 +16,14 @@ latency: 0.02
 duration: 2.5
 controller_start: 1.0
 seed: 1
-tracker: {type: democratic, target: ball}
+# eq. 2's bare argmax (estimate: argmax) loses the ball here 0.6 s after it comes to rest: a rendered ball at
+# rest leaves no difference image, and at the argmax (the motion cue's trailing edge) the shape cue earns no
+# reliability while it moves, so once motion fades colour alone (0.45) is under T. The centroid stays, a departure.
+tracker: {type: democratic, target: ball, estimate: centroid, shape_start: blend}
 controller:
   type: partitioned
+  neck_compensation: false
   binocular: vergence
-  gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
 rig: rigs/sim.yaml
 record: {video: true}
 # Not expected here: the scenario's point, the right eye converging on the ball within 10 frames
@@ -29,5 +34,5 @@ expect:
       test_uc9_tracking.cpp)"
   - that: -1.5 <= step_response.visual_error_px.y_final <= 1.5
     why: "and keeps it within 1 deg: the dead zone (2 px at 640, 0.5 px here) plus an eye tick (0.37 deg, 0.5 px)"
-  - that: step_response.eye_deviation_deg.peak between -1 and 1
+  - that: gaze.eye_deviation_deg.max_abs <= 1
     why: "the left eye, on the ball already, stays within 1 deg of where it was while the right eye converges"

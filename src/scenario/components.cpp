@@ -252,6 +252,21 @@ TrackerRegistry build_trackers() {
               "width", [](auto& o) -> int& { return o.d.width; }, 16.0, 4096.0)
           .doc("px",
                "tracking resolution: frames are resized to this width, the height keeping the camera's aspect ratio")
+          .choice(
+              "estimate", [](auto& o) -> DemocraticOptions::Estimate& { return o.d.estimate; },
+              std::vector<std::pair<std::string, DemocraticOptions::Estimate>>{
+                  {"argmax", DemocraticOptions::Estimate::argmax}, {"centroid", DemocraticOptions::Estimate::centroid}})
+          .doc("",
+               "eq. 2's estimate: argmax, the result map's maximum (the paper); centroid, the result-weighted centroid "
+               "of the region within 10% of it (a departure: the argmax lands on the edge of the cues' plateaus)")
+          .choice(
+              "shape_start", [](auto& o) -> DemocraticOptions::ShapeStart& { return o.d.shape_start; },
+              std::vector<std::pair<std::string, DemocraticOptions::ShapeStart>>{
+                  {"blend", DemocraticOptions::ShapeStart::blend}, {"whole", DemocraticOptions::ShapeStart::whole}})
+          .doc("",
+               "how the shape cue's arbitrary first template becomes the target's: blend, by eq. 5 from the first "
+               "detection (the paper); whole, replaced by an agreed patch once the target is held and still (a "
+               "departure: blending at alpha_cue takes longer than a target stays still)")
           .flag("subpixel", [](auto& o) -> bool& { return o.d.subpixel; })
           .doc("",
                "past the paper: the target reported is the centroid of the colour model's unblurred membership, at "

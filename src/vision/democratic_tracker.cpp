@@ -186,7 +186,7 @@ void DemocraticTracker::adapt_shape(const cv::Mat& gray, cv::Point at, bool dete
   if ((patch & cv::Rect(0, 0, gray.cols, gray.rows)) != patch) return;  // too near the border for a whole patch
   cv::Mat f;
   gray(patch).convertTo(f, CV_32F);
-  if (!shape_bootstrapped_) {
+  if (options_.shape_start == DemocraticOptions::ShapeStart::whole && !shape_bootstrapped_) {
     // Changed from the paper: the arbitrary first template is replaced whole by an agreed-on patch (and that
     // becomes the model it relaxes to). Blending in at alpha_cue = 0.05 from an arbitrary patch takes so many
     // frames that a target which stops moving is lost before the shape cue can take over from motion. The patch
@@ -316,23 +316,25 @@ Target DemocraticTracker::track(const Frame& frame) {
   }
   Target target;
   if (detected) {
-    // Changed from the paper's bare argmax: the estimate is the R-weighted centroid of the connected region
-    // around the maximum where R is within 10% of it. Colour and shape give plateaus as wide as the target, so
-    // the argmax alone lands on a plateau's edge wherever motion or prediction tip it (4 px off a 10 px ball).
-    cv::Mat top = result_ >= 0.9 * result_max_, labels;
-    cv::connectedComponents(top, labels, 8, CV_32S);
-    const int label = labels.at<int>(at);
-    double sw = 0, sx = 0, sy = 0;
-    const cv::Rect window = cv::Rect(at.x - 8, at.y - 8, 17, 17) & cv::Rect(0, 0, result_.cols, result_.rows);
-    for (int r = window.y; r < window.y + window.height; ++r)
-      for (int c = window.x; c < window.x + window.width; ++c) {
-        if (labels.at<int>(r, c) != label) continue;
-        const double w = result_.at<float>(r, c);
-        sw += w;
-        sx += w * c;
-        sy += w * r;
-      }
-    cv::Point2d estimate(sx / sw, sy / sw);
+    cv::Point2d estimate(at.x, at.y);
+    if (options_.estimate == DemocraticOptions::Estimate::centroid) {
+      // Changed from the paper's bare argmax (options: estimate): the R-weighted centroid of the connected region
+      // around the maximum where R is within 10% of it.
+      cv::Mat top = result_ >= 0.9 * result_max_, labels;
+      cv::connectedComponents(top, labels, 8, CV_32S);
+      const int label = labels.at<int>(at);
+      double sw = 0, sx = 0, sy = 0;
+      const cv::Rect window = cv::Rect(at.x - 8, at.y - 8, 17, 17) & cv::Rect(0, 0, result_.cols, result_.rows);
+      for (int r = window.y; r < window.y + window.height; ++r)
+        for (int c = window.x; c < window.x + window.width; ++c) {
+          if (labels.at<int>(r, c) != label) continue;
+          const double w = result_.at<float>(r, c);
+          sw += w;
+          sx += w * c;
+          sy += w * r;
+        }
+      estimate = {sx / sw, sy / sw};
+    }
     // Between the tracking image's pixels and the frame's (pixel centres at integers in both).
     const double scale_x = static_cast<double>(frame.image.cols) / options_.width;
     const double scale_y = static_cast<double>(frame.image.rows) / options_.height;

@@ -40,14 +40,23 @@ inline void check(bool ok, const std::string& what) {
   if (!ok) finding(what);
 }
 
-// A folder of this process's own, made once: $TMPDIR/gazelab-fuzz-PID.
+// A folder of this process's own, made once: $TMPDIR/gazelab-fuzz-PID, emptied first (one already there was left by
+// an earlier process that had this PID, and its files would stand in the way of this one's links) and removed when
+// the process exits normally.
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("gazelab-fuzz-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Scratch {
+    std::filesystem::path dir;
+    Scratch() : dir(std::filesystem::temp_directory_path() / ("gazelab-fuzz-" + std::to_string(getpid()))) {
+      std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.dir;
 }
 
 // scratch()/name holding the input's bytes (its folder made).

@@ -36,27 +36,71 @@ size_t settled(const ScenarioTrace& tr, size_t from) {
   return any_bad ? last_bad + 1 : from;
 }
 
-TEST(Uc9Step, EyeFirstThenNeckSettlesWithoutOvershoot) {
-  const ScenarioTrace tr = run_trace("uc9_step.yaml");
-  const size_t on = tr.at(tr.scenario.controller_start);
-  const size_t done = settled(tr, on);
-  ASSERT_LT(done, tr.size());
-  EXPECT_LE(tr["t"][done] - tr["t"][on], 1.5) << "settled at " << tr["t"][done];
-  // Overshoot of the visual error (the ball starts 75 px right of centre): at most 5 px past the centre.
-  double overshoot = 0;
+// The step's shape from switch-on (the ball 75 px right of the image centre, cx = 79.5): how far the visual error
+// overshoots past the centre (px), when the gaze settles (s after switch-on), the eye's pan at its peak, 0.2 s in and
+// at the end, the neck's 0.2 s in and at the end (deg), the gaze error at the end (deg), and the frames after the
+// eye's peak on which eye and neck turn in opposite directions (the paper's compensatory eye movement near the end
+// of the move).
+struct StepShape {
+  double overshoot_px = 0, settle_s = INFINITY, eye_peak = 0, eye_early = 0, neck_early = 0, eye_end = 0, neck_end = 0,
+         end_gaze_err_deg = INFINITY;
+  int counter_frames = 0;
+};
+
+StepShape step_shape(const ScenarioTrace& tr) {
+  StepShape s;
+  const size_t on = tr.at(tr.scenario.controller_start), done = settled(tr, on),
+               early = tr.at(tr.scenario.controller_start + 0.2);
+  if (done < tr.size()) s.settle_s = tr["t"][done] - tr["t"][on];
   const double cx = 79.5;
-  for (size_t k = on; k < tr.size(); ++k) overshoot = std::max(overshoot, cx - tr["left_truth_x"][k]);
-  EXPECT_LE(overshoot, 5.0);
-  // The eye moves first: within 0.2 s of switch-on it has moved more than the neck.
-  const size_t early = tr.at(tr.scenario.controller_start + 0.2);
-  EXPECT_GT(std::abs(tr["left_eye_pan_pos"][early]), 2.0 * std::abs(tr["neck_pan_pos"][early]));
-  // At the end the neck carries the gaze shift and the eye is back near centre.
-  double eye_peak = 0;
-  for (size_t k = on; k < tr.size(); ++k) eye_peak = std::max(eye_peak, std::abs(tr["left_eye_pan_pos"][k]));
-  const double eye = tr["left_eye_pan_pos"].back(), neck = tr["neck_pan_pos"].back();
-  EXPECT_GE(std::abs(neck), 0.8 * std::abs(eye + neck));
-  EXPECT_LE(std::abs(eye), 0.2 * eye_peak);
-  EXPECT_GT(eye_peak, 10.0);
+  size_t peak = on;
+  for (size_t k = on; k < tr.size(); ++k) {
+    s.overshoot_px = std::max(s.overshoot_px, cx - tr["left_truth_x"][k]);
+    if (std::abs(tr["left_eye_pan_pos"][k]) > s.eye_peak) s.eye_peak = std::abs(tr["left_eye_pan_pos"][k]), peak = k;
+  }
+  for (size_t k = peak + 1; k < tr.size(); ++k) {
+    const double eye = tr["left_eye_pan_pos"][k] - tr["left_eye_pan_pos"][k - 1];
+    const double neck = tr["neck_pan_pos"][k] - tr["neck_pan_pos"][k - 1];
+    s.counter_frames += eye * neck < 0;
+  }
+  s.eye_early = std::abs(tr["left_eye_pan_pos"][early]);
+  s.neck_early = std::abs(tr["neck_pan_pos"][early]);
+  s.eye_end = tr["left_eye_pan_pos"].back();
+  s.neck_end = tr["neck_pan_pos"].back();
+  s.end_gaze_err_deg = tr["left_gaze_err_deg"].back();
+  return s;
+}
+
+// What the paper's Fig. 6 left and its text show of any step: the eye moves first (within 0.2 s it has moved more
+// than twice the neck), and far (over 10 deg); at the end the neck carries the gaze shift (80% of it) and the eye is
+// back near centre (within 20% of its peak).
+void expect_eye_first_then_neck(const StepShape& s) {
+  EXPECT_GT(s.eye_early, 2.0 * s.neck_early);
+  EXPECT_GT(s.eye_peak, 10.0);
+  EXPECT_GE(std::abs(s.neck_end), 0.8 * std::abs(s.eye_end + s.neck_end));
+  EXPECT_LE(std::abs(s.eye_end), 0.2 * s.eye_peak);
+}
+
+// The paper's controller (uc9_step: eq. 7 without the efference copy, Table 2's gains): "Near the end of the
+// movement, the eye will move in the opposite direction of the neck movement ... There is an overshoot in the visual
+// error at the end of the movement." Over 5 px past the centre, the bound the paper tuned its eye gains to with the
+// neck off, which the neck's own motion then carries the eye past.
+TEST(Uc9Step, ThePapersControllerOvershootsAtTheEndOfTheMove) {
+  const StepShape s = step_shape(run_trace("uc9_step.yaml"));
+  expect_eye_first_then_neck(s);
+  EXPECT_GT(s.overshoot_px, 5.0);
+  EXPECT_GE(s.counter_frames, 10);
+  EXPECT_LT(s.end_gaze_err_deg, 1.5);  // and ends on the ball (it settles more slowly: 3.3 s in the 2% band)
+}
+
+// The twin, the best preset's departure: the neck's efference copy counter-rotates the eyes by each neck command, so
+// the neck's motion no longer carries the eye past the ball: at most 5 px of overshoot (issue 3's bound), settled
+// within 1.5 s.
+TEST(Uc9Step, TheEfferenceCopyRemovesTheOvershoot) {
+  const StepShape s = step_shape(run_trace("uc9_step.yaml", {"controller.neck_compensation=true"}));
+  expect_eye_first_then_neck(s);
+  EXPECT_LE(s.overshoot_px, 5.0);
+  EXPECT_LE(s.settle_s, 1.5);
 }
 
 TEST(Uc9Step, WithoutTheNeckTheEyeStaysDeviated) {
@@ -243,10 +287,10 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
 // the left eye looks, not at the ball itself. The bound on its gaze error, frame by frame, is the budget
 //   left eye's gaze error + one tracking pixel (the disparity's resolution: 0.68 deg at f = 83.9 px)
 //                         + half a tick of the right eye's pan servo (0.17 deg of its 0.33),
-// the pixel and the tick read from the head and the scenario. It must hold within 10 frames of switch-on (the paper's
-// "several frames") and at the end; the left eye must fixate (1 deg) at switch-on and still at the end (the dead zone
+// the pixel and the tick read from the head and the scenario. It must hold within `frames` frames of switch-on and
+// at the end; the left eye must fixate (1 deg) at switch-on and still at the end (the dead zone
 // plus an eye tick: see uc9_vergence.yaml), and the right one start off (5 deg).
-::testing::AssertionResult right_eye_converges(const ScenarioTrace& tr) {
+::testing::AssertionResult right_eye_converges(const ScenarioTrace& tr, size_t frames) {
   const HeadSpec& head = tr.scenario.head;
   const CameraSpec* right = nullptr;
   for (const auto& c : head.cameras)
@@ -264,10 +308,11 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   if (!(tr["right_gaze_err_deg"][on] > 5.0))
     return ::testing::AssertionFailure() << "the right eye starts on the ball: " << tr["right_gaze_err_deg"][on];
   size_t k = on;
-  while (k <= on + 10 && !within(k)) ++k;
-  if (k > on + 10)
-    return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"][on + 10] << " deg off after 10 "
-                                         << "frames, budget " << tr["left_gaze_err_deg"][on + 10] + slack;
+  while (k <= on + frames && !within(k)) ++k;
+  if (k > on + frames)
+    return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"][on + frames] << " deg off after "
+                                         << frames << " frames, budget "
+                                         << tr["left_gaze_err_deg"][on + frames] + slack;
   if (!(tr["left_gaze_err_deg"].back() < 1.0))
     return ::testing::AssertionFailure() << "the left eye lost the ball: " << tr["left_gaze_err_deg"].back();
   if (!within(tr.size() - 1))
@@ -275,13 +320,22 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
   return ::testing::AssertionSuccess();
 }
 
-TEST(Uc9Vergence, RightEyeConvergesWithinTenFramesOfLeftFixation) {
-  EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml")));
+// Fig. 5 with Table 2's K_P = 0.075 (uc9_vergence, the paper preset): "it ... currently needs several frames to make
+// the eyes converge": within 30 (1 s at 30 Hz).
+TEST(Uc9Vergence, WithTableTwosGainTheRightEyeConvergesInSeveralFrames) {
+  EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml"), 30));
 }
 
 // The twin: the same checks with the right eye conjugate with the left (vergence off).
 TEST(Uc9Vergence, WithoutVergenceTheRightEyeStaysOff) {
-  EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.binocular=none"})));
+  EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.binocular=none"}), 30));
+}
+
+// Past the paper: twice Table 2's K_P closes a 7 deg vergence error by 15% a frame, within 10 frames and without
+// overshoot; Table 2's own gain does not make it in 10.
+TEST(Uc9Vergence, TwiceTheGainConvergesWithinTenFrames) {
+  EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.gains.vergence=[0.15, 0.1]"}), 10));
+  EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml"), 10));
 }
 
 }  // namespace

@@ -70,6 +70,19 @@ TEST(DemocraticTracker, AStillDiscIsEstimatedAtItsCentre) {
   for (size_t k = 10; k < run.still.size(); ++k) EXPECT_LT(error(run.still[k], stop), 0.5) << "still frame " << k;
 }
 
+// The twin, the paper's eq. 2 as printed (estimate: argmax): on the same still frames the maximum is a pixel of the
+// plateau, never within half a pixel of the centre (or the disc is lost once it stops).
+TEST(DemocraticTracker, TheBareArgmaxOfAStillDiscIsOffItsCentre) {
+  DemocraticOptions o;
+  o.estimate = DemocraticOptions::Estimate::argmax;
+  DemocraticTracker di(o);
+  cv::Point2d stop;
+  const Track run = move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  int close = 0;
+  for (size_t k = 10; k < run.still.size(); ++k) close += run.still[k].valid && error(run.still[k], stop) < 0.5;
+  EXPECT_EQ(close, 0);
+}
+
 // While it moves, the motion cue finds it from the first difference on, and the estimate stays on the disc.
 TEST(DemocraticTracker, AMovingDiscIsFoundByMotionAndHeldOnTheDisc) {
   DemocraticTracker di;
@@ -141,6 +154,20 @@ TEST(DemocraticTracker, ShapeTemplateIsTakenOnTheTargetAndFindsIt) {
   cv::minMaxLoc(di.saliency(DemocraticTracker::shape), nullptr, nullptr, nullptr, &at);
   EXPECT_LE(std::hypot(at.x - stop.x, at.y - stop.y), 1.0) << "peak at " << at << " for " << stop;
   EXPECT_GT(di.reliability(DemocraticTracker::shape), 0.1) << "the shape cue earned a say";
+}
+
+// The twin, the paper's eq. 5 from the arbitrary first template (shape_start: blend): after the same 50 frames the
+// template is still part the image centre's, and the shape cue has not earned the say it earns above.
+TEST(DemocraticTracker, ABlendedInTemplateHasNotYetFoundTheDisc) {
+  DemocraticOptions o;
+  o.shape_start = DemocraticOptions::ShapeStart::blend;
+  DemocraticTracker di(o);
+  cv::Point2d stop;
+  move_then_hold(di, 1, {40.25, 60.5}, &stop);
+  cv::Point at;
+  cv::minMaxLoc(di.saliency(DemocraticTracker::shape), nullptr, nullptr, nullptr, &at);
+  EXPECT_FALSE(std::hypot(at.x - stop.x, at.y - stop.y) <= 1.0 && di.reliability(DemocraticTracker::shape) > 0.1)
+      << "peak at " << at << " for " << stop << ", reliability " << di.reliability(DemocraticTracker::shape);
 }
 
 namespace {

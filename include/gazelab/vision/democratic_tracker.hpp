@@ -34,6 +34,18 @@ struct DemocraticOptions {
   std::array<double, 4> initial_reliability{0.55, 0.45, 0.0, 0.0};  // motion, colour, shape, prediction
   std::array<bool, 4> disabled{false, false, false, false};         // switched-off cues keep reliability 0
   ColorPrior color;
+  // The estimate eq. 2 gives: argmax, the result map's maximum itself (the paper); or centroid (a departure), the
+  // result-weighted centroid of the connected region around the maximum where the map is within 10% of it (within
+  // 8 tracking px). Colour and shape give plateaus as wide as the target, so the bare argmax lands on a plateau's
+  // edge wherever motion or prediction tip it (4 px off a 10 px ball).
+  enum class Estimate { argmax, centroid };
+  Estimate estimate = Estimate::centroid;
+  // How the shape cue's arbitrary first template (the image centre) becomes the target's: blend, by eq. 5 at
+  // alpha_cue from the first detection on, as every other model (the paper); or whole (a departure), replaced at
+  // once by a patch the other cues agree on, taken once the target has been held for 5 frames and has nearly
+  // stopped (moved at most 0.5 px in the last frame), which then is the model it relaxes back to.
+  enum class ShapeStart { blend, whole };
+  ShapeStart shape_start = ShapeStart::whole;
   // Past the paper (the best preset): a sub-pixel read-out. The target reported is the centroid of the colour
   // model's unblurred membership at the frame's own resolution, over the region connected to eq. 2's estimate
   // within refine_radius (tracking pixels, the half-width of a square window: a target wider than the window has
