@@ -18,7 +18,8 @@ option(GAZELAB_COVERAGE "Count executed lines and branches with gcov (gcc: the c
 # The test programs' own code (the test bodies, the fuzz harnesses) is not what the suite measures, and is cold; the
 # coverage and asan presets compile it with less optimisation (these options come after the build type's), which
 # takes a third to a half off each test file's compile. The libraries and the gazelab binary keep the build type's.
-set(GAZELAB_TEST_OPTIMIZE "" CACHE STRING "compile options for the test programs' own code, e.g. -O1 (default: the build type's)")
+# Several options go as a ;-list (-O1;-g).
+set(GAZELAB_TEST_OPTIMIZE "" CACHE STRING "compile options for the test programs' own code (a ;-list, e.g. -O1)")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAZELAB_SANITIZE)

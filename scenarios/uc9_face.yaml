@@ -18,7 +18,7 @@ controller:
   type: partitioned
   predictor: true
   binocular: vergence
-  gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
+  gains: {vergence: [0.15, 0.1]}   # twice Table 2's K_P: see uc9_vergence.yaml
 rig: rigs/sim.yaml
 record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:

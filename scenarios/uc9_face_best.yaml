@@ -1,6 +1,6 @@
 # uc9_face (Sec. 5.4, Fig. 7 and 8 of Kim, Lau & Triesch) with the best preset's departures from the paper, each a
-# named option (uc9_pendulum_best.yaml says what each does): the tracker's estimate and shape start
-# (tracker.estimate, tracker.shape_start), its sub-pixel read-out (tracker.subpixel;
+# named option (uc9_pendulum_best.yaml says what each does): the tracker's whole-template shape start
+# (tracker.shape_start), its sub-pixel read-out (tracker.subpixel;
 # while the skin-coloured distractor crosses in front, the region it merges with is set aside and the last offset
 # from eq. 2's estimate stands in), predictive pursuit (controller.predictive) and the neck's efference copy
 # (controller.neck_compensation). `gazelab replay RUN --tracker democratic` scores the read-out on its frames
@@ -26,7 +26,7 @@ controller:
   pursuit_noise_px: 0.2
   neck_compensation: true
   binocular: vergence
-  gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
+  gains: {vergence: [0.15, 0.1]}   # twice Table 2's K_P: see uc9_vergence.yaml
 rig: rigs/sim.yaml
 record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:

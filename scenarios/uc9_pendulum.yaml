@@ -18,7 +18,7 @@ controller:
   type: partitioned
   predictor: true
   binocular: vergence
-  gains: {vergence: [0.15, 0.1]}   # see uc9_step.yaml
+  gains: {vergence: [0.15, 0.1]}   # twice Table 2's K_P: see uc9_vergence.yaml
 rig: rigs/sim.yaml
 record: {video: true}  # frames (PNG, for gazelab replay) on request: --set record.frames=true
 expect:
@@ -31,9 +31,9 @@ expect:
     why: "the eye moves to reduce the visual error (the paper): below a still head's, the swing's RMS
       (25.5 deg / sqrt(2) = 18 deg)"
   # Pursuit, bounded from the step response rather than from this run: the same loop and gains settle a step
-  # within 1.5 s (uc9_step.yaml). As a first-order loop that is a time constant of at most 1.5 / 4 = 0.375 s, which
-  # at this swing's 0.5 Hz (w tau <= 1.18) follows with gain >= 1 / sqrt(1 + 1.18^2) = 0.65 and lags by at most
-  # atan(1.18) = 50 deg, plus 10 deg for the loop's dead time (20 ms latency and a 33 ms frame), leaving a retinal
+  # within 1.5 s (uc9_step.yaml with its efference copy on: Uc9Step.TheEfferenceCopyRemovesTheOvershoot). As a
+  # first-order loop that is a time constant of at most 1.5 / 4 = 0.375 s, which at this swing's 0.5 Hz
+  # (w tau <= 1.18) follows with gain >= 1 / sqrt(1 + 1.18^2) = 0.65 and lags by at most atan(1.18) = 50 deg, plus 10 deg for the loop's dead time (20 ms latency and a 33 ms frame), leaving a retinal
   # error of at most 1.18 / sqrt(1 + 1.18^2) = 0.76 of the swing's 18 deg RMS, 13.7 deg.
   - that: oscillation.gain >= 0.64
     why: "pursuit: the gaze follows at least 0.65 of the swing (see above); an eye loop at a quarter of Table 2's

@@ -8,7 +8,8 @@
 #   the 33 ms frame and about 25 ms for the eye servo to make a frame's step (swept in the README);
 # - tracker.estimate: centroid (eq. 2's estimate the centroid of the result map's top 10%, not its argmax) and
 #   tracker.shape_start: whole (the shape template taken whole from an agreed, still patch, not blended in from an
-#   arbitrary one): DI's defaults, which the paper preset (uc9_step.yaml) sets back;
+#   arbitrary one): DI's defaults. The paper preset (uc9_step.yaml) sets the shape start back to blend and keeps the
+#   centroid, since the bare argmax loses the ball once it rests;
 # - controller.neck_compensation: the neck's efference copy;
 # - each eye its own tracker and its own pursuit (binocular: both_eyes, the paper's Sec. 4.2), since vergence on
 #   the disparity at the left image's centre acts only on a still target.

@@ -5,9 +5,9 @@
 # the visual error overshoots there. The paper's choices: the shape template blended in by eq. 5 from an arbitrary
 # start (tracker.shape_start), eq. 7 without the neck's efference copy (controller.neck_compensation), Table 2's
 # gains for all five loops (vergence 0.075 included: the defaults). One departure remains, the estimate (below).
-# uc9_step_best.yaml takes the best preset's departures. The field of view: the paper's 100 deg diagonal (4 mm lens) gives a
-# focal length of 83.9 px at 160x120, where its "+-80 px (+-35 deg)" would mean 114 px; the head keeps the lens it
-# names.
+# uc9_step_best.yaml takes the best preset's departures. The field of view: the paper's 100 deg diagonal (4 mm lens)
+# gives a focal length of 83.9 px at 160x120, where its "+-80 px (+-35 deg)" would mean 114 px; the head keeps the
+# lens it names.
 head: uc9
 stimulus:
   type: step

@@ -1,6 +1,6 @@
 # uc9_step (Fig. 6 left of Kim, Lau & Triesch) with the best preset's departures from the paper, each a named
-# option (uc9_pendulum_best.yaml says what each does): the tracker's estimate and shape start (tracker.estimate,
-# tracker.shape_start), its sub-pixel read-out (tracker.subpixel),
+# option (uc9_pendulum_best.yaml says what each does): the tracker's whole-template shape start
+# (tracker.shape_start), its sub-pixel read-out (tracker.subpixel),
 # predictive pursuit (controller.predictive) and the neck's efference copy (controller.neck_compensation). The eye
 # goes to where the filter puts the ball at once instead of closing eq. 6's PD on the error: the gaze settles in
 # 0.52 s instead of 3.3 s (uc9_step, the paper preset; 1.34 s with the efference copy alone; README).
@@ -37,7 +37,7 @@ expect:
   - that: tracking.precision_2px >= 0.9
     why: "the sub-pixel read-out: within 2 px of the ball's centre on 90% of frames (issue 11)"
   - that: step_response.visual_error_px.settling_time <= 1.5
-    why: "the gaze settles within 1.5 s of switch-on, as in uc9_step.yaml"
+    why: "the gaze settles within 1.5 s of switch-on, as uc9_step does with the efference copy alone"
   - that: step_response.visual_error_px.peak >= -5
     why: "at most 5 px past the centre: the neck's efference copy keeps the eye from overshooting (uc9_step.yaml)"
   - that: step_response.neck_deviation_deg.y_final <= -30

@@ -26,8 +26,8 @@ controller:
   binocular: vergence
 rig: rigs/sim.yaml
 record: {video: true}
-# Not expected here: the scenario's point, the right eye converging on the ball within 10 frames
-# (test_uc9_tracking.cpp checks right_gaze_err_deg), has no figure in metrics.json.
+# Not expected here: the scenario's point, the right eye converging on the ball within 30 frames (10 at twice the
+# gain; test_uc9_tracking.cpp checks right_gaze_err_deg), has no figure in metrics.json.
 expect:
   - that: -1.5 <= step_response.visual_error_px.y_initial <= 1.5
     why: "the left eye already fixates the ball at switch-on: within 1 deg (1.5 px at f = 83.9 px;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it (.ci/run runs exactly this):
-#   1. scripts/setup.sh (packages), then the coverage preset (build-cov/: the release flags plus gcc's gcov
-#      counters) and every test on it: ctest --preset coverage; then scripts/coverage.sh prints each module's line
-#      and branch coverage from those counters and fails when a module is under 85% of its lines;
+#   1. scripts/setup.sh (packages), then the coverage preset (build-cov/: -O2, the test programs' own code -O1,
+#      plus gcc's gcov counters) and every test on it: ctest --preset coverage; then scripts/coverage.sh prints
+#      each module's line and branch coverage from those counters and fails when a module is under 85% of its lines;
 #   2. the asan preset (clang-14, ASan + UBSan, libFuzzer instrumentation, build-asan/): the unit, hardware and
 #      fuzz-replay suites under the sanitizers (ctest --preset asan), then each libFuzzer target searching for
 #      GAZELAB_FUZZ_SECONDS (default 20) from its kept corpus (ctest --preset fuzz).

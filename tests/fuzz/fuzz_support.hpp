@@ -47,7 +47,8 @@ inline const std::filesystem::path& scratch() {
   struct Scratch {
     std::filesystem::path dir;
     Scratch() : dir(std::filesystem::temp_directory_path() / ("gazelab-fuzz-" + std::to_string(getpid()))) {
-      std::filesystem::remove_all(dir);
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
       std::filesystem::create_directories(dir);
     }
     ~Scratch() {

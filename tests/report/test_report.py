@@ -101,7 +101,8 @@ class Report(unittest.TestCase):
                 self.assertIn("tracking", metrics)
                 if name == "uc9_pendulum":
                     self.assertIn("oscillation", metrics)
-                    # The scenario's own pursuit bound, derived there from the step response (uc9_pendulum.yaml).
+                    # The scenario's own pursuit bound, derived there from the step response with the efference
+                    # copy (uc9_pendulum.yaml).
                     self.assertGreaterEqual(metrics["oscillation"]["gain"], 0.64)
                 checked = 0
                 for key, cells in page.cells.items():

@@ -74,7 +74,9 @@ StepShape step_shape(const ScenarioTrace& tr) {
 // What the paper's Fig. 6 left and its text show of any step: the eye moves first (within 0.2 s it has moved more
 // than twice the neck), and far (over 10 deg); at the end the neck carries the gaze shift (80% of it) and the eye is
 // back near centre (within 20% of its peak).
+// Near the end the eye turns back against the neck, on at least 10 frames after its peak.
 void expect_eye_first_then_neck(const StepShape& s) {
+  EXPECT_GE(s.counter_frames, 10);
   EXPECT_GT(s.eye_early, 2.0 * s.neck_early);
   EXPECT_GT(s.eye_peak, 10.0);
   EXPECT_GE(std::abs(s.neck_end), 0.8 * std::abs(s.eye_end + s.neck_end));
@@ -89,7 +91,6 @@ TEST(Uc9Step, ThePapersControllerOvershootsAtTheEndOfTheMove) {
   const StepShape s = step_shape(run_trace("uc9_step.yaml"));
   expect_eye_first_then_neck(s);
   EXPECT_GT(s.overshoot_px, 5.0);
-  EXPECT_GE(s.counter_frames, 10);
   EXPECT_LT(s.end_gaze_err_deg, 1.5);  // and ends on the ball (it settles more slowly: 3.3 s in the 2% band)
 }
 
@@ -101,6 +102,16 @@ TEST(Uc9Step, TheEfferenceCopyRemovesTheOvershoot) {
   expect_eye_first_then_neck(s);
   EXPECT_LE(s.overshoot_px, 5.0);
   EXPECT_LE(s.settle_s, 1.5);
+}
+
+// Why uc9_step keeps eq. 2's centroid (a departure): with the bare argmax the tracker loses the ball once it comes to
+// rest, before switch-on (a rendered ball at rest leaves no difference image, and at the argmax, on the motion cue's
+// trailing edge, the shape cue earns no reliability while it moves): no estimate over the last second, and the head
+// never turns to it. The paper preset's test above, with the centroid, ends on the ball.
+TEST(Uc9Step, WithTheBareArgmaxTheRestingBallIsLost) {
+  const ScenarioTrace tr = run_trace("uc9_step.yaml", {"tracker.estimate=argmax"});
+  for (size_t k = tr.at(tr["t"].back() - 1.0); k < tr.size(); ++k) ASSERT_TRUE(std::isnan(tr["left_est_x"][k])) << k;
+  EXPECT_GT(tr["left_gaze_err_deg"].back(), 1.5);
 }
 
 TEST(Uc9Step, WithoutTheNeckTheEyeStaysDeviated) {
@@ -321,9 +332,11 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
 }
 
 // Fig. 5 with Table 2's K_P = 0.075 (uc9_vergence, the paper preset): "it ... currently needs several frames to make
-// the eyes converge": within 30 (1 s at 30 Hz).
+// the eyes converge": within 30 (1 s at 30 Hz), not within 10.
 TEST(Uc9Vergence, WithTableTwosGainTheRightEyeConvergesInSeveralFrames) {
-  EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml"), 30));
+  const ScenarioTrace tr = run_trace("uc9_vergence.yaml");
+  EXPECT_TRUE(right_eye_converges(tr, 30));
+  EXPECT_FALSE(right_eye_converges(tr, 10));
 }
 
 // The twin: the same checks with the right eye conjugate with the left (vergence off).
@@ -331,11 +344,10 @@ TEST(Uc9Vergence, WithoutVergenceTheRightEyeStaysOff) {
   EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.binocular=none"}), 30));
 }
 
-// Past the paper: twice Table 2's K_P closes a 7 deg vergence error by 15% a frame, within 10 frames and without
-// overshoot; Table 2's own gain does not make it in 10.
+// Past the paper: twice Table 2's K_P closes the vergence error (9 deg at the start) by 15% a frame, within 10 frames
+// and without overshoot; Table 2's own gain does not make it in 10 (the test above).
 TEST(Uc9Vergence, TwiceTheGainConvergesWithinTenFrames) {
   EXPECT_TRUE(right_eye_converges(run_trace("uc9_vergence.yaml", {"controller.gains.vergence=[0.15, 0.1]"}), 10));
-  EXPECT_FALSE(right_eye_converges(run_trace("uc9_vergence.yaml"), 10));
 }
 
 }  // namespace

@@ -70,17 +70,17 @@ TEST(DemocraticTracker, AStillDiscIsEstimatedAtItsCentre) {
   for (size_t k = 10; k < run.still.size(); ++k) EXPECT_LT(error(run.still[k], stop), 0.5) << "still frame " << k;
 }
 
-// The twin, the paper's eq. 2 as printed (estimate: argmax): on the same still frames the maximum is a pixel of the
-// plateau, never within half a pixel of the centre (or the disc is lost once it stops).
+// The twin, the paper's eq. 2 as printed (estimate: argmax): on the same still frames the maximum is the plateau's
+// first pixel, over 2 px off the centre on most of them (or the disc is lost once it stops).
 TEST(DemocraticTracker, TheBareArgmaxOfAStillDiscIsOffItsCentre) {
   DemocraticOptions o;
   o.estimate = DemocraticOptions::Estimate::argmax;
   DemocraticTracker di(o);
   cv::Point2d stop;
   const Track run = move_then_hold(di, 1, {40.25, 60.5}, &stop);
-  int close = 0;
-  for (size_t k = 10; k < run.still.size(); ++k) close += run.still[k].valid && error(run.still[k], stop) < 0.5;
-  EXPECT_EQ(close, 0);
+  int off = 0;
+  for (size_t k = 10; k < run.still.size(); ++k) off += !run.still[k].valid || error(run.still[k], stop) > 2.0;
+  EXPECT_GE(off, 0.8 * (run.still.size() - 10));
 }
 
 // While it moves, the motion cue finds it from the first difference on, and the estimate stays on the disc.
