@@ -170,6 +170,7 @@ TrackerRegistry build_trackers() {
       [](const TruthTrackerOptions& o, const TrackerContext& ctx) {
         return std::make_unique<TruthTracker>(o, ctx.seed + ctx.camera);
       });
+  using DO = DemocraticOptions;
   r.add<DemocraticChoice>(
       "democratic", "Democratic Integration: motion, colour, shape and prediction cues", {},
       Schema<DemocraticChoice>()
@@ -253,16 +254,16 @@ TrackerRegistry build_trackers() {
           .doc("px",
                "tracking resolution: frames are resized to this width, the height keeping the camera's aspect ratio")
           .choice(
-              "estimate", [](auto& o) -> DemocraticOptions::Estimate& { return o.d.estimate; },
-              std::vector<std::pair<std::string, DemocraticOptions::Estimate>>{
-                  {"argmax", DemocraticOptions::Estimate::argmax}, {"centroid", DemocraticOptions::Estimate::centroid}})
+              "estimate", [](auto& o) -> DO::Estimate& { return o.d.estimate; },
+              std::vector<std::pair<std::string, DO::Estimate>>{{"argmax", DO::Estimate::argmax},
+                                                                {"centroid", DO::Estimate::centroid}})
           .doc("",
                "eq. 2's estimate: argmax, the result map's maximum (the paper); centroid, the result-weighted centroid "
                "of the region within 10% of it (a departure: the argmax lands on the edge of the cues' plateaus)")
           .choice(
-              "shape_start", [](auto& o) -> DemocraticOptions::ShapeStart& { return o.d.shape_start; },
-              std::vector<std::pair<std::string, DemocraticOptions::ShapeStart>>{
-                  {"blend", DemocraticOptions::ShapeStart::blend}, {"whole", DemocraticOptions::ShapeStart::whole}})
+              "shape_start", [](auto& o) -> DO::ShapeStart& { return o.d.shape_start; },
+              std::vector<std::pair<std::string, DO::ShapeStart>>{{"blend", DO::ShapeStart::blend},
+                                                                  {"whole", DO::ShapeStart::whole}})
           .doc("",
                "how the shape cue's arbitrary first template becomes the target's: blend, by eq. 5 from the first "
                "detection (the paper); whole, replaced by an agreed patch once the target is held and still (a "

@@ -139,11 +139,9 @@ TEST(Ptz, BothCamerasKeepAWalkingPersonsNoseInView) {
 
 TEST(Ptz, WithoutControlTheWalkingPersonLeavesTheView) {
   // The twin: the cameras hold still while the person walks.
-  // Whether the nose is in view is the ground truth's to say: no tracker needed, and no image either. The truth is
-  // projected through the same field of view at any size, so the cameras render at 160x120 (the same 4:3 frame as
-  // 640x480, 16 times fewer pixels: 40 s instead of 160 s).
-  const auto tr = test::run_trace("ptz_person_50.yaml", {"controller=none", "tracker={type: truth, every_camera: true}",
-                                                         "cameras.width=160", "cameras.height=120"});
+  // Whether the nose is in view is the ground truth's to say: no tracker needed, and no image either (loop_only: the
+  // truth at 160x120, 40 s instead of 160 s).
+  const auto tr = test::run_trace("ptz_person_50.yaml", with(loop_only, {"controller=none"}));
   EXPECT_LT(in_both_views(tr), 0.9);
 }
 
