@@ -80,6 +80,11 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
 
 namespace {
 
+// Said (and flushed) as the move starts: the line is open and the joint on its way (what a script waits for).
+void moving(std::ostream& out, const JointName& joint, double from, double to) {
+  out << joint << ": moving from " << rad2deg(from) << " deg to " << rad2deg(to) << " deg" << std::endl;
+}
+
 // A velocity-mode joint (a Dynamixel bus) is steered onto the angle by its encoder: a rate proportional to the error
 // (4 /s, at least 2 deg/s so that it never rounds to no motion, at most the URDF's speed), zero once within
 // a tenth of a degree (or one encoder tick).
@@ -92,6 +97,7 @@ bool jog_by_rate(SafeActuators& safe, const JointName& joint, double target, dou
     throw std::invalid_argument("the backend reads no position for " + joint);
   };
   double q = measured();
+  moving(out, joint, q, reachable);
   const double deadline = clock() + std::abs(reachable - q) / vmax + 3.0;
   const double tolerance = std::max(tick, deg2rad(0.1));
   while (std::abs(reachable - q) > tolerance) {
@@ -149,6 +155,7 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
   }
   // The ramp takes distance / speed; past that and a margin something is wrong, and the joint is stopped.
   const double deadline = std::abs(reachable - safe.sent(joint)) / limits.at(joint).velocity + 2.0;
+  moving(out, joint, safe.sent(joint), reachable);
   while (std::abs(safe.sent(joint) - reachable) > 1e-9) {
     if ((interrupt && interrupt->load()) || clock() > deadline) {
       safe.stop();

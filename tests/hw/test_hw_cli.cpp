@@ -137,9 +137,12 @@ TEST(HwCli, AnInterruptedJogStopsTheJointWithinASecond) {
     const pid_t pid = spawn({.argv = {GAZELAB_BINARY, "hw", "jog", "--rig", rig, "--joint", "yaw", "--deg", "110"},
                              .env = {},
                              .output = log});
-    // From -92 deg to 110 at 90 deg/s at most: over two seconds. After 0.7 s it is on its way.
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    // From -92 deg to 110 at 90 deg/s at most: over two seconds. Once it says it is moving (however long a loaded
+    // machine takes to start it) and 0.3 s later, it is on its way.
     int status = -1;
+    for (int i = 0; i < 300 && test::read_file(log).find("yaw: moving from") == std::string::npos; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     EXPECT_FALSE(poll_exit(pid, status)) << "the jog ended before it could be interrupted";
     const auto sent = std::chrono::steady_clock::now();
     if (signal) kill(pid, signal);

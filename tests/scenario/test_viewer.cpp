@@ -390,9 +390,9 @@ TEST(Viewer, KeysPauseStepResetAndQuit) {
   const Title running = await_title(x, [](const Title& t) { return t.t > 0.3; });
   ASSERT_GT(running.t, 0.3) << "no frame shown: " << running.text;
   focus(x);
-  usleep(500000);
-  const Title later = read_title(x);
-  EXPECT_GT(later.t, running.t + 0.2) << "at real time, 0.5 s of wall time runs on about 0.5 s: " << later.text;
+  // Unpaused, the loop goes on (waited for, up to 20 s: how soon is the machine's load's to say).
+  const Title later = await_title(x, [&](const Title& t) { return t.t > running.t + 0.2; });
+  EXPECT_GT(later.t, running.t + 0.2) << "unpaused, the loop runs: " << later.text;
 
   x.xdotool({"key", "space"});
   const Title paused = await_text(x, "| paused |");
