@@ -37,8 +37,8 @@ if(GAZELAB_COVERAGE)
     message(FATAL_ERROR "GAZELAB_COVERAGE counts with gcc's gcov (gcovr reads it): use the coverage preset")
   endif()
   # Optimised code plus counters (the coverage preset: -O2, which compiles a quarter faster than the release -O3; the
-  # suite's time goes mostly to OpenCV, Mesa and MuJoCo, though Eigen's root-finding in the two 1 kHz
-  # DelayStability tests runs about 2.5 times slower); each process merges its counts into the
+  # suite's time goes mostly to OpenCV, Mesa and MuJoCo; src/CMakeLists.txt keeps -O3 for the one file whose Eigen
+  # arithmetic it slows); each process merges its counts into the
   # .gcda files under build-cov/ when it exits. Single-threaded counter updates: gcc can then keep a loop's counter
   # in a register, where atomic updates made the delay-stability arithmetic 17x slower (282 s for a 16 s test).
   # Threads racing on one counter may lose increments, but every write is at least 1, so what is covered and what

@@ -27,6 +27,12 @@ add_library(gazelab_control control/script_controller.cpp control/partitioned_co
   control/centring_controller.cpp control/sensorimotor_controller.cpp control/sensorimotor_learning.cpp
   control/ptz_controller.cpp control/delay_stability.cpp)
 target_link_libraries(gazelab_control PUBLIC gazelab_core gazelab_vision opencv_video nlohmann_json::nlohmann_json)
+if(GAZELAB_COVERAGE)
+  # The sampled-data interval's dense Schur steps (a 482-degree polynomial at 1 kHz) keep the release -O3 under the
+  # coverage preset's -O2: gcc vectorises their loops only at -O3, and the two 1 kHz DelayStability tests ran about
+  # 2.5 times slower without it.
+  set_source_files_properties(control/delay_stability.cpp PROPERTIES COMPILE_OPTIONS -O3)
+endif()
 
 add_library(gazelab_hw hw/urdf_limits.cpp hw/byte_transport.cpp hw/servo_protocols.cpp hw/dynamixel.cpp hw/visca.cpp hw/serial_backends.cpp
   hw/safe_actuators.cpp hw/video_cameras.cpp hw/line_faults.cpp)

@@ -1,13 +1,28 @@
 include(GoogleTest)
 
-# One GoogleTest executable per file; label says which suite (unit, scenario) it belongs to.
-function(gazelab_test name label)
-  add_executable(${name} ${name}.cpp)
+# What every GoogleTest program is built with: the scenario layer, gtest's main, the tests' helpers, the test code's
+# own optimisation (GAZELAB_TEST_OPTIMIZE) and where the binary and the test data are.
+function(gazelab_test_target name)
   target_link_libraries(${name} PRIVATE gazelab_scenario GTest::gtest_main ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
   target_compile_definitions(${name} PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
                                              GAZELAB_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  if(NOT name STREQUAL "gazelab_test_pch")
+    target_precompile_headers(${name} REUSE_FROM gazelab_test_pch)
+  endif()
+endfunction()
+
+# The headers nearly every test parses (gtest, Eigen, json, OpenCV core, the scenario layer: test_pch.hpp), compiled
+# once here and reused by each program below (the same flags, so the compilers accept it): 1-3 s less per test file.
+add_library(gazelab_test_pch OBJECT test_pch.cpp)
+gazelab_test_target(gazelab_test_pch)
+target_precompile_headers(gazelab_test_pch PRIVATE test_pch.hpp)
+
+# One GoogleTest executable per file; label says which suite (unit, scenario) it belongs to.
+function(gazelab_test name label)
+  add_executable(${name} ${name}.cpp)
+  gazelab_test_target(${name} ${ARGN})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 

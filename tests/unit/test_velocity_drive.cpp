@@ -14,7 +14,7 @@ namespace gazelab {
 namespace {
 
 const HeadSpec& dc_head() {
-  static const HeadSpec h = load_head(std::string(GAZELAB_TEST_DATA) + "/dc_head");
+  static const HeadSpec h = load_head(std::filesystem::path(GAZELAB_TEST_DATA) / "dc_head");
   return h;
 }
 
