@@ -4,7 +4,8 @@
 # round trip late); the processing latency is 0.08 s (two frames: face, nose and triangulation). A position camera
 # has no plant input to set, so the paper preset's P law moves it by Kc of the error from where it is (law: auto
 # -> increment). The report draws the reference (the nose's direction) against pan and tilt (Fig. 6) and gives
-# the share of frames with the nose in view and each camera's lag.
+# the share of frames with the nose in view and each camera's lag. sweeps/ptz_person_speeds.yaml runs it at the
+# paper's three speeds, 30, 50 and 70 deg/s.
 name: ptz_person_50
 head: ptz_stereo
 actuator_override: {axes: [pan, tilt], model: visca, speed_deg_s: 50}

@@ -319,7 +319,9 @@ int main(int argc, char** argv) {
                   << plan.scenario.string() << ")\n";
         for (const auto& p : plan.points) {
           std::cout << "  " << p.name;
-          for (const auto& [k, v] : p.values) std::cout << "  " << k << "=" << v;
+          // Its axis values, then the keys that follow them.
+          const auto sets = plan.overrides(p);
+          for (size_t i = plan.sets.size(); i < sets.size(); ++i) std::cout << "  " << sets[i];
           std::cout << "\n";
         }
         return 0;

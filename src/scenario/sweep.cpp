@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -96,6 +97,12 @@ std::string text_hash(const fs::path& file) {
   return buf;
 }
 
+std::string value_of(const SweepPoint& p, const std::string& axis) {
+  for (const auto& [k, v] : p.values)
+    if (k == axis) return v;
+  return "";
+}
+
 json plan(const Sweep& s) {
   json points = json::array();
   for (const auto& p : s.points) {
@@ -108,6 +115,7 @@ json plan(const Sweep& s) {
           {"scenario", fs::absolute(s.scenario).string()},
           {"scenario_fnv1a", text_hash(s.scenario)},
           {"axes", s.axes},
+          {"follow", json(std::map<std::string, std::string>(s.follows.begin(), s.follows.end()))},
           {"figures", s.figures},
           {"points", points}};
 }
@@ -253,13 +261,16 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
 std::vector<std::string> Sweep::overrides(const SweepPoint& p) const {
   std::vector<std::string> o = sets;
   for (const auto& [k, v] : p.values) o.push_back(k + "=" + v);
+  for (const auto& [key, axis] : follows)
+    for (const auto& [k, v] : p.values)
+      if (k == axis) o.push_back(key + "=" + v);
   return o;
 }
 
 Sweep load_sweep(const fs::path& file, bool every_point) {
   const YamlReader r(file);
   const YAML::Node root = r.load();
-  r.allow(root, "", {"name", "scenario", "set", "axes", "seeds", "figures"});
+  r.allow(root, "", {"name", "scenario", "set", "axes", "follow", "seeds", "figures"});
   Sweep s;
   s.file = file;
   s.name = r.text(root, "", "name", file.stem().string());
@@ -317,6 +328,26 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
     axis_nodes.push_back(seeds);
   }
   if (axes.empty()) r.fail(root, "axes", "a sweep needs axes (scenario keys with lists or ranges) or seeds");
+  // Keys that move with an axis instead of making one: axes zipped, not multiplied (a camera's speed set in two
+  // places, say).
+  std::vector<YAML::Node> follow_nodes;
+  if (const YAML::Node f = root["follow"]) {
+    if (!f.IsMap()) r.fail(f, "follow", "expected a mapping of scenario key: the axis whose values it takes");
+    for (auto it = f.begin(); it != f.end(); ++it) {
+      const std::string key = r.key(it->first, "follow");
+      const auto axis = r.scalar<std::string>(it->second, "follow." + key, "an axis of this sweep");
+      if (std::none_of(axes.begin(), axes.end(), [&](const auto& a) { return a.first == axis; }))
+        r.fail(it->second, "follow." + key, "'" + axis + "' is not an axis of this sweep");
+      for (const auto& [k, v] : axes)
+        if (k == key) r.fail(it->first, "follow." + key, "also an axis");
+      for (const auto& set : s.sets)
+        if (set.substr(0, set.find('=')) == key) r.fail(it->first, "follow." + key, "also set under set:");
+      for (const auto& [k, a] : s.follows)
+        if (k == key) r.fail(it->first, "follow." + key, "follows twice");
+      s.follows.emplace_back(key, axis);
+      follow_nodes.push_back(it->first);
+    }
+  }
   size_t count = 1;
   for (const auto& [k, v] : axes) {
     count *= v.size();
@@ -352,6 +383,9 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
         if (key == axes[a].first || key.starts_with(axes[a].first + ".") || key.starts_with(axes[a].first + "["))
           r.fail(axis_nodes[a], "axes." + axes[a].first,
                  p.name + " (" + axes[a].first + " = " + p.values[a].second + "): " + e.what());
+      for (size_t f = 0; f < s.follows.size(); ++f)
+        if (const auto& [k, axis] = s.follows[f]; key == k || key.starts_with(k + ".") || key.starts_with(k + "["))
+          r.fail(follow_nodes[f], "follow." + k, p.name + " (" + axis + " = " + value_of(p, axis) + "): " + e.what());
       for (const auto& [k, n] : fixed)
         if (k == "set." + key || key.starts_with(k.substr(4) + ".")) r.fail(n, k, e.what());
       throw ConfigError(file.string(), 0, "scenario", "the base scenario (with " + p.name + "'s values): " + e.what());

@@ -11,6 +11,8 @@ import tempfile
 import time
 import unittest
 
+import yaml
+
 BINARY = os.environ["GAZELAB_BINARY"]
 DATA = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "sweep"))
 SIX = os.path.join(DATA, "six.yaml")
@@ -115,7 +117,14 @@ class LocalSweep(unittest.TestCase):
                  ("seeds: -2\n", 2, "seeds", "at least 1"),
                  ("axes:\n  latency: [0.1, 0.10]\n", 3, "axes.latency", "the value 0.10 comes twice"),
                  ("set: {latency: 0.1}\naxes:\n  latency: [0, 0.1]\n", 4, "axes.latency", "also set under set:"),
-                 ("seeds: [1, 2, 1]\n", 2, "seeds", "seed 1 comes twice")]
+                 ("seeds: [1, 2, 1]\n", 2, "seeds", "seed 1 comes twice"),
+                 ("axes:\n  latency: [0]\nfollow:\n  distractor.speed: latncy\n", 5, "follow.distractor.speed",
+                  "'latncy' is not an axis"),
+                 ("axes:\n  latency: [0]\nfollow:\n  latency: latency\n", 5, "follow.latency", "also an axis"),
+                 ("set: {distractor.speed: 1}\naxes:\n  latency: [0]\nfollow:\n  distractor.speed: latency\n", 6,
+                  "follow.distractor.speed", "also set under set:"),
+                 ("axes:\n  tracker.noise_px: [1, -1]\nfollow:\n  distractor.speed: tracker.noise_px\n", 5,
+                  "follow.distractor.speed", "p001 (tracker.noise_px = -1)")]
         for i, (body, line, key, words) in enumerate(cases):
             with self.subTest(body=body):
                 path = os.path.join(self.tmp, f"bad{i}.yaml")
@@ -127,9 +136,31 @@ class LocalSweep(unittest.TestCase):
                 self.assertIn(words, p.stderr)
                 self.assertFalse(os.path.exists(os.path.join(self.tmp, f"o{i}")), "nothing is written")
 
+    def test_a_key_that_follows_an_axis_takes_its_value_at_every_point(self):
+        # Two keys set to the same value at each point (axes zipped, not multiplied): ptz_person_speeds' camera speed.
+        body = "axes:\n  tracker.noise_px: [0.5, 3.0]\nfollow:\n  distractor.speed: tracker.noise_px\n"
+        speeds = {}
+        for follow in (True, False):
+            path = os.path.join(self.tmp, f"follow{follow}.yaml")
+            with open(path, "w") as f:
+                f.write(f"scenario: {DATA}/base.yaml\n" + (body if follow else body[:body.index("follow:")]))
+            out = os.path.join(self.tmp, f"f{follow}")
+            p = gazelab("sweep", path, "--out", out, "-j", "2")
+            self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+            self.assertEqual([r["tracker.noise_px"] for r in rows(out)], ["0.5", "3.0"], "still two points")
+            speeds[follow] = []
+            for name in ("p000", "p001"):
+                with open(os.path.join(out, "points", name, "scenario.yaml")) as f:
+                    speeds[follow].append(yaml.safe_load(f)["distractor"]["speed"])
+        self.assertEqual(speeds[True], [0.5, 3.0])
+        self.assertEqual(speeds[False], [0.4, 0.4], "the twin: without follow: the base scenario's speed")
+        p = gazelab("sweep", os.path.join(self.tmp, "followTrue.yaml"), "--dry-run")
+        self.assertIn("p001  tracker.noise_px=3.0  distractor.speed=3.0\n", p.stdout)
+
     def test_every_shipped_sweep_loads(self):
         root = os.path.join(DATA, "..", "..", "..")
-        counts = {"uc9_face_di": 9, "uc9_pendulum_latency": 6, "ptz_gain": 32, "uc9_face_corpus": 9, "uc9_face_lighting": 3}
+        counts = {"uc9_face_di": 9, "uc9_pendulum_latency": 6, "ptz_gain": 32, "uc9_face_corpus": 9, "uc9_face_lighting": 3,
+                  "ptz_person_speeds": 3}
         for path in sorted(glob.glob(os.path.join(root, "sweeps", "*.yaml"))):
             name = os.path.splitext(os.path.basename(path))[0]
             with self.subTest(sweep=name):

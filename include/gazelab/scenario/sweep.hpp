@@ -30,10 +30,12 @@ struct Sweep {
   std::filesystem::path scenario;
   std::vector<std::string> sets;  // fixed overrides (key=value) for every point
   std::vector<std::string> axes;  // in order; "seed" last when the sweep has seeds
+  // Keys that move with an axis (follow: key: axis): at every point each takes the value its axis takes there.
+  std::vector<std::pair<std::string, std::string>> follows;
   std::vector<std::string> figures;
   std::vector<SweepPoint> points;
 
-  // The point's overrides: the fixed ones, then its axis values.
+  // The point's overrides: the fixed ones, then its axis values, then the keys that follow an axis.
   std::vector<std::string> overrides(const SweepPoint& p) const;
 };
 
