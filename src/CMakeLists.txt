@@ -29,8 +29,8 @@ add_library(gazelab_control control/script_controller.cpp control/partitioned_co
 target_link_libraries(gazelab_control PUBLIC gazelab_core gazelab_vision opencv_video nlohmann_json::nlohmann_json)
 if(GAZELAB_COVERAGE)
   # The sampled-data interval's dense Schur steps (a 482-degree polynomial at 1 kHz) keep the release -O3 under the
-  # coverage preset's -O2: gcc vectorises their loops only at -O3, and the two 1 kHz DelayStability tests ran about
-  # 2.5 times slower without it.
+  # coverage preset's -O2: gcc vectorises their loops only at -O3, and the two 1 kHz DelayStability tests took
+  # 58-72 s each at -O2 in the suite, 14 s at -O3.
   set_source_files_properties(control/delay_stability.cpp PROPERTIES COMPILE_OPTIONS -O3)
 endif()
 

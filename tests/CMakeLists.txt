@@ -14,7 +14,8 @@ function(gazelab_test_target name)
 endfunction()
 
 # The headers nearly every test parses (gtest, Eigen, json, OpenCV core, the scenario layer: test_pch.hpp), compiled
-# once here and reused by each program below (the same flags, so the compilers accept it): 1-3 s less per test file.
+# once here and reused by each program below (the same flags, so the compilers accept it; test_viewer's one extra
+# definition, GAZELAB_VIEW, appears in none of these headers): 1-3 s less per test file.
 add_library(gazelab_test_pch OBJECT test_pch.cpp)
 gazelab_test_target(gazelab_test_pch)
 target_precompile_headers(gazelab_test_pch PRIVATE test_pch.hpp)

@@ -328,8 +328,9 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
     axis_nodes.push_back(seeds);
   }
   if (axes.empty()) r.fail(root, "axes", "a sweep needs axes (scenario keys with lists or ranges) or seeds");
-  // Keys that move with an axis instead of making one: axes zipped, not multiplied (a camera's speed set in two
-  // places, say).
+  // Keys that take an axis's own value at every point instead of making an axis of their own (one quantity set
+  // in two places, a camera's speed say). A followed key may not overlap an axis (the same key, one inside the
+  // other) or lie above a set: key, which it would replace; inside a set: key it refines it.
   std::vector<YAML::Node> follow_nodes;
   if (const YAML::Node f = root["follow"]) {
     if (!f.IsMap()) r.fail(f, "follow", "expected a mapping of scenario key: the axis whose values it takes");
@@ -338,10 +339,15 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
       const auto axis = r.scalar<std::string>(it->second, "follow." + key, "an axis of this sweep");
       if (std::none_of(axes.begin(), axes.end(), [&](const auto& a) { return a.first == axis; }))
         r.fail(it->second, "follow." + key, "'" + axis + "' is not an axis of this sweep");
+      auto within = [](const std::string& inner, const std::string& outer) {
+        return inner == outer || inner.starts_with(outer + ".") || inner.starts_with(outer + "[");
+      };
       for (const auto& [k, v] : axes)
-        if (k == key) r.fail(it->first, "follow." + key, "also an axis");
+        if (within(key, k) || within(k, key))
+          r.fail(it->first, "follow." + key, k == key ? "also an axis" : "overlaps the axis " + k);
       for (const auto& set : s.sets)
-        if (set.substr(0, set.find('=')) == key) r.fail(it->first, "follow." + key, "also set under set:");
+        if (const std::string k = set.substr(0, set.find('=')); within(k, key))
+          r.fail(it->first, "follow." + key, k == key ? "also set under set:" : "would replace " + k + " under set:");
       for (const auto& [k, a] : s.follows)
         if (k == key) r.fail(it->first, "follow." + key, "follows twice");
       s.follows.emplace_back(key, axis);
@@ -370,7 +376,7 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
     }
     s.points.push_back(std::move(p));
   }
-  // Every point must load: an error is the sweep file's, at the axis (or fixed key) that caused it.
+  // Every point must load: an error is the sweep file's, at the axis (or followed or fixed key) that caused it.
   HeadSpec head;
   for (const auto& p : s.points) {
     if (!every_point && p.index > 0) break;

@@ -67,6 +67,8 @@ TEST(HwCli, ProbeOpensThePortAndMovesNothing) {
 TEST(HwCli, JogRampsOneJointAndClampsToTheUrdf) {
   auto p = test::run_gazelab("hw jog --rig " + rig("uc9_emulated.yaml") + " --joint left_eye_pan --deg 10");
   EXPECT_EQ(p.exit_code, 0) << p.output;
+  // A Mini SSC cannot say where a servo stands: the move starts from the assumed 0 deg.
+  EXPECT_NE(p.output.find("left_eye_pan: moving from 0 deg to 10 deg\n"), std::string::npos) << p.output;
   EXPECT_TRUE(std::regex_search(p.output, std::regex(R"(left_eye_pan: 10 deg after 0\.[0-9]+ s)"))) << p.output;
   // What the board decoded: the eye within half of its 0.37 deg tick of 10 deg, every other servo held where it
   // was assumed to stand (0 deg: a one-way board cannot say).
@@ -140,8 +142,10 @@ TEST(HwCli, AnInterruptedJogStopsTheJointWithinASecond) {
     // From -92 deg to 110 at 90 deg/s at most: over two seconds. Once it says it is moving (however long a loaded
     // machine takes to start it) and 0.3 s later, it is on its way.
     int status = -1;
-    for (int i = 0; i < 300 && test::read_file(log).find("yaw: moving from") == std::string::npos; ++i)
+    bool moving = false;
+    for (int i = 0; i < 300 && !(moving = test::read_file(log).find("yaw: moving from") != std::string::npos); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_TRUE(moving) << "no 'yaw: moving from' within 15 s: " << test::read_file(log);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     EXPECT_FALSE(poll_exit(pid, status)) << "the jog ended before it could be interrupted";
     const auto sent = std::chrono::steady_clock::now();

@@ -123,8 +123,15 @@ class LocalSweep(unittest.TestCase):
                  ("axes:\n  latency: [0]\nfollow:\n  latency: latency\n", 5, "follow.latency", "also an axis"),
                  ("set: {distractor.speed: 1}\naxes:\n  latency: [0]\nfollow:\n  distractor.speed: latency\n", 6,
                   "follow.distractor.speed", "also set under set:"),
-                 ("axes:\n  tracker.noise_px: [1, -1]\nfollow:\n  distractor.speed: tracker.noise_px\n", 5,
-                  "follow.distractor.speed", "p001 (tracker.noise_px = -1)")]
+                 ("axes:\n  distractor.speed: [0.1]\nfollow:\n  distractor: distractor.speed\n", 5, "follow.distractor",
+                  "overlaps the axis distractor.speed"),
+                 ("set: {distractor.speed: 1}\naxes:\n  latency: [0]\nfollow:\n  distractor: latency\n", 6,
+                  "follow.distractor", "would replace distractor.speed under set:"),
+                 ("axes:\n  latency: [0]\nfollow:\n  distractor.speed: latency\n  distractor.speed: latency\n", 6,
+                  "follow.distractor.speed", "follows twice"),
+                 # 0.1 is a noise the axis takes, but no distance the followed key takes: the error is the follower's.
+                 ("axes:\n  tracker.noise_px: [1, 0.1]\nfollow:\n  distractor.distance: tracker.noise_px\n", 5,
+                  "follow.distractor.distance", "p001 (tracker.noise_px = 0.1)")]
         for i, (body, line, key, words) in enumerate(cases):
             with self.subTest(body=body):
                 path = os.path.join(self.tmp, f"bad{i}.yaml")
@@ -153,9 +160,11 @@ class LocalSweep(unittest.TestCase):
                 with open(os.path.join(out, "points", name, "scenario.yaml")) as f:
                     speeds[follow].append(yaml.safe_load(f)["distractor"]["speed"])
         self.assertEqual(speeds[True], [0.5, 3.0])
-        self.assertEqual(speeds[False], [0.4, 0.4], "the twin: without follow: the base scenario's speed")
+        self.assertEqual(speeds[False], [0.4, 0.4], "the twin: without follow: the distractor's default speed")
         p = gazelab("sweep", os.path.join(self.tmp, "followTrue.yaml"), "--dry-run")
         self.assertIn("p001  tracker.noise_px=3.0  distractor.speed=3.0\n", p.stdout)
+        p = gazelab("sweep", os.path.join(self.tmp, "followFalse.yaml"), "--dry-run")
+        self.assertIn("p001  tracker.noise_px=3.0\n", p.stdout)
 
     def test_every_shipped_sweep_loads(self):
         root = os.path.join(DATA, "..", "..", "..")

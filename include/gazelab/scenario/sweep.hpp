@@ -3,7 +3,7 @@
 // one run folder per point, run as local processes or as a Slurm job array, aggregated into sweep.csv and a sweep
 // report (scripts/report/sweep.py).
 //
-//   OUT/points.json        the plan: every point's index, name, values and --set overrides
+//   OUT/points.json        the plan: every point's index, name, values and --set overrides, and the followed keys
 //   OUT/points/pNNN/       each point's run folder (complete once it holds metrics.json)
 //   OUT/points/pNNN.log    its output
 //   OUT/sweep.csv, OUT/sweep.html, OUT/sweep_report/   the aggregate
@@ -30,7 +30,7 @@ struct Sweep {
   std::filesystem::path scenario;
   std::vector<std::string> sets;  // fixed overrides (key=value) for every point
   std::vector<std::string> axes;  // in order; "seed" last when the sweep has seeds
-  // Keys that move with an axis (follow: key: axis): at every point each takes the value its axis takes there.
+  // Keys that follow an axis (follow: key: axis): at every point each takes the value its axis takes there.
   std::vector<std::pair<std::string, std::string>> follows;
   std::vector<std::string> figures;
   std::vector<SweepPoint> points;
@@ -40,9 +40,9 @@ struct Sweep {
 };
 
 // Reads and checks a sweep file: every point's scenario must load (an error names the sweep file, the line and the
-// axis key), every figure must be one the report writes. Throws ConfigError. every_point = false loads the first
-// point's scenario only (for the figures' head): what a task running one point of a checked sweep needs, so that N
-// tasks do not each load N scenarios.
+// axis or followed key), every figure must be one the report writes. Throws ConfigError. every_point = false loads the
+// first point's scenario only (for the figures' head): what a task running one point of a checked sweep needs, so that
+// N tasks do not each load N scenarios.
 Sweep load_sweep(const std::filesystem::path& file, bool every_point = true);
 
 struct SweepOptions {
