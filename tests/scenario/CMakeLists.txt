@@ -8,5 +8,9 @@ gazelab_test(test_ptz scenario)
 gazelab_test(test_sensing_faults scenario)
 gazelab_test(test_stimulus_variety scenario opencv_imgcodecs)
 if(GAZELAB_VIEW)
-  gazelab_test(test_viewer scenario gazelab_view)
+  # Each viewer test starts its own Xvfb (-displayfd: the server picks a free display). Two started side by side in
+  # .ci/run, and one viewer found no display on the :0 its server had announced: they run one at a time.
+  add_executable(test_viewer test_viewer.cpp)
+  gazelab_test_target(test_viewer gazelab_view)
+  gtest_discover_tests(test_viewer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS scenario RESOURCE_LOCK xvfb)
 endif()
