@@ -97,6 +97,11 @@ std::string text_hash(const fs::path& file) {
   return buf;
 }
 
+// A scenario key at or inside another: the key itself, one of its fields, or one of its elements.
+bool within(const std::string& inner, const std::string& outer) {
+  return inner == outer || inner.starts_with(outer + ".") || inner.starts_with(outer + "[");
+}
+
 std::string value_of(const SweepPoint& p, const std::string& axis) {
   for (const auto& [k, v] : p.values)
     if (k == axis) return v;
@@ -261,9 +266,7 @@ int submit(const Sweep& s, const SweepOptions& o, const fs::path& out, const std
 std::vector<std::string> Sweep::overrides(const SweepPoint& p) const {
   std::vector<std::string> o = sets;
   for (const auto& [k, v] : p.values) o.push_back(k + "=" + v);
-  for (const auto& [key, axis] : follows)
-    for (const auto& [k, v] : p.values)
-      if (k == axis) o.push_back(key + "=" + v);
+  for (const auto& [key, axis] : follows) o.push_back(key + "=" + value_of(p, axis));
   return o;
 }
 
@@ -339,9 +342,6 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
       const auto axis = r.scalar<std::string>(it->second, "follow." + key, "an axis of this sweep");
       if (std::none_of(axes.begin(), axes.end(), [&](const auto& a) { return a.first == axis; }))
         r.fail(it->second, "follow." + key, "'" + axis + "' is not an axis of this sweep");
-      auto within = [](const std::string& inner, const std::string& outer) {
-        return inner == outer || inner.starts_with(outer + ".") || inner.starts_with(outer + "[");
-      };
       for (const auto& [k, v] : axes)
         if (within(key, k) || within(k, key))
           r.fail(it->first, "follow." + key, k == key ? "also an axis" : "overlaps the axis " + k);
@@ -386,11 +386,11 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
     } catch (const ConfigError& e) {
       std::string key = e.key();
       for (size_t a = 0; a < axes.size(); ++a)
-        if (key == axes[a].first || key.starts_with(axes[a].first + ".") || key.starts_with(axes[a].first + "["))
+        if (within(key, axes[a].first))
           r.fail(axis_nodes[a], "axes." + axes[a].first,
                  p.name + " (" + axes[a].first + " = " + p.values[a].second + "): " + e.what());
       for (size_t f = 0; f < s.follows.size(); ++f)
-        if (const auto& [k, axis] = s.follows[f]; key == k || key.starts_with(k + ".") || key.starts_with(k + "["))
+        if (const auto& [k, axis] = s.follows[f]; within(key, k))
           r.fail(follow_nodes[f], "follow." + k, p.name + " (" + axis + " = " + value_of(p, axis) + "): " + e.what());
       for (const auto& [k, n] : fixed)
         if (k == "set." + key || key.starts_with(k.substr(4) + ".")) r.fail(n, k, e.what());
