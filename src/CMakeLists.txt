@@ -8,10 +8,10 @@ add_custom_target(gazelab_version
   BYPRODUCTS ${GAZELAB_VERSION_CPP}
   COMMENT "gazelab version and git commit")
 add_library(gazelab_core
-  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp ${GAZELAB_VERSION_CPP})
+  core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp core/worker.cpp ${GAZELAB_VERSION_CPP})
 add_dependencies(gazelab_core gazelab_version)
 target_include_directories(gazelab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core)
+target_link_libraries(gazelab_core PUBLIC Eigen3::Eigen opencv_core Threads::Threads)
 
 add_library(gazelab_sim
   sim/egl_context.cpp sim/world.cpp sim/stimuli.cpp sim/sim_cameras.cpp sim/sim_actuators.cpp

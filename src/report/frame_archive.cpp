@@ -24,14 +24,16 @@ FrameArchiveWriter::FrameArchiveWriter(std::filesystem::path dir) : dir_(std::mo
 }
 
 void FrameArchiveWriter::add(const Frame& frame) {
-  const auto file = dir_ / image_name(index_.size());
-  if (!cv::imwrite(file.string(), frame.image)) throw std::runtime_error("cannot write " + file.string());
+  png_.post([file = dir_ / image_name(index_.size()), image = frame.image] {
+    if (!cv::imwrite(file.string(), image)) throw std::runtime_error("cannot write " + file.string());
+  });
   Frame meta = frame;
   meta.image = cv::Mat();
   index_.push_back(std::move(meta));
 }
 
 void FrameArchiveWriter::finish() {
+  png_.finish();
   nlohmann::ordered_json j;
   j["camera"] = index_.empty() ? "" : index_.front().camera;
   nlohmann::ordered_json frames = nlohmann::json::array();

@@ -49,35 +49,8 @@ Recorder::Recorder(const std::filesystem::path& dir, std::vector<JointName> role
 }
 
 Recorder::~Recorder() {
-  if (encoder_.joinable()) {
-    {
-      std::lock_guard lock(mutex_);
-      closing_ = true;
-    }
-    changed_.notify_all();
-    encoder_.join();
-  }
+  encoder_.reset();  // what is queued is encoded before the writer closes
   if (csv_) std::fclose(csv_);
-}
-
-void Recorder::encode_loop() {
-  while (true) {
-    cv::Mat frame;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
-      if (queue_.empty()) return;
-      frame = std::move(queue_.front());
-      queue_.pop_front();
-    }
-    changed_.notify_all();
-    try {
-      writer_->write(frame);
-    } catch (const std::exception& e) {
-      std::lock_guard lock(mutex_);
-      video_error_ = e.what();
-    }
-  }
 }
 
 void Recorder::write(const LogRow& row) {
@@ -124,46 +97,44 @@ void label(cv::Mat& image, const std::string& text, cv::Point at) {
 
 void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<Target>& estimates) {
   if (!video_ || frames.empty()) return;
-  std::vector<cv::Mat> tiles;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
-    // Each tile says which camera it is, and the first one the time: white on a dark outline, small enough for
-    // 160x120.
-    label(tiles.back(), frames[i].camera, {2, 9});
-    if (i == 0) {
-      char t[32];
-      std::snprintf(t, sizeof t, "t %.2f s", frames[i].t);
-      label(tiles.back(), t, {2, tiles.back().rows - 3});
+  if (!encoder_) encoder_ = std::make_unique<OrderedWorker>();
+  // Every frame's image is new and never written after (cameras allocate each one), so the job shares them.
+  encoder_->post([this, frames, estimates]() {
+    std::vector<cv::Mat> tiles;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
+      // Each tile says which camera it is, and the first one the time: white on a dark outline, small enough for
+      // 160x120.
+      label(tiles.back(), frames[i].camera, {2, 9});
+      if (i == 0) {
+        char t[32];
+        std::snprintf(t, sizeof t, "t %.2f s", frames[i].t);
+        label(tiles.back(), t, {2, tiles.back().rows - 3});
+      }
     }
-  }
-  cv::Mat side;
-  cv::hconcat(tiles, side);
-  if (!writer_) {
-    writer_ = std::make_unique<cv::VideoWriter>((dir_ / "video.avi").string(),
-                                                cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, side.size(), true);
-    if (!writer_->isOpened()) throw std::runtime_error("cannot write " + (dir_ / "video.avi").string());
-    // JPEG quality 80 instead of OpenCV's 95: a third less encoding time, and the markers stay crisp.
-    writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 80);
-    encoder_ = std::thread(&Recorder::encode_loop, this);
-  }
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < 8; });
-  queue_.push_back(std::move(side));
-  lock.unlock();
-  changed_.notify_all();
+    cv::Mat side;
+    cv::hconcat(tiles, side);
+    if (!writer_) {
+      const auto file = (dir_ / "video.avi").string();
+      writer_ =
+          std::make_unique<cv::VideoWriter>(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, side.size(), true);
+      if (!writer_->isOpened()) throw std::runtime_error("cannot write " + file);
+      // JPEG quality 80 instead of OpenCV's 95: a third less encoding time, and the markers stay crisp.
+      writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 80);
+    }
+    writer_->write(side);
+  });
 }
 
 void Recorder::finish() {
-  if (encoder_.joinable()) {
-    {
-      std::lock_guard lock(mutex_);
-      closing_ = true;
+  if (encoder_) {
+    try {
+      encoder_->finish();
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("writing video.avi failed: ") + e.what());
     }
-    changed_.notify_all();
-    encoder_.join();
   }
   if (writer_) writer_->release();
-  if (!video_error_.empty()) throw std::runtime_error("writing video.avi failed: " + video_error_);
   if (csv_) {
     const bool bad = std::ferror(csv_) != 0;
     const bool closed = std::fclose(csv_) == 0;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -397,7 +398,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   // Commands reach the actuators one processing latency after the frame that caused them.
   DelayLine<std::vector<JointCommand>> delay;
   Perception perception(s, head.cameras.size(), s.cameras.width, s.cameras.height);
-  std::vector<FrameArchiveWriter> archives;
+  std::deque<FrameArchiveWriter> archives;  // (each owns its PNG thread: not movable)
   if (s.record_frames)
     for (const auto& c : head.cameras) archives.emplace_back(dir / "frames" / c.name);
   std::vector<std::string> extra = perception.columns();

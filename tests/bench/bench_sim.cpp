@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "gazelab/scenario/components.hpp"
@@ -71,12 +72,29 @@ void BM_PhysicsStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsStep);
 
-// The floor: what any loop with these cameras must pay. Same scene, same step, both eyes at 30 Hz, raw readback.
-double floor_real_time_factor(double seconds, int width, int height, double fps) {
-  auto world = pendulum_world();
-  SimCameras cameras(*world, {"left_eye", "right_eye"}, width, height);  // owns the GL context and scene
-  mjModel* m = world->model();
-  mjData* d = world->data();
+// A head's floor: what any loop with its cameras must pay. The scenario's scene as the run sets it up (head at its
+// initial pose, stimulus placed and moving, the same step), its cameras at their resolution and rates, and nothing
+// else: mj_step up to each frame, then every due camera rendered side by side in one off-screen buffer and read
+// back once (as the stack does; one readback per camera when they do not fit). A software renderer's cost follows
+// what is in view, so the stimulus is where the run puts it.
+double floor_real_time_factor(const Scenario& s) {
+  World world({.models_dir = data_dir() / "models",
+               .head_file = s.head.mjcf,
+               .joints = s.head.joint_names(),
+               .stimulus_mjcf = Stimuli::mjcf(s.stimulus_spec()),
+               .timestep = s.timestep,
+               .lighting = s.lighting});
+  for (const auto& [joint, q] : s.initial_pose) world.set_joint_position(joint, q);
+  world.forward();
+  std::vector<std::string> names;
+  for (const auto& c : s.head.cameras) names.push_back(c.name);
+  const int width = s.cameras.width, height = s.cameras.height;
+  SimCameras cameras(world, names, width, height);  // owns the GL context and scene
+  Stimuli stimuli(s.stimulus_spec(), s.seed);
+  const size_t dom = s.head.dominant_index();
+  stimuli.place(world, world.camera_pose(world.camera_id(names[dom])), cameras.intrinsics(dom));
+  mjModel* m = world.model();
+  mjData* d = world.data();
   mjvScene scene;
   mjvCamera cam;
   mjvOption opt;
@@ -90,19 +108,34 @@ double floor_real_time_factor(double seconds, int width, int height, double fps)
   mjr_setBuffer(mjFB_OFFSCREEN, &con);
   scene.flags[mjRND_SHADOW] = scene.flags[mjRND_REFLECTION] = scene.flags[mjRND_SKYBOX] = 0;
   cam.type = mjCAMERA_FIXED;
-  std::vector<unsigned char> rgb(static_cast<size_t>(width) * height * 3);
-  const mjrRect viewport{0, 0, width, height};
-  const int eyes[] = {world->camera_id("left_eye"), world->camera_id("right_eye")};
+  const int n = static_cast<int>(names.size());
+  const bool side_by_side = n * width <= m->vis.global.offwidth;
+  std::vector<unsigned char> rgb(static_cast<size_t>(n) * width * height * 3);
+  std::vector<double> next(names.size(), 0.0);
+  const double period = 1.0 / s.cameras.fps;
+  const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
   const auto start = std::chrono::steady_clock::now();
-  const long frames = std::lround(seconds * fps);
   for (long k = 0; k < frames; ++k) {
-    while (d->time < k / fps - 0.5 * m->opt.timestep) mj_step(m, d);
-    for (int e : eyes) {
-      cam.fixedcamid = e;
-      mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scene);
-      mjr_render(viewport, &scene, &con);
-      mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    const double t = k * period;
+    while (d->time < t - 0.5 * m->opt.timestep) {
+      stimuli.update(world, d->time);
+      mj_step(m, d);
     }
+    int drawn = 0;
+    for (int i = 0; i < n; ++i) {
+      if (t < next[i] - 1e-6) continue;
+      next[i] += 1.0 / s.cameras.rate_of(names[i]);
+      cam.fixedcamid = world.camera_id(names[i]);
+      if (drawn == 0)
+        mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scene);
+      else
+        mjv_updateCamera(m, d, &cam, &scene);
+      const mjrRect viewport{side_by_side ? drawn * width : 0, 0, width, height};
+      mjr_render(viewport, &scene, &con);
+      ++drawn;
+      if (!side_by_side) mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+    }
+    if (side_by_side && drawn > 0) mjr_readPixels(rgb.data(), nullptr, mjrRect{0, 0, drawn * width, height}, &con);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   mjr_freeContext(&con);
@@ -110,9 +143,11 @@ double floor_real_time_factor(double seconds, int width, int height, double fps)
   return d->time / wall;
 }
 
-RunSummary stack_run(const char* name = "uc9_pendulum_watch.yaml") {
-  const fs::path scenario = data_dir() / "scenarios" / name;
-  const Scenario s = load_scenario(scenario);
+Scenario shipped(const char* name, const std::vector<std::string>& overrides = {}) {
+  return load_scenario(data_dir() / "scenarios" / name, overrides);
+}
+
+RunSummary stack_run(const Scenario& s) {
   const fs::path out = fs::temp_directory_path() / ("gazelab-bench-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const RunSummary summary = run_scenario(s, load_rig(s.rig), {.out_dir = out});
@@ -120,58 +155,54 @@ RunSummary stack_run(const char* name = "uc9_pendulum_watch.yaml") {
   return summary;
 }
 
-// One figure pair: uc9_pendulum_watch (two 160x120 eyes at 30 Hz, 10 s) through the whole stack (truth tracker,
-// servos, log.csv and video.avi) against the floor for the same cameras. Target: stack >= 5x, overhead <= 25%.
-void BM_DefaultScenarioVsFloor(benchmark::State& state) {
-  // Best of the iterations for each, alternating them: other load on a 2-core machine only ever slows a run.
+// A head's main scenario through the whole stack, as shipped (its trackers, controller, video and log; the report is
+// left out), against that head's floor. Each iteration runs both, and each figure is the best of the iterations:
+// other load on a 2-core machine only ever slows a run. rtf_stack counts the whole run, set-up included; the
+// overhead compares the loop with the floor's loop. ms_<stage>: the loop's wall time per frame in each stage.
+// scripts/bench_table.py runs these and writes the README's table.
+void BM_HeadVsFloor(benchmark::State& state, const char* name, std::vector<std::string> overrides) {
+  const Scenario s = shipped(name, overrides);
   RunSummary stack;
   double floor = 0;
   for (auto _ : state) {
-    const RunSummary run = stack_run();
+    const RunSummary run = stack_run(s);
     if (run.loop_real_time_factor > stack.loop_real_time_factor) stack = run;
-    floor = std::max(floor, floor_real_time_factor(10.0, 160, 120, 30.0));
+    floor = std::max(floor, floor_real_time_factor(s));
   }
-  // rtf_stack counts the whole run, set-up included; the overhead compares loop with loop.
   state.counters["rtf_stack"] = stack.real_time_factor;
   state.counters["rtf_stack_loop"] = stack.loop_real_time_factor;
   state.counters["setup_s"] = stack.setup_seconds;
   state.counters["rtf_floor"] = floor;
   state.counters["overhead_pct"] = 100.0 * (floor / stack.loop_real_time_factor - 1.0);
+  for (const auto& [stage, seconds] : stack.stage_seconds)
+    state.counters["ms_" + stage] = 1000.0 * seconds / std::max<long>(1, stack.frames);
 }
-BENCHMARK(BM_DefaultScenarioVsFloor)->Iterations(5)->UseRealTime()->Unit(benchmark::kSecond);
-
-// The Babybot with everything on (babybot_track: two 256x256 log-polar colour-tracked eyes at 25 Hz, a 200 Hz
-// gyro, five DC drives, 30 s). Target: >= 5x real time.
-void BM_BabybotTrack(benchmark::State& state) {
-  RunSummary best;
-  for (auto _ : state) {
-    const RunSummary run = stack_run("babybot_track.yaml");
-    if (run.real_time_factor > best.real_time_factor) best = run;
-  }
-  state.counters["rtf"] = best.real_time_factor;
-  state.counters["rtf_loop"] = best.loop_real_time_factor;
-}
-BENCHMARK(BM_BabybotTrack)->Iterations(2)->UseRealTime()->Unit(benchmark::kSecond);
-
-// The PTZ rig with everything on (ptz_person_50: two 640x480 cameras at 25 Hz, Haar face and nose detection per
-// camera, triangulation, VISCA-like drives; and ptz_zoom with the zoom hold), the costliest renders here. Target:
-// >= 1x real time.
-void BM_PtzPerson(benchmark::State& state, const char* scenario) {
-  RunSummary best;
-  for (auto _ : state) {
-    const RunSummary run = stack_run(scenario);
-    if (run.real_time_factor > best.real_time_factor) best = run;
-  }
-  state.counters["rtf"] = best.real_time_factor;
-  state.counters["rtf_loop"] = best.loop_real_time_factor;
-  for (const auto& [stage, seconds] : best.stage_seconds)
-    state.counters["ms_" + stage] = 1000.0 * seconds / std::max<long>(1, best.frames);
-}
-BENCHMARK_CAPTURE(BM_PtzPerson, person_50, "ptz_person_50.yaml")
-    ->Iterations(1)
+// uc9: the README's default (DI, partitioned control, vergence, video), and the truth tracker's watch run.
+BENCHMARK_CAPTURE(BM_HeadVsFloor, uc9_pendulum, "uc9_pendulum.yaml", {})
+    ->Iterations(5)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(BM_PtzPerson, zoom, "ptz_zoom.yaml")->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(BM_HeadVsFloor, uc9_pendulum_watch, "uc9_pendulum_watch.yaml", {})
+    ->Iterations(5)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+// The Babybot with everything on: two 256x256 log-polar colour-tracked eyes at 25 Hz, a 200 Hz gyro, five DC drives;
+// 10 of its 30 s.
+BENCHMARK_CAPTURE(BM_HeadVsFloor, babybot_track, "babybot_track.yaml", {"duration=10"})
+    ->Iterations(3)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+// The PTZ rig: two 640x480 cameras at 25 Hz, Haar face and nose detection per camera, triangulation, VISCA-like
+// drives, the costliest renders here; 8 of its 40 s.
+BENCHMARK_CAPTURE(BM_HeadVsFloor, ptz_person_50, "ptz_person_50.yaml", {"duration=8"})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+// The two-joint pan-tilt head (the stack's smallest head) on its step.
+BENCHMARK_CAPTURE(BM_HeadVsFloor, pantilt_step, "pantilt_step.yaml", {})
+    ->Iterations(5)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 // Rendered frames of the swinging pendulum seen by the still left eye, at one resolution.
 std::vector<Frame> pendulum_frames(int width, int height, int count) {

@@ -29,6 +29,26 @@ TEST(Determinism, SameSeedGivesByteIdenticalLog) {
   std::filesystem::remove_all(dir);
 }
 
+// The README's default as shipped (DI, partitioned control, vergence, video) with the frame archive on: the video and
+// the PNGs are written on worker threads beside the loop, and the log repeats byte for byte all the same.
+std::string default_log(const std::filesystem::path& out, const std::string& latency) {
+  const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml",
+                                   {"duration=2", "record.frames=true", "record.video=true", "latency=" + latency});
+  run_scenario(s, load_rig(s.rig), {.out_dir = out});
+  EXPECT_TRUE(std::filesystem::exists(out / "frames/left_eye/000059.png"));
+  return test::read_file(out / "log.csv") + test::read_file(out / "frames/left_eye/index.json");
+}
+
+TEST(Determinism, WithItsWritersOffTheLoopTheDefaultRepeatsByteForByte) {
+  const auto dir = test::scratch_dir("determinism-default");
+  const std::string a = default_log(dir / "a", "0.02"), b = default_log(dir / "b", "0.02");
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_EQ(a, b);
+  // The twin: the comparison sees a change in the loop (another processing latency, another log).
+  EXPECT_NE(a, default_log(dir / "c", "0.03"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
   const auto dir = test::scratch_dir("runfolder");
   const auto out = dir / "run";

@@ -2,19 +2,16 @@
 // Writes what happened in a run, frame by frame: log.csv and the side-by-side video of the eyes.
 
 #include <Eigen/Core>
-#include <condition_variable>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "gazelab/core/camera.hpp"
 #include "gazelab/core/joint.hpp"
+#include "gazelab/core/worker.hpp"
 
 namespace cv {
 class VideoWriter;
@@ -59,17 +56,11 @@ class Recorder {
   double fps_;
   bool video_;
   std::FILE* csv_ = nullptr;
-  void encode_loop();
 
   std::string line_;
-  // Video frames are composed here and encoded on a worker thread, in order, with a short bounded queue.
+  // Video frames are marked and composed on a worker thread and encoded there, in order: off the loop's path.
   std::unique_ptr<cv::VideoWriter> writer_;
-  std::thread encoder_;
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<cv::Mat> queue_;
-  bool closing_ = false;
-  std::string video_error_;
+  std::unique_ptr<OrderedWorker> encoder_;  // after writer_: it finishes its jobs before the writer goes
 };
 
 }  // namespace gazelab

@@ -4,6 +4,7 @@
 // point gives a coarse shift and the jets' phase differences refine it to sub-pixel.
 
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -32,16 +33,28 @@ class GaborVergence {
   double similarity() const { return similarity_; }
 
  private:
-  struct Jet {
-    std::vector<double> magnitude, phase;
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // One wavelength's kernels, all of one size: rows 2o and 2o + 1 are orientation o's even and odd kernels, each
+  // flattened row by row.
+  struct Bank {
+    int radius = 0;
+    RowMajor kernels;
   };
-  Jet jet(const cv::Mat& gray, cv::Point at) const;
+  // The jets at many points at once: each bank's patches side by side (one column each) times its kernels, one
+  // matrix product per wavelength instead of a dot product per kernel and point. Jet j of point p: magnitude
+  // (j, p), phase (j, p), j in (wavelength, orientation) order.
+  void jets(const cv::Mat& gray, const std::vector<cv::Point>& at, Eigen::MatrixXd& magnitude, Eigen::MatrixXd& phase);
 
   GaborVergenceOptions options_;
-  std::vector<cv::Mat> even_, odd_;  // kernels, CV_32F
-  std::vector<Eigen::Vector2d> k_;   // wave vectors (rad/px)
+  std::vector<Bank> banks_;
+  std::vector<Eigen::Vector2d> k_;  // wave vectors (rad/px)
   int radius_ = 0;
   double similarity_ = 0.0;
+  // Reused from frame to frame: no allocation once the first frame has sized them.
+  cv::Mat gray_[2], small_[2], float_[2];
+  Eigen::MatrixXf patches_, responses_;
+  Eigen::MatrixXd ref_magnitude_, ref_phase_, magnitude_, phase_;
+  std::vector<cv::Point> grid_;
 };
 
 }  // namespace gazelab

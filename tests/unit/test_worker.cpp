@@ -1,0 +1,125 @@
+// The loop's writers off its path: an ordered worker thread with a bounded queue, and the frame archive on it (PNGs
+// written there, read back lossless, a failed write reported on the caller's thread).
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <future>
+#include <opencv2/core.hpp>
+#include <thread>
+
+#include "gazelab/core/worker.hpp"
+#include "gazelab/report/frame_archive.hpp"
+#include "test_support.hpp"
+
+namespace gazelab {
+namespace {
+
+TEST(OrderedWorker, RunsJobsInTheOrderPostedOffTheCallersThread) {
+  std::vector<int> done;  // touched by the worker only, until finish returns
+  std::thread::id where;
+  OrderedWorker worker(4);
+  for (int k = 0; k < 100; ++k)
+    worker.post([&done, &where, k] {
+      done.push_back(k);
+      where = std::this_thread::get_id();
+    });
+  worker.finish();
+  ASSERT_EQ(done.size(), 100u);
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(done[k], k);
+  EXPECT_NE(where, std::this_thread::get_id());
+}
+
+TEST(OrderedWorker, AFullQueueHoldsTheCallerUntilAJobIsDone) {
+  std::promise<void> gate;
+  std::shared_future<void> open = gate.get_future().share();
+  OrderedWorker worker(2);
+  worker.post([open] { open.wait(); });  // running, held at the gate
+  worker.post([] {});
+  worker.post([] {});  // the queue is full
+  std::atomic<bool> posted{false};
+  std::thread caller([&] {
+    worker.post([] {});
+    posted = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_FALSE(posted);  // held: nothing has left the queue
+  gate.set_value();
+  caller.join();
+  EXPECT_TRUE(posted);
+  worker.finish();
+}
+
+TEST(OrderedWorker, AFailureReachesTheCallerAndTheJobsAfterItAreSkipped) {
+  std::atomic<bool> after{false};
+  OrderedWorker worker;
+  worker.post([] { throw std::runtime_error("disk full"); });
+  worker.post([&] { after = true; });
+  try {
+    worker.finish();
+    FAIL() << "finish did not throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "disk full");
+  }
+  EXPECT_FALSE(after);
+  EXPECT_THROW(worker.post([] {}), std::runtime_error);  // and every later post says so
+}
+
+Frame noise_frame(int k) {
+  Frame f;
+  f.camera = "left_eye";
+  f.t = k / 30.0;
+  f.K = {32, 24, 30.0, 30.0, 15.5, 11.5};
+  f.image = cv::Mat(24, 32, CV_8UC3);
+  cv::RNG rng(static_cast<uint64_t>(k) + 1);
+  rng.fill(f.image, cv::RNG::UNIFORM, 0, 256);
+  f.truth = GroundTruth{};
+  f.truth->pixel = Eigen::Vector2d(k, 2.0 * k);
+  f.truth->in_view = true;
+  return f;
+}
+
+TEST(FrameArchive, EveryFrameIsWrittenAndReadsBackLossless) {
+  const auto dir = test::scratch_dir("archive") / "left_eye";
+  {
+    FrameArchiveWriter writer(dir);
+    for (int k = 0; k < 40; ++k) writer.add(noise_frame(k));
+    writer.finish();
+  }
+  const std::vector<Frame> back = read_frame_archive(dir);
+  ASSERT_EQ(back.size(), 40u);
+  for (int k = 0; k < 40; ++k) {
+    const Frame want = noise_frame(k);
+    EXPECT_DOUBLE_EQ(back[k].t, want.t);
+    ASSERT_TRUE(back[k].truth.has_value());
+    EXPECT_EQ(back[k].truth->pixel, want.truth->pixel);
+    EXPECT_EQ(cv::norm(back[k].image, want.image, cv::NORM_INF), 0.0) << "frame " << k;
+  }
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+TEST(FrameArchive, AFailedWriteIsReportedWithItsFile) {
+  // The twin: the folder goes away under the writer, and finish says which image could not be written.
+  const auto dir = test::scratch_dir("archive-gone") / "left_eye";
+  FrameArchiveWriter writer(dir);
+  std::filesystem::remove_all(dir);
+  for (int k = 0; k < 3; ++k) {
+    try {
+      writer.add(noise_frame(k));
+    } catch (const std::runtime_error&) {  // an add after the failure may already say so
+      break;
+    }
+  }
+  try {
+    writer.finish();
+    FAIL() << "finish did not throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("000000.png"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir.parent_path());
+}
+
+}  // namespace
+}  // namespace gazelab
