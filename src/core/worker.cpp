@@ -4,7 +4,8 @@
 
 namespace gazelab {
 
-OrderedWorker::OrderedWorker(size_t capacity) : capacity_(capacity), thread_(&OrderedWorker::loop, this) {}
+OrderedWorker::OrderedWorker(size_t capacity)
+    : capacity_(capacity > 0 ? capacity : 1), thread_(&OrderedWorker::loop, this) {}
 
 OrderedWorker::~OrderedWorker() {
   {
@@ -18,6 +19,7 @@ OrderedWorker::~OrderedWorker() {
 void OrderedWorker::loop() {
   while (true) {
     std::function<void()> job;
+    bool skip = false;
     {
       std::unique_lock lock(mutex_);
       changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
@@ -25,33 +27,38 @@ void OrderedWorker::loop() {
       job = std::move(queue_.front());
       queue_.pop_front();
       busy_ = true;
+      skip = failed_;
     }
     changed_.notify_all();
-    std::string failure;
-    if (error_.empty()) {  // (read without the lock: only this thread writes it)
+    std::optional<std::string> failure;
+    if (!skip) {
       try {
         job();
       } catch (const std::exception& e) {
         failure = e.what();
+      } catch (...) {
+        failure = "a job failed (not a std::exception)";
       }
     }
     {
       std::lock_guard lock(mutex_);
       busy_ = false;
-      if (!failure.empty() && error_.empty()) error_ = failure;
+      if (failure && !failed_) {
+        failed_ = true;
+        error_ = *failure;
+      }
     }
     changed_.notify_all();
   }
 }
 
-void OrderedWorker::rethrow() {
-  if (!error_.empty()) throw std::runtime_error(error_);
-}
-
 void OrderedWorker::post(std::function<void()> job) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < capacity_ || !error_.empty(); });
-  rethrow();
+  changed_.wait(lock, [&] { return queue_.size() < capacity_ || failed_; });
+  if (failed_) {
+    reported_ = true;
+    throw std::runtime_error(error_);
+  }
   queue_.push_back(std::move(job));
   lock.unlock();
   changed_.notify_all();
@@ -60,7 +67,10 @@ void OrderedWorker::post(std::function<void()> job) {
 void OrderedWorker::finish() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.empty() && !busy_; });
-  rethrow();
+  if (failed_ && !reported_) {
+    reported_ = true;
+    throw std::runtime_error(error_);
+  }
 }
 
 }  // namespace gazelab

@@ -100,40 +100,42 @@ void Recorder::video_frame(const std::vector<Frame>& frames, const std::vector<T
   if (!encoder_) encoder_ = std::make_unique<OrderedWorker>();
   // Every frame's image is new and never written after (cameras allocate each one), so the job shares them.
   encoder_->post([this, frames, estimates]() {
-    std::vector<cv::Mat> tiles;
-    for (size_t i = 0; i < frames.size(); ++i) {
-      tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
-      // Each tile says which camera it is, and the first one the time: white on a dark outline, small enough for
-      // 160x120.
-      label(tiles.back(), frames[i].camera, {2, 9});
-      if (i == 0) {
-        char t[32];
-        std::snprintf(t, sizeof t, "t %.2f s", frames[i].t);
-        label(tiles.back(), t, {2, tiles.back().rows - 3});
-      }
-    }
-    cv::Mat side;
-    cv::hconcat(tiles, side);
-    if (!writer_) {
-      const auto file = (dir_ / "video.avi").string();
-      writer_ =
-          std::make_unique<cv::VideoWriter>(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, side.size(), true);
-      if (!writer_->isOpened()) throw std::runtime_error("cannot write " + file);
-      // JPEG quality 80 instead of OpenCV's 95: a third less encoding time, and the markers stay crisp.
-      writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 80);
-    }
-    writer_->write(side);
-  });
-}
-
-void Recorder::finish() {
-  if (encoder_) {
     try {
-      encoder_->finish();
+      encode(frames, estimates);
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("writing video.avi failed: ") + e.what());
     }
+  });
+}
+
+void Recorder::encode(const std::vector<Frame>& frames, const std::vector<Target>& estimates) {
+  std::vector<cv::Mat> tiles;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    tiles.push_back(marked(frames[i], i < estimates.size() ? &estimates[i] : nullptr));
+    // Each tile says which camera it is, and the first one the time: white on a dark outline, small enough for
+    // 160x120.
+    label(tiles.back(), frames[i].camera, {2, 9});
+    if (i == 0) {
+      char t[32];
+      std::snprintf(t, sizeof t, "t %.2f s", frames[i].t);
+      label(tiles.back(), t, {2, tiles.back().rows - 3});
+    }
   }
+  cv::Mat side;
+  cv::hconcat(tiles, side);
+  if (!writer_) {
+    const auto file = (dir_ / "video.avi").string();
+    writer_ =
+        std::make_unique<cv::VideoWriter>(file, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, side.size(), true);
+    if (!writer_->isOpened()) throw std::runtime_error("cannot write " + file);
+    // JPEG quality 80 instead of OpenCV's 95: a third less encoding time, and the markers stay crisp.
+    writer_->set(cv::VIDEOWRITER_PROP_QUALITY, 80);
+  }
+  writer_->write(side);
+}
+
+void Recorder::finish() {
+  if (encoder_) encoder_->finish();  // (its failures name video.avi)
   if (writer_) writer_->release();
   if (csv_) {
     const bool bad = std::ferror(csv_) != 0;

@@ -165,6 +165,11 @@ class Perception {
   // The log columns it fills, in order.
   const std::vector<std::string>& columns() const { return columns_; }
   const Tracker& dominant() const { return *trackers_[dominant_]; }
+  // Whether anything here looks at camera c's images: its tracker, or the disparity.
+  bool reads_image(size_t c) const {
+    if (c < trackers_.size() && trackers_[c] && trackers_[c]->reads_images()) return true;
+    return vergence_ && (c == dominant_ || c == second_);
+  }
   size_t dominant_index() const { return dominant_; }
 
   // fresh: which cameras delivered a new image this frame; the others keep their last target.
@@ -484,6 +489,15 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   bool head_still = true;
   constexpr double kStillRate = 0.02;  // rad/s (1.1 deg/s, 0.2 px a frame on the Babybot): slower counts as still
   std::vector<Frame> images(head.cameras.size());
+  // The cameras whose images anything reads: a tracker, the disparity, the video, the frame archive, a camera fault
+  // (it repeats an image), an observer that looks at them. Simulation renders only those; the others' frames carry
+  // time, intrinsics and truth alone, and the log is the same either way (nothing rendered feeds back).
+  std::vector<bool> wanted(head.cameras.size(), true);
+  if (sim && !s.record_video && !s.record_frames && s.faults.empty() &&
+      !(options.on_frame && options.observer_reads_images))
+    for (size_t c = 0; c < wanted.size(); ++c) wanted[c] = perception.reads_image(c);
+  const bool render_all = std::all_of(wanted.begin(), wanted.end(), [](bool w) { return w; });
+  long rendered = 0;
   std::vector<double> next_frame(head.cameras.size(), 0.0);  // s, when each camera's next frame is due
   long k = 0;
   const bool progress_in_place = isatty(fileno(stderr)) != 0;
@@ -526,14 +540,17 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       if (sim) {
         // Due by nominal frame times: the physics clock lands within half a step of them.
         for (size_t c = 0; c < fresh.size(); ++c) fresh[c] = t_frame >= next_frame[c] - 1e-6;
-        if (std::all_of(fresh.begin(), fresh.end(), [](bool f) { return f; })) {
+        if (render_all && std::all_of(fresh.begin(), fresh.end(), [](bool f) { return f; })) {
           images = cameras->grab(now());
         } else {
           for (size_t c = 0; c < fresh.size(); ++c)
-            if (fresh[c]) images[c] = sim->cameras->render(c, now());
+            if (fresh[c]) images[c] = wanted[c] ? sim->cameras->render(c, now()) : sim->cameras->unrendered(c, now());
         }
         for (size_t c = 0; c < fresh.size(); ++c)
-          if (fresh[c]) next_frame[c] += 1.0 / s.cameras.rate_of(head.cameras[c].name);
+          if (fresh[c]) {
+            next_frame[c] += 1.0 / s.cameras.rate_of(head.cameras[c].name);
+            rendered += wanted[c];
+          }
       } else {
         images = cameras->grab(now());
         if (images.empty()) {
@@ -541,7 +558,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
           break;
         }
       }
-      guard.cameras(images, fresh, now());  // a frozen or stopped camera is not fresh
+      guard.cameras(images, fresh, now(), wanted);  // a frozen or stopped camera is not fresh
       clock.lap("render");
       perception.head_still(head_still);
       perception.see(images, fresh, clock);
@@ -695,6 +712,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   summary.frames = k;
   summary.note = note;
   summary.physics_steps = steps;
+  summary.rendered_images = sim ? rendered : 0;
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = sim ? sim->cameras->context_description() : rig.cameras.type + ": " + rig.cameras.sources[0];
   summary.stage_seconds = clock.totals();
@@ -817,6 +835,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["setup_seconds"] = summary.setup_seconds;
     j["loop_real_time_factor"] = summary.loop_real_time_factor;
     j["physics_steps"] = summary.physics_steps;
+    j["rendered_images"] = summary.rendered_images;
     for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
     j["seed"] = scenario.seed;
     j["cameras"] = {

@@ -43,7 +43,8 @@ SensingGuard::SensingGuard(const Scenario& s)
   }
 }
 
-void SensingGuard::cameras(std::vector<Frame>& images, std::vector<bool>& fresh, double t) {
+void SensingGuard::cameras(std::vector<Frame>& images, std::vector<bool>& fresh, double t,
+                           const std::vector<bool>& rendered) {
   hold_ = false;
   std::fill(missing_.begin(), missing_.end(), false);
   for (size_t i = 0; i < s_.faults.size(); ++i) {
@@ -64,7 +65,8 @@ void SensingGuard::cameras(std::vector<Frame>& images, std::vector<bool>& fresh,
   for (size_t c = 0; c < images.size() && c < fresh.size(); ++c) {
     if (!fresh[c]) continue;  // not due
     bool bad = false;
-    if (missing_[c] || images[c].image.empty()) {
+    const bool imaged = c >= rendered.size() || rendered[c];
+    if (missing_[c] || (imaged && images[c].image.empty())) {
       ++missing_frames_;
       bad = true;
     } else if (images[c].t <= last_t_[c] + 1e-9) {

@@ -23,7 +23,9 @@ class SensingGuard {
 
   // This frame's images: the camera faults go in, then each camera due this frame (fresh) is checked; one that
   // gave a frame no newer than its last, or none, is (with the guard on) not fresh: its tracker does not see it.
-  void cameras(std::vector<Frame>& images, std::vector<bool>& fresh, double t);
+  // rendered: per camera, whether its image was made (simulation renders only the images something reads; a frame
+  // left without one on purpose is not missing); empty: every camera's was.
+  void cameras(std::vector<Frame>& images, std::vector<bool>& fresh, double t, const std::vector<bool>& rendered = {});
   // The trackers' answers: the nan faults go in, then an answer that is not finite becomes (guard on) no answer.
   void targets(std::vector<Target>& targets, double t);
   // The controller sits this frame out: the dominant camera was due and gave nothing new, or its tracker nothing

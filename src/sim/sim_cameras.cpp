@@ -133,17 +133,22 @@ std::vector<Frame> SimCameras::grab(double t) {
   return frames;
 }
 
-Frame SimCameras::to_frame(size_t index, double t, const cv::Mat& rgb_top_down) {
+Frame SimCameras::unrendered(size_t index, double t) const {
   Frame frame;
   frame.t = t;
   frame.camera = names_[index];
   frame.K = intrinsics(index);
-  cv::cvtColor(rgb_top_down, frame.image, cv::COLOR_RGB2BGR);
   // A simulated frame always carries ground truth; without a target there is simply none in view.
   frame.truth = GroundTruth{};
   if (target_) {
     if (auto p = target_()) frame.truth = truth_of(index, *p);
   }
+  return frame;
+}
+
+Frame SimCameras::to_frame(size_t index, double t, const cv::Mat& rgb_top_down) {
+  Frame frame = unrendered(index, t);
+  cv::cvtColor(rgb_top_down, frame.image, cv::COLOR_RGB2BGR);
   return frame;
 }
 

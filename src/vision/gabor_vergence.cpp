@@ -29,26 +29,32 @@ GaborVergence::GaborVergence(GaborVergenceOptions options) : options_(std::move(
   }
 }
 
-void GaborVergence::jets(const cv::Mat& gray, const std::vector<cv::Point>& at, Eigen::MatrixXd& magnitude,
-                         Eigen::MatrixXd& phase) {
+void GaborVergence::jets(const cv::Mat& gray, const std::vector<cv::Point>& at, Scratch& scratch,
+                         Eigen::MatrixXd& magnitude, Eigen::MatrixXd& phase) {
   const auto points = static_cast<Eigen::Index>(at.size());
   magnitude.resize(static_cast<Eigen::Index>(k_.size()), points);
   phase.resize(magnitude.rows(), points);
+  scratch.patches.resize(banks_.size());
+  scratch.responses.resize(banks_.size());
   Eigen::Index row = 0;
-  for (const Bank& bank : banks_) {
+  for (size_t b = 0; b < banks_.size(); ++b) {
+    const Bank& bank = banks_[b];
+    Eigen::MatrixXf& patches = scratch.patches[b];
+    Eigen::MatrixXf& responses = scratch.responses[b];
     const int n = 2 * bank.radius + 1;
-    patches_.resize(n * n, points);
+    patches.resize(n * n, points);
     for (Eigen::Index p = 0; p < points; ++p) {
-      float* column = patches_.col(p).data();
+      float* column = patches.col(p).data();
       for (int y = 0; y < n; ++y) {
         const float* src = gray.ptr<float>(at[p].y - bank.radius + y) + (at[p].x - bank.radius);
         std::copy(src, src + n, column + static_cast<ptrdiff_t>(y) * n);
       }
     }
-    responses_.noalias() = bank.kernels * patches_;
+    responses.resize(bank.kernels.rows(), points);
+    responses.noalias() = bank.kernels * patches;
     for (Eigen::Index o = 0; o < options_.orientations; ++o, ++row)
       for (Eigen::Index p = 0; p < points; ++p) {
-        const double re = responses_(2 * o, p), im = responses_(2 * o + 1, p);
+        const double re = responses(2 * o, p), im = responses(2 * o + 1, p);
         magnitude(row, p) = std::hypot(re, im);
         phase(row, p) = std::atan2(im, re);
       }
@@ -76,7 +82,7 @@ std::optional<Eigen::Vector2d> GaborVergence::disparity(const cv::Mat& left_bgr,
                  stddev);
   if (stddev[0] < 1.0 / 255.0) return std::nullopt;  // a blank centre carries no disparity
   grid_.assign(1, centre);
-  jets(left, grid_, ref_magnitude_, ref_phase_);
+  jets(left, grid_, ref_scratch_, ref_magnitude_, ref_phase_);
   const auto ref_magnitude = ref_magnitude_.col(0), ref_phase = ref_phase_.col(0);
   const double ref_norm = ref_magnitude.squaredNorm();
 
@@ -91,10 +97,11 @@ std::optional<Eigen::Vector2d> GaborVergence::disparity(const cv::Mat& left_bgr,
       if (p.x - radius_ >= 0 && p.y - radius_ >= 0 && p.x + radius_ < right.cols && p.y + radius_ < right.rows)
         grid_.push_back(p);
     }
-  jets(right, grid_, magnitude_, phase_);
+  jets(right, grid_, grid_scratch_, magnitude_, phase_);
   Eigen::Vector2d best_shift = Eigen::Vector2d::Zero();
   const size_t count = k_.size();
-  Eigen::VectorXd dphi(static_cast<Eigen::Index>(count));
+  Eigen::VectorXd& dphi = dphi_;
+  dphi.resize(static_cast<Eigen::Index>(count));
   for (size_t g = 0; g < grid_.size(); ++g) {
     const cv::Point p = grid_[g];
     const auto magnitude = magnitude_.col(static_cast<Eigen::Index>(g));

@@ -32,7 +32,7 @@ inline ScenarioTrace run_trace(const std::string& scenario, const std::vector<st
   tr.scenario = load_scenario(data_dir() / "scenarios" / scenario, sets);
   if (!rig.empty()) tr.scenario.rig = data_dir() / "rigs" / rig;
   const auto dir = scratch_dir("trace");
-  RunOptions options{.out_dir = dir / "run"};
+  RunOptions options{.out_dir = dir / "run", .observer_reads_images = false};
   options.on_frame = [&](const FrameRecord& r) {
     tr.columns["t"].push_back(r.row.t);
     for (size_t i = 0; i < r.roles.size(); ++i) {

@@ -43,11 +43,11 @@ void expect_type_zero_level(const test::ScenarioTrace& tr, double kc) {
   EXPECT_LT(span_of(tr["left_pan_pos"], from, end), 0.5);  // settled: still within half a degree
 }
 
-// The loop is studied here, not the vision: the truth tracker on 160x120 renders (the same 4:3 frame and field of
-// view as 640x480, 16 times fewer pixels). The shipped ptz_step, nose tracker and 640x480 cameras, holds the same
-// level in its expect: list (tests/sweep/test_shipped_suite.py runs it).
+// The loop is studied here, not the vision: the truth tracker at 160x120 (the same 4:3 frame and field of view as
+// 640x480), and no video, so nothing is rendered at all. The shipped ptz_step, nose tracker and 640x480 cameras,
+// holds the same level in its expect: list (tests/sweep/test_shipped_suite.py runs it).
 const std::vector<std::string> loop_only = {"tracker={type: truth, every_camera: true}", "cameras.width=160",
-                                            "cameras.height=120"};
+                                            "cameras.height=120", "record.video=false"};
 
 std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
   overrides.insert(overrides.end(), more.begin(), more.end());

@@ -35,8 +35,10 @@ std::string default_log(const std::filesystem::path& out, const std::string& lat
   const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml",
                                    {"duration=2", "record.frames=true", "record.video=true", "latency=" + latency});
   run_scenario(s, load_rig(s.rig), {.out_dir = out});
-  EXPECT_TRUE(std::filesystem::exists(out / "frames/left_eye/000059.png"));
-  return test::read_file(out / "log.csv") + test::read_file(out / "frames/left_eye/index.json");
+  std::string bytes = test::read_file(out / "log.csv") + test::read_file(out / "frames/left_eye/index.json");
+  for (const char* png : {"000000.png", "000030.png", "000059.png"})  // written on the archive's thread
+    bytes += test::read_file(out / "frames/left_eye" / png);
+  return bytes;
 }
 
 TEST(Determinism, WithItsWritersOffTheLoopTheDefaultRepeatsByteForByte) {
@@ -46,6 +48,44 @@ TEST(Determinism, WithItsWritersOffTheLoopTheDefaultRepeatsByteForByte) {
   EXPECT_EQ(a, b);
   // The twin: the comparison sees a change in the loop (another processing latency, another log).
   EXPECT_NE(a, default_log(dir / "c", "0.03"));
+  std::filesystem::remove_all(dir);
+}
+
+// The truth tracker reads no image: with no video, frame archive or observer looking either, the eyes are not
+// rendered at all, and the log is the one the rendered run writes.
+TEST(Rendering, AnImageNothingReadsIsNotRenderedAndTheLogIsTheSame) {
+  const auto dir = test::scratch_dir("rendering");
+  auto run = [&](const std::string& name, const std::string& video) {
+    const Scenario s =
+        load_scenario(std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml", {"record.video=" + video});
+    const RunSummary summary = run_scenario(s, load_rig(s.rig), {.out_dir = dir / name});
+    return std::pair(test::read_file(dir / name / "log.csv"), summary.rendered_images);
+  };
+  const auto [blind_log, blind_renders] = run("blind", "false");
+  const auto [seen_log, seen_renders] = run("seen", "true");
+  EXPECT_EQ(blind_renders, 0);
+  EXPECT_EQ(seen_renders, 2 * 45);  // the twin: the video reads both eyes at every one of the 45 frames
+  ASSERT_GT(blind_log.size(), 1000u);
+  EXPECT_EQ(blind_log, seen_log);
+  std::filesystem::remove_all(dir);
+}
+
+// An image tracker on one eye and nothing on the other (no vergence): with no video only that eye is rendered, on
+// its own, and the log is the one the run rendering both side by side writes.
+TEST(Rendering, OneEyeRenderedAloneGivesTheLogOfBothRenderedTogether) {
+  const auto dir = test::scratch_dir("rendering-one");
+  auto run = [&](const std::string& name, const std::string& video) {
+    const Scenario s = load_scenario(data_dir() / "scenarios/uc9_pendulum.yaml",
+                                     {"duration=1", "controller.binocular=none", "record.video=" + video});
+    const RunSummary summary = run_scenario(s, load_rig(s.rig), {.out_dir = dir / name});
+    return std::pair(test::read_file(dir / name / "log.csv"), summary.rendered_images);
+  };
+  const auto [one_log, one_renders] = run("one", "false");
+  const auto [both_log, both_renders] = run("both", "true");
+  EXPECT_EQ(one_renders, 30);
+  EXPECT_EQ(both_renders, 60);  // the twin: the video reads both eyes
+  ASSERT_GT(one_log.size(), 1000u);
+  EXPECT_EQ(one_log, both_log);
   std::filesystem::remove_all(dir);
 }
 

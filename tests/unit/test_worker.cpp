@@ -53,10 +53,16 @@ TEST(OrderedWorker, AFullQueueHoldsTheCallerUntilAJobIsDone) {
 }
 
 TEST(OrderedWorker, AFailureReachesTheCallerAndTheJobsAfterItAreSkipped) {
+  std::promise<void> gate;
+  std::shared_future<void> open = gate.get_future().share();
   std::atomic<bool> after{false};
   OrderedWorker worker;
-  worker.post([] { throw std::runtime_error("disk full"); });
+  worker.post([open] {
+    open.wait();  // both jobs are queued before this one fails
+    throw std::runtime_error("disk full");
+  });
   worker.post([&] { after = true; });
+  gate.set_value();
   try {
     worker.finish();
     FAIL() << "finish did not throw";
@@ -64,7 +70,8 @@ TEST(OrderedWorker, AFailureReachesTheCallerAndTheJobsAfterItAreSkipped) {
     EXPECT_STREQ(e.what(), "disk full");
   }
   EXPECT_FALSE(after);
-  EXPECT_THROW(worker.post([] {}), std::runtime_error);  // and every later post says so
+  EXPECT_THROW(worker.post([] {}), std::runtime_error);  // every later post says so
+  EXPECT_NO_THROW(worker.finish());                      // and once told, finish does not say it again
 }
 
 Frame noise_frame(int k) {
@@ -101,23 +108,25 @@ TEST(FrameArchive, EveryFrameIsWrittenAndReadsBackLossless) {
 }
 
 TEST(FrameArchive, AFailedWriteIsReportedWithItsFile) {
-  // The twin: the folder goes away under the writer, and finish says which image could not be written.
+  // The twin: the folder goes away under the writer. The first image's failure reaches the caller once, by a later
+  // add or else by finish, naming the file; the rest are not attempted.
   const auto dir = test::scratch_dir("archive-gone") / "left_eye";
   FrameArchiveWriter writer(dir);
   std::filesystem::remove_all(dir);
-  for (int k = 0; k < 3; ++k) {
+  std::string first;
+  for (int k = 0; k < 40 && first.empty(); ++k) {
     try {
       writer.add(noise_frame(k));
-    } catch (const std::runtime_error&) {  // an add after the failure may already say so
-      break;
+    } catch (const std::runtime_error& e) {
+      first = e.what();
     }
   }
   try {
     writer.finish();
-    FAIL() << "finish did not throw";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("000000.png"), std::string::npos) << e.what();
+    if (first.empty()) first = e.what();
   }
+  EXPECT_NE(first.find("000000.png"), std::string::npos) << first;
   std::filesystem::remove_all(dir.parent_path());
 }
 

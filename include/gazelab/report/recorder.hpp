@@ -56,6 +56,7 @@ class Recorder {
   double fps_;
   bool video_;
   std::FILE* csv_ = nullptr;
+  void encode(const std::vector<Frame>& frames, const std::vector<Target>& estimates);  // on the encoder's thread
 
   std::string line_;
   // Video frames are marked and composed on a worker thread and encoded there, in order: off the loop's path.

@@ -39,6 +39,9 @@ struct RunOptions {
   bool report = false;        // build metrics.json, pictures and report.html at the end
   bool metrics_only = false;  // with report: metrics.json alone (sweep points)
   std::function<void(const FrameRecord&)> on_frame = nullptr;  // called after each frame is recorded
+  // Whether on_frame looks at the frames' images (the viewer does). False lets a simulated run skip rendering the
+  // cameras whose images nothing else reads.
+  bool observer_reads_images = true;
   // Called once when the loop is done (or failed), before the world and its renderer go: what an observer drew
   // with them is freed here.
   std::function<void()> on_end = nullptr;
@@ -55,6 +58,7 @@ struct RunSummary {
   double setup_seconds = 0.0;          // model compile, GL context, stimuli: before the first frame
   double loop_real_time_factor = 0.0;  // sim_seconds over the loop's own wall time
   long physics_steps = 0;
+  long rendered_images = 0;  // camera images rendered (simulation: only those something reads)
   std::string renderer;
   std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
   std::string note;  // "interrupted", or "stopped: <why>" when the loop failed (the head was sent to rest)

@@ -27,6 +27,8 @@ class SimCameras : public Cameras {
 
   // One camera's frame; index into names().
   Frame render(size_t index, double t);
+  // One camera's frame as render gives it (time, intrinsics, truth) but without rendering: no image.
+  Frame unrendered(size_t index, double t) const;
   Intrinsics intrinsics(size_t index) const;
   // Ground truth for a world point in one camera at the world's present pose.
   GroundTruth truth_of(size_t index, const Eigen::Vector3d& point) const;

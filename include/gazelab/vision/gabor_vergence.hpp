@@ -43,7 +43,13 @@ class GaborVergence {
   // The jets at many points at once: each bank's patches side by side (one column each) times its kernels, one
   // matrix product per wavelength instead of a dot product per kernel and point. Jet j of point p: magnitude
   // (j, p), phase (j, p), j in (wavelength, orientation) order.
-  void jets(const cv::Mat& gray, const std::vector<cv::Point>& at, Eigen::MatrixXd& magnitude, Eigen::MatrixXd& phase);
+  // Each bank's patches and responses, kept from frame to frame (one set for the reference, one for the grid) so
+  // that no frame after the first allocates.
+  struct Scratch {
+    std::vector<Eigen::MatrixXf> patches, responses;
+  };
+  void jets(const cv::Mat& gray, const std::vector<cv::Point>& at, Scratch& scratch, Eigen::MatrixXd& magnitude,
+            Eigen::MatrixXd& phase);
 
   GaborVergenceOptions options_;
   std::vector<Bank> banks_;
@@ -52,8 +58,9 @@ class GaborVergence {
   double similarity_ = 0.0;
   // Reused from frame to frame: no allocation once the first frame has sized them.
   cv::Mat gray_[2], small_[2], float_[2];
-  Eigen::MatrixXf patches_, responses_;
+  Scratch ref_scratch_, grid_scratch_;
   Eigen::MatrixXd ref_magnitude_, ref_phase_, magnitude_, phase_;
+  Eigen::VectorXd dphi_;
   std::vector<cv::Point> grid_;
 };
 

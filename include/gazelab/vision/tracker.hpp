@@ -24,6 +24,9 @@ class Tracker {
   // Its inner pictures after the last track(), by name (saliency maps, a segmentation), 8-bit grey or BGR, for
   // the viewer; none for a tracker that has none.
   virtual std::vector<std::pair<std::string, cv::Mat>> maps() const { return {}; }
+  // Whether track() looks at the frame's image (false: its truth alone). A simulated camera whose image nothing
+  // reads is not rendered.
+  virtual bool reads_images() const { return true; }
 };
 
 }  // namespace gazelab

@@ -24,6 +24,7 @@ class TruthTracker : public Tracker {
   TruthTracker(TruthTrackerOptions options, std::uint64_t seed);
   std::string name() const override { return "truth"; }
   Target track(const Frame& frame) override;
+  bool reads_images() const override { return false; }  // the frame's truth is all it looks at
 
  private:
   TruthTrackerOptions options_;
