@@ -49,17 +49,28 @@ struct DemocraticChoice {
   std::vector<std::string> disabled_cues;
 };
 
-// A DI Gaussian filter's size as a key: an odd whole number of pixels, refused at the key otherwise.
-auto odd_blur_reader(int DemocraticOptions::*size) {
-  return [size](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
-    const double v = c.r.checked(n, k, 1.0, 63.0);
+// A filter's or kernel's size as a key: an odd whole number of pixels up to most, refused at the key otherwise.
+// get: a generic lambda giving the option's int in a Choice (const in the writer).
+template <class Choice, class Get>
+auto odd_size_reader(Get get, double most) {
+  return [get, most](const ReadContext& c, const YAML::Node& n, const std::string& k, Choice& o) {
+    const double v = c.r.checked(n, k, 1.0, most);
     if (!(v == std::floor(v)) || static_cast<int>(v) % 2 == 0)
       c.r.fail(n, k, "must be an odd whole number of pixels, got " + n.Scalar());
-    o.d.*size = static_cast<int>(v);
+    get(o) = static_cast<int>(v);
   };
 }
+template <class Choice, class Get>
+auto odd_size_writer(Get get) {
+  return [get](YAML::Emitter& out, const Choice& o) { out << get(o); };
+}
+// A DI Gaussian filter's size.
+auto odd_blur_reader(int DemocraticOptions::*size) {
+  return odd_size_reader<DemocraticChoice>(
+      [size](auto& o) -> auto& { return o.d.*size; }, 63.0);
+}
 auto odd_blur_writer(int DemocraticOptions::*size) {
-  return [size](YAML::Emitter& out, const DemocraticChoice& o) { out << o.d.*size; };
+  return odd_size_writer<DemocraticChoice>([size](auto& o) -> auto& { return o.d.*size; });
 }
 
 // The colour tracker's options and on which cameras it runs (each camera bootstraps its own object model).
@@ -124,9 +135,12 @@ Schema<NoseChoice> nose_schema() {
       .number(
           "nose_region", [](auto& o) -> double& { return o.o.nose_region; }, 0.0, 1.0, true)
       .doc("", "share of the head box's width and height, centred, searched for the nose (the paper's 33%)")
-      .number(
-          "gradient_kernel", [](auto& o) -> int& { return o.o.gradient_kernel; }, 1.0, 31.0)
-      .doc("px", "size (odd) of the morphological gradient's kernel on the L*a*b* b channel (Fig. 2)")
+      .custom("gradient_kernel",
+              odd_size_reader<NoseChoice>(
+                  [](auto& o) -> auto& { return o.o.gradient_kernel; }, 31.0),
+              odd_size_writer<NoseChoice>([](auto& o) -> auto& { return o.o.gradient_kernel; }))
+      .type("odd whole number in [1, 31]")
+      .doc("px", "size of the morphological gradient's kernel on the L*a*b* b channel (Fig. 2)")
       .choice(
           "gradient_shape", [](auto& o) -> NO::Kernel& { return o.o.gradient_shape; },
           std::vector<std::pair<std::string, NO::Kernel>>{

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -427,17 +428,21 @@ TEST(Viewer, KeysPauseStepResetAndQuit) {
 
 namespace {
 
-// How far the loop's time runs on in one second of wall time.
-double advance_in_one_second(const XServer& x) {
+// How far the loop's time runs on per second of wall time, over a second or a little more: the wall time is
+// measured from one reading of the title to the next, so a slow reading (xdotool on a loaded machine) does not pass
+// for a fast loop.
+double pace_over_a_second(const XServer& x) {
   const Title before = read_title(x);
+  const auto start = std::chrono::steady_clock::now();
   usleep(1000000);
-  return read_title(x).t - before.t;
+  const Title after = read_title(x);
+  return (after.t - before.t) / std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
 
-// The speed keys, through a real X server: - halves the pace (0.5x: the loop's time runs at most 0.5 s in one second
-// of wall time, give or take the frame each reading of the title may lag by), = doubles it, 0 lets it run as fast as it
+// The speed keys, through a real X server: - halves the pace (0.5x: the loop's time runs at most 0.5 s a second of
+// wall time, give or take the frame each reading of the title may lag by), = doubles it, 0 lets it run as fast as it
 // goes, 1 goes back to real time, each shown in the title; m swaps the camera images for the tracker's maps (the
 // screenshot at Esc, checked as in MapsShowTheTrackersSaliency, whose twin holds the camera images to the same bounds).
 TEST(Viewer, KeysSetTheSpeedAndShowTheMaps) {
@@ -456,7 +461,7 @@ TEST(Viewer, KeysSetTheSpeedAndShowTheMaps) {
   x.xdotool({"key", "minus"});
   const Title half = await_text(x, "| running at 0.5x real time |");
   ASSERT_TRUE(has(half, "| running at 0.5x real time |")) << half.text;
-  EXPECT_LE(advance_in_one_second(x), 0.5 + 2.0 / 30) << "at half speed";
+  EXPECT_LE(pace_over_a_second(x), 0.5 + 2.0 / 30) << "at half speed";
 
   x.xdotool({"key", "equal"});
   x.xdotool({"key", "equal"});

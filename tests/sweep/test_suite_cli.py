@@ -81,9 +81,10 @@ class Suite(unittest.TestCase):
         self.assertIn("report failed", error.get("message"))
 
     def test_a_run_past_its_timeout_is_stopped_and_an_error(self):
-        # 600 s simulated cannot finish within 20 s of wall clock here (it runs at about 8x real time); the same
-        # scenario at 1.5 s does, even on a loaded machine (the twin).
-        self.write("long.yaml", self.base.replace("duration: 1.5", "duration: 600"))
+        # 600 s simulated cannot finish within 20 s of wall clock here: with its video on, both eyes are rendered
+        # and it runs at about 10x real time (without, the truth tracker needs no render and it runs at 200x); the
+        # same scenario at 1.5 s does, even on a loaded machine (the twin).
+        self.write("long.yaml", self.base.replace("duration: 1.5", "duration: 600").replace("video: false", "video: true"))
         self.write("short.yaml", self.base)
         junit = os.path.join(self.tmp, "junit.xml")
         p = gazelab("test", self.scenarios, "--timeout", "20", "--junit", junit, "--out", os.path.join(self.tmp, "r"),

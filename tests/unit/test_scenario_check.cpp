@@ -128,6 +128,18 @@ TEST(Overrides, DemocraticBlursMustBeOddWholeNumbers) {
   EXPECT_EQ(p.exit_code, 0) << p.output;
 }
 
+// The nose tracker's gradient kernel is the same kind of size: an even one is refused at its key (file, line, key),
+// not by the tracker once the run has started; an odd one passes.
+TEST(Overrides, TheNoseGradientKernelMustBeOdd) {
+  const std::string path = data_dir().string() + "/scenarios/ptz_step.yaml";
+  const auto bad = test::run_gazelab("check " + path + " --set tracker.gradient_kernel=4");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("tracker.gradient_kernel"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("must be an odd whole number of pixels, got 4"), std::string::npos) << bad.output;
+  const auto good = test::run_gazelab("check " + path + " --set tracker.gradient_kernel=5");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+}
+
 TEST(ShippedScenarios, AllPassCheck) {
   for (const auto& entry : std::filesystem::directory_iterator(data_dir() / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
