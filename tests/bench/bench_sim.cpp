@@ -112,6 +112,8 @@ double floor_real_time_factor(const Scenario& s) {
   const bool side_by_side = n * width <= m->vis.global.offwidth;
   std::vector<unsigned char> rgb(static_cast<size_t>(n) * width * height * 3);
   std::vector<double> next(names.size(), 0.0);
+  std::vector<int> ids;
+  for (const auto& name : names) ids.push_back(world.camera_id(name));
   const double period = 1.0 / s.cameras.fps;
   const long frames = std::lround(std::floor(s.duration * s.cameras.fps + 1e-9));
   const auto start = std::chrono::steady_clock::now();
@@ -125,7 +127,7 @@ double floor_real_time_factor(const Scenario& s) {
     for (int i = 0; i < n; ++i) {
       if (t < next[i] - 1e-6) continue;
       next[i] += 1.0 / s.cameras.rate_of(names[i]);
-      cam.fixedcamid = world.camera_id(names[i]);
+      cam.fixedcamid = ids[i];
       if (drawn == 0)
         mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scene);
       else
