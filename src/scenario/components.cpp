@@ -133,6 +133,11 @@ Schema<NoseChoice> nose_schema() {
            "in a window, heads are searched between the last head's size / this and size * this; 0: every size from "
            "min_size")
       .number(
+          "reacquire_frames", [](auto& o) -> int& { return o.o.reacquire_frames; }, 0.0, 1000.0)
+      .doc("",
+           "in a run of misses the whole image is searched on every (this + 1)-th frame, the last head's window "
+           "between; 0: after a miss, the whole image (the paper)")
+      .number(
           "nose_region", [](auto& o) -> double& { return o.o.nose_region; }, 0.0, 1.0, true)
       .doc("", "share of the head box's width and height, centred, searched for the nose (the paper's 33%)")
       .custom("gradient_kernel",

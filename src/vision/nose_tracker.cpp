@@ -44,6 +44,7 @@ NoseTrackerOptions NoseTrackerOptions::preset(const std::string& name) {
   o.min_neighbors = 2;
   o.profile = Profile::frontal_miss;
   o.scale_band = 1.3;
+  o.reacquire_frames = 2;
   o.kmeans_attempts = 3;
   return o;
 }
@@ -52,6 +53,7 @@ NoseTracker::NoseTracker(NoseTrackerOptions options, std::uint64_t seed)
     : options_(std::move(options)), rng_(seed ? seed : 1) {
   if (options_.scale_factor <= 1.0) throw std::invalid_argument("nose tracker: scale_factor must be > 1");
   if (options_.clusters < 2) throw std::invalid_argument("nose tracker: clusters must be >= 2");
+  if (options_.reacquire_frames < 0) throw std::invalid_argument("nose tracker: reacquire_frames must be >= 0");
   if (options_.gradient_kernel < 1 || options_.gradient_kernel % 2 == 0)
     throw std::invalid_argument("nose tracker: gradient_kernel must be odd");
   const std::filesystem::path dir = options_.cascade_dir;
@@ -76,6 +78,8 @@ std::vector<double> NoseTracker::diagnostics() const {
 cv::Rect NoseTracker::choose_window(const cv::Size& size) const {
   const cv::Rect image(0, 0, size.width, size.height);
   if (!options_.search_window || previous_.empty()) return image;
+  // In a run of misses, the whole image on every (reacquire_frames + 1)-th frame (the paper: on every one).
+  if (misses_ > 0 && misses_ % (options_.reacquire_frames + 1) == 0) return image;
   const cv::Rect& p = previous_;
   const cv::Rect w(p.x - p.width, p.y - p.height, 3 * p.width, 3 * p.height);
   if (w.area() > options_.close_share * image.area()) return image;  // close: the window would be most of the image
@@ -227,12 +231,13 @@ Target NoseTracker::track(const Frame& frame) {
   if (!face_found_) {
     face_ = cv::Rect();
     cascade_ = 0;
-    previous_ = cv::Rect();  // a miss: the next frame searches the whole image
+    ++misses_;  // the next frame searches the whole image, or (reacquire_frames) the last head's window
     return target;
   }
   face_ = head.box;
   cascade_ = head.cascade;
   previous_ = face_;
+  misses_ = 0;
   target.valid = true;
   target.size_px = face_.height;
   Eigen::Vector2d tip;

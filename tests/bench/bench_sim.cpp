@@ -200,6 +200,11 @@ BENCHMARK_CAPTURE(BM_HeadVsFloor, ptz_person_50, "ptz_person_50.yaml", {"duratio
     ->Iterations(2)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
+// The same with the best presets: a miss searches the last head's window, the whole image only every third frame.
+BENCHMARK_CAPTURE(BM_HeadVsFloor, ptz_person_50_best, "ptz_person_50_best.yaml", {"duration=8"})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 // The two-joint pan-tilt head (the stack's smallest head) on its step.
 BENCHMARK_CAPTURE(BM_HeadVsFloor, pantilt_step, "pantilt_step.yaml", {})
     ->Iterations(5)

@@ -132,7 +132,7 @@ double in_both_views(const test::ScenarioTrace& tr) {
 TEST(Ptz, BothCamerasKeepAWalkingPersonsNoseInView) {
   // The best preset (the paper's loses the person for good once its tracker misses a profile head and the loop
   // stops: 83% of frames; see the README).
-  const auto tr = test::run_trace("ptz_person_50.yaml", {"controller.preset=best", "tracker.preset=best"});
+  const auto tr = test::run_trace("ptz_person_50_best.yaml");
   EXPECT_GE(in_both_views(tr), 0.95);
   EXPECT_GE(within_2pct(tr, "est"), 0.9);
 }

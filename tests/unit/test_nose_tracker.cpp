@@ -169,9 +169,16 @@ TEST(NoseTracker, TheProfileCascadeFindsTurnedHeads) {
   EXPECT_GT(paper.profile, 0);
 }
 
+// best with the paper's search: the whole image after a miss.
+NoseTrackerOptions papers_window() {
+  NoseTrackerOptions o = preset("best");
+  o.reacquire_frames = 0;
+  return o;
+}
+
 TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   const auto& shots = frontal();
-  NoseTracker tracker(preset("best"), 7);
+  NoseTracker tracker(papers_window(), 7);
   const cv::Rect image(0, 0, 640, 480);
   tracker.track(shots[0].frame);
   ASSERT_TRUE(tracker.face_found());
@@ -204,13 +211,51 @@ TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   EXPECT_TRUE(tracker.face_found());
   EXPECT_EQ(tracker.search_area(), image);
   // Close: a window over more than close_share of the image is the whole image.
-  NoseTrackerOptions close = preset("best");
+  NoseTrackerOptions close = papers_window();
   close.close_share = 0.05;  // a 3w x 3h window around a 60 px head covers 11% of the image
   NoseTracker near(close, 7);
   near.track(shots[0].frame);
   near.track(shots[1].frame);
   EXPECT_TRUE(near.face_found());
   EXPECT_EQ(near.search_area(), image);
+}
+
+TEST(NoseTracker, ARunOfMissesSearchesTheLastHeadsWindowAndTheWholeImageOnlyNowAndThen) {
+  // best: in a run of misses, the last head's window (it and its blocks), and the whole image every third frame.
+  const auto& shots = frontal();
+  const cv::Rect image(0, 0, 640, 480);
+  NoseTracker tracker(preset("best"), 7);
+  tracker.track(shots[0].frame);
+  ASSERT_TRUE(tracker.face_found());
+  const cv::Rect head = tracker.face_box();
+  const cv::Rect window = cv::Rect(head.x - head.width, head.y - head.height, 3 * head.width, 3 * head.height) & image;
+  Frame empty = shots[1].frame;
+  empty.image = cv::Mat(480, 640, CV_8UC3, cv::Scalar(120, 120, 120));
+  std::vector<cv::Rect> searched;
+  for (int k = 0; k < 6; ++k) {
+    tracker.track(empty);
+    EXPECT_FALSE(tracker.face_found());
+    searched.push_back(tracker.search_area());
+  }
+  // The frame after the hit and the two after the first miss search the window, the third after it the whole
+  // image, and so on.
+  const std::vector<cv::Rect> expected = {window, window, window, image, window, window};
+  EXPECT_EQ(searched, expected);
+  // The sixth miss: the whole image, where the head is found again; the run is over, and the next frame searches
+  // the window about the new head.
+  tracker.track(shots[2].frame);
+  EXPECT_TRUE(tracker.face_found());
+  EXPECT_EQ(tracker.search_area(), image);
+  tracker.track(shots[3].frame);
+  EXPECT_TRUE(tracker.face_found());
+  EXPECT_LT(tracker.search_area().area(), image.area() / 4);
+  // The twin, the paper's way: after a miss the whole image on every frame.
+  NoseTracker paper(papers_window(), 7);
+  paper.track(shots[0].frame);
+  for (int k = 0; k < 3; ++k) {
+    paper.track(empty);
+    if (k > 0) EXPECT_EQ(paper.search_area(), image);
+  }
 }
 
 TEST(NoseTracker, StagesShowTheLastFrame) {

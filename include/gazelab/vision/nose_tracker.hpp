@@ -32,15 +32,20 @@ struct NoseTrackerOptions {
   enum class Profile { always, frontal_miss, off };
   Profile profile = Profile::always;
   // The dynamic search window (Fig. 1): the last head box surrounded by blocks of its size (3w x 3h), clipped to
-  // the image. The full image at start-up and after a miss, when the head is close (the window would cover more
-  // than close_share of the image) or in a corner (the window would leave the image across a vertical and a
-  // horizontal edge).
+  // the image. The full image at start-up and after a miss (but see reacquire_frames), when the head is close (the
+  // window would cover more than close_share of the image) or in a corner (the window would leave the image across a
+  // vertical and a horizontal edge).
   bool search_window = true;
   double close_share = 0.5;
   // A departure: inside a window, heads are searched only between the last head's size / scale_band and its size
   // * scale_band (a head does not halve or double in a frame; the smallest scales are the costliest). 0: every
   // size from min_size up, as on the full image.
   double scale_band = 0.0;
+  // A departure: a run of misses (a head turned past what the cascades know, for a while) searches the whole image
+  // only on every (reacquire_frames + 1)-th frame of it, and the last head's window on the frames between: a miss
+  // costs a window's search instead of the whole image's (the profile cascade on it and on its mirror). 0: the
+  // paper, the whole image on every frame after a miss.
+  int reacquire_frames = 0;
   // The nose region: this share of the head box's width and height, centred (the paper prints "...3%": 33%).
   double nose_region = 0.33;
   // The morphological gradient on b: kernel size (odd) and shape.
@@ -71,7 +76,8 @@ struct NoseTrackerOptions {
   // make it accurate and fast on the rendered person: chroma features, k-means with 3 attempts, a nose region of
   // 55% (the central third of the head box cuts the nose's lower half off), finer scales (1.05) and a hit number of 2
   // (1.1 and 3 miss small heads and heads turned 12-20 degrees), the profile cascade only on a frontal miss, a scale
-  // band of 1.3 in the window (which pays for the finer scales).
+  // band of 1.3 in the window (which pays for the finer scales), and the whole image only on every third frame of a
+  // run of misses (reacquire_frames 2: a profile head costs a window's search, not the whole image's, on the others).
   static NoseTrackerOptions preset(const std::string& name);
 };
 
@@ -120,8 +126,9 @@ class NoseTracker : public Tracker {
   cv::CascadeClassifier frontal_, profile_;
   cv::RNG rng_;
   cv::Mat structuring_;
-  // The last head box, for the next window (empty after a miss).
+  // The last head box found, for the next window (empty until one is found), and the misses since.
   cv::Rect previous_;
+  int misses_ = 0;
   // The last frame, for diagnostics and stages.
   cv::Mat frame_;
   cv::Rect window_, face_, region_, last_previous_;
