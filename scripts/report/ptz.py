@@ -85,8 +85,11 @@ def stereo(run, prefixes):
 def growth_rate(t, axes, t0, window=4.0):
     """How fast the loop's motion grows (> 0) or dies (< 0), 1/s: the log of the envelope of the axes' speed (its
     running maximum over `window` seconds, longer than the loop's oscillation period) fitted by a line over the
-    second half of the record after t0. Oscillation or drift alike."""
+    second half of the record after t0. Oscillation or drift alike. None when the record ends before it says (fewer
+    than 4 frames after t0: a run that stops at or just after its step)."""
     sel = t >= t0
+    if np.count_nonzero(sel) < 4:
+        return None
     ts = t[sel][1:]
     speed = np.sqrt(sum(np.nan_to_num(np.diff(a[sel])) ** 2 for a in axes)) / np.diff(t[sel])
     dt = float(np.median(np.diff(ts)))
@@ -116,15 +119,20 @@ def stability(run, joints, t0, limit_deg=150.0):
         return out
     rate = growth_rate(t, axes, t0)
     saturated = any(np.nanmax(np.abs(a)) > limit_deg for a in axes)
-    tail = t >= t[-1] - 0.1 * (t[-1] - t0)
-    # A loop that lost its target holds still: that is no convergence (a missed frame here and there is not lost).
-    refs = [c for c in run.columns if c.endswith("_ref_pan_deg")]
-    lost = any(np.mean(np.isnan(run[c][tail])) > 0.5 for c in refs)
-    ripple = max(float(np.nanmax(a[tail]) - np.nanmin(a[tail])) for a in axes)
-    out.update({"growth_rate_per_s": rate, "saturated": bool(saturated), "lost": bool(lost),
-                "final_ripple_deg": ripple})
-    out["converging"] = bool(rate < 0.0 and not saturated and not lost)
-    out["settled"] = bool(out["converging"] and ripple < 0.5)
+    out["growth_rate_per_s"] = rate
+    out["saturated"] = bool(saturated)
+    if rate is None:
+        # The record ends at or just after the step: whether the loop converges is not known (null).
+        out.update({"lost": None, "final_ripple_deg": None, "converging": None, "settled": None})
+    else:
+        tail = t >= t[-1] - 0.1 * (t[-1] - t0)
+        # A loop that lost its target holds still: that is no convergence (a missed frame here and there is not lost).
+        refs = [c for c in run.columns if c.endswith("_ref_pan_deg")]
+        lost = any(np.mean(np.isnan(run[c][tail])) > 0.5 for c in refs)
+        ripple = max(float(np.nanmax(a[tail]) - np.nanmin(a[tail])) for a in axes)
+        out.update({"lost": bool(lost), "final_ripple_deg": ripple})
+        out["converging"] = bool(rate < 0.0 and not saturated and not lost)
+        out["settled"] = bool(out["converging"] and ripple < 0.5)
     g0 = first["plant_dc_gain"]
     if not math.isnan(g0) and not math.isnan(first["kc"]):
         kc = first["kc"]

@@ -63,9 +63,9 @@ FaultyTransport::FaultyTransport(std::unique_ptr<ByteTransport> line, std::vecto
     : line_(std::move(line)),
       faults_(std::move(faults)),
       hits_(faults_.size()),
-      stall_ends_(faults_.size()),
       rng_(seed, "line faults"),
-      clock_(std::move(clock)) {}
+      clock_(std::move(clock)),
+      stall_ends_(faults_.size()) {}
 
 double FaultyTransport::now() const {
   return clock_ ? clock_() : std::chrono::duration<double>(Clock::now() - made_).count();

@@ -697,8 +697,17 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     top_speed_after = rad2deg(top);
   }
   if (options.progress && progress_in_place) std::fprintf(stderr, "\n");
-  recorder.finish();
-  for (auto& a : archives) a.finish();
+  // The writers' last jobs (the video's last frames, the last PNGs, the frame indexes): a failure there stops the run
+  // as one in the loop does, and what was written is kept.
+  auto finish = [&note](auto& writer) {
+    try {
+      writer.finish();
+    } catch (const std::exception& e) {
+      if (note.rfind("stopped: ", 0) != 0) note = std::string("stopped: ") + e.what();
+    }
+  };
+  finish(recorder);
+  for (auto& a : archives) finish(a);
   if (const std::string learned = controller->learned_state(); !learned.empty())
     write_text(dir / "learned.json", learned);
 

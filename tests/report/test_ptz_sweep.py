@@ -75,6 +75,12 @@ class GrowthRate(unittest.TestCase):
         self.assertGreater(ptz.growth_rate(self.t, [np.exp(0.05 * self.t)], 0.0), 0.0)
         self.assertLess(ptz.growth_rate(self.t, [1.0 - np.exp(-0.05 * self.t)], 0.0), 0.0)
 
+    def test_a_record_that_ends_at_its_step_has_no_rate(self):
+        # ptz_step --set duration=2 ends where its step comes: nothing after t0 to judge (it once gave a NaN window
+        # and a failed report).
+        self.assertIsNone(ptz.growth_rate(self.t, [np.sin(self.t)], self.t[-1] - 0.05))
+        self.assertIsNotNone(ptz.growth_rate(self.t, [np.sin(self.t)], self.t[-1] - 0.2))
+
 
 if __name__ == "__main__":
     unittest.main()

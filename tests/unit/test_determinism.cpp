@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/scenario/runner.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
@@ -115,6 +118,47 @@ TEST(RunFolder, HoldsEveryFileAndRefusesToOverwrite) {
   EXPECT_EQ(q.exit_code, 2) << q.output;
   EXPECT_EQ(test::read_file(out / "log.csv"), before);
   std::filesystem::remove_all(dir);
+}
+
+// The PNG archive writes beside the loop, so a frame it cannot write may surface after the loop's last frame (in the
+// writer's finish) or at a later frame's post: either way the run stops with the writer's error and keeps its folder.
+TEST(RunFolder, AFrameThatCannotBeWrittenNearTheEndStopsTheRunAndKeepsWhatRan) {
+  namespace fs = std::filesystem;
+  const auto dir = test::scratch_dir("runfolder-late");
+  const Scenario s = load_scenario(std::string(GAZELAB_TEST_DATA) + "/short_pendulum.yaml", {"record.frames=true"});
+  auto run = [&](const std::string& name, bool spoil) -> std::string {
+    const fs::path out = dir / name;
+    RunOptions options{.out_dir = out};
+    int seen = 0;
+    options.on_frame = [&](const FrameRecord&) {
+      // Three frames from the end (of 45) the left eye's folder becomes a file: its last PNGs cannot be written.
+      if (!spoil || ++seen != 42) return;
+      // (Moved aside at once, since the writer may be adding a PNG to it this moment.)
+      const fs::path eye = fs::path(out.string() + ".partial") / "frames/left_eye";
+      fs::rename(eye, dir / "left_eye_moved");
+      std::ofstream(eye) << "not a folder\n";
+    };
+    try {
+      run_scenario(s, load_rig(s.rig), options);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string error = run("spoiled", true);
+  EXPECT_NE(error.find("the run stopped early (cannot write "), std::string::npos) << error;
+  EXPECT_NE(error.find("left_eye/0000"), std::string::npos) << error;
+  const fs::path kept = dir / "spoiled";
+  ASSERT_TRUE(fs::is_regular_file(kept / "log.csv"));
+  const std::string log = test::read_file(kept / "log.csv");
+  EXPECT_GE(std::count(log.begin(), log.end(), '\n'), 40);  // the loop ran to frame 42 at least
+  EXPECT_NE(test::read_file(kept / "summary.json").find("\"note\": \"stopped: cannot write "), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(kept / "frames/right_eye/index.json"));
+  // The twin: the same run left alone writes every frame and says nothing.
+  EXPECT_EQ(run("whole", false), "");
+  EXPECT_TRUE(fs::is_regular_file(dir / "whole/frames/left_eye/index.json"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "whole/frames/left_eye/000044.png"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

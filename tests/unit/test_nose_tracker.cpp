@@ -170,7 +170,7 @@ TEST(NoseTracker, TheProfileCascadeFindsTurnedHeads) {
 }
 
 // best with the paper's search: the whole image after a miss.
-NoseTrackerOptions papers_window() {
+NoseTrackerOptions papers_search() {
   NoseTrackerOptions o = preset("best");
   o.reacquire_frames = 0;
   return o;
@@ -178,7 +178,7 @@ NoseTrackerOptions papers_window() {
 
 TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   const auto& shots = frontal();
-  NoseTracker tracker(papers_window(), 7);
+  NoseTracker tracker(papers_search(), 7);
   const cv::Rect image(0, 0, 640, 480);
   tracker.track(shots[0].frame);
   ASSERT_TRUE(tracker.face_found());
@@ -211,7 +211,7 @@ TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   EXPECT_TRUE(tracker.face_found());
   EXPECT_EQ(tracker.search_area(), image);
   // Close: a window over more than close_share of the image is the whole image.
-  NoseTrackerOptions close = papers_window();
+  NoseTrackerOptions close = papers_search();
   close.close_share = 0.05;  // a 3w x 3h window around a 60 px head covers 11% of the image
   NoseTracker near(close, 7);
   near.track(shots[0].frame);
@@ -250,11 +250,13 @@ TEST(NoseTracker, ARunOfMissesSearchesTheLastHeadsWindowAndTheWholeImageOnlyNowA
   EXPECT_TRUE(tracker.face_found());
   EXPECT_LT(tracker.search_area().area(), image.area() / 4);
   // The twin, the paper's way: after a miss the whole image on every frame.
-  NoseTracker paper(papers_window(), 7);
+  NoseTracker paper(papers_search(), 7);
   paper.track(shots[0].frame);
   for (int k = 0; k < 3; ++k) {
     paper.track(empty);
-    if (k > 0) EXPECT_EQ(paper.search_area(), image);
+    if (k > 0) {
+      EXPECT_EQ(paper.search_area(), image);
+    }
   }
 }
 
