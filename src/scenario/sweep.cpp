@@ -303,8 +303,13 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
         for (size_t j = 0; j < i; ++j)
           if (values[i] == values[j] || (typed(values[i]).is_number() && typed(values[i]) == typed(values[j])))
             r.fail(it->second, "axes." + key, "the value " + values[i] + " comes twice: two points would be one");
+      // An axis may lie inside a set: key (it refines it), not at or above one (it would replace it), nor overlap
+      // another axis (the same key, one inside the other).
       for (const auto& set : s.sets)
-        if (set.substr(0, set.find('=')) == key) r.fail(it->first, "axes." + key, "also set under set:");
+        if (const std::string k = set.substr(0, set.find('=')); within(k, key))
+          r.fail(it->first, "axes." + key, k == key ? "also set under set:" : "would replace " + k + " under set:");
+      for (const auto& [k, v] : axes)
+        if (within(key, k) || within(k, key)) r.fail(it->first, "axes." + key, "overlaps the axis " + k);
       axes.emplace_back(key, std::move(values));
       axis_nodes.push_back(it->second);
     }
