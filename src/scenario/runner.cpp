@@ -15,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 #include <utility>
 
@@ -43,6 +44,11 @@
 
 namespace gazelab {
 namespace {
+
+// A run that something stopped early says so in its note: "stopped: " and what stopped it.
+constexpr std::string_view stopped_prefix = "stopped: ";
+std::string stopped_note(const std::exception& e) { return std::string(stopped_prefix) + e.what(); }
+bool stopped_early(const std::string& note) { return note.starts_with(stopped_prefix); }
 
 namespace fs = std::filesystem;
 
@@ -670,7 +676,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     }
   } catch (const std::exception& e) {
     // Whatever failed, the head goes to rest (where the line still carries it), and what ran is kept.
-    note = std::string("stopped: ") + e.what();
+    note = stopped_note(e);
   }
   std::string rest = "sent";
   try {
@@ -683,7 +689,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   // servo board holds its last positions, a Dynamixel bus stops once its watchdog bites, or turns on without one;
   // a board whose cable was pulled keeps what it last decoded), to say whether the head came to rest.
   std::optional<double> top_speed_after;
-  if (sim && rig.actuators.drives_simulation() && note.rfind("stopped: ", 0) == 0) {
+  if (sim && rig.actuators.drives_simulation() && stopped_early(note)) {
     const double until = sim->world.time() + 0.5;
     while (sim->world.time() < until) {
       if (board) push_decoded();
@@ -703,7 +709,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
     try {
       writer.finish();
     } catch (const std::exception& e) {
-      if (note.rfind("stopped: ", 0) != 0) note = std::string("stopped: ") + e.what();
+      if (!stopped_early(note)) note = stopped_note(e);
     }
   };
   finish(recorder);
@@ -761,8 +767,7 @@ nlohmann::ordered_json line_json(const RunSummary::Line& line, const std::string
   for (const auto& [what, n] : line.host) j["host_detected"][what] = n;
   j["device_detected"] = nlohmann::ordered_json::object();
   for (const auto& [what, n] : line.device) j["device_detected"][what] = n;
-  const bool stopped = note.rfind("stopped: ", 0) == 0;
-  j["outcome"] = stopped ? "stopped" : "ran to the end";
+  j["outcome"] = stopped_early(note) ? "stopped" : "ran to the end";
   j["rest"] = line.rest;
   if (line.top_speed_after_deg_s)
     j["after_stop"] = {{"seconds", 0.5}, {"top_joint_speed_deg_s", *line.top_speed_after_deg_s}};
@@ -869,9 +874,9 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
       }
     }
     fs::rename(partial, out);
-    if (summary.note.rfind("stopped: ", 0) == 0)
-      throw std::runtime_error("the run stopped early (" + summary.note.substr(9) + "); what it recorded is in " +
-                               out.string());
+    if (stopped_early(summary.note))
+      throw std::runtime_error("the run stopped early (" + summary.note.substr(stopped_prefix.size()) +
+                               "); what it recorded is in " + out.string());
     if (!report_error.empty())
       throw std::runtime_error("the run folder " + out.string() + " is complete, but " + report_error);
     return summary;
