@@ -293,6 +293,15 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
   }
   std::vector<std::pair<std::string, std::vector<std::string>>> axes;
   std::vector<YAML::Node> axis_nodes;
+  // A key an axis or a follow: sets may lie inside a set: key (it refines it), not at or above one (it would replace
+  // it), nor overlap an axis so far (the same key, one inside the other).
+  auto refuse_overlaps = [&](const YAML::Node& n, const std::string& where, const std::string& key) {
+    for (const auto& [k, v] : axes)
+      if (within(key, k) || within(k, key)) r.fail(n, where, k == key ? "also an axis" : "overlaps the axis " + k);
+    for (const auto& set : s.sets)
+      if (const std::string k = set.substr(0, set.find('=')); within(k, key))
+        r.fail(n, where, k == key ? "also set under set:" : "would replace " + k + " under set:");
+  };
   if (const YAML::Node a = root["axes"]) {
     if (!a.IsMap()) r.fail(a, "axes", "expected a mapping of scenario key: values");
     for (auto it = a.begin(); it != a.end(); ++it) {
@@ -303,13 +312,7 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
         for (size_t j = 0; j < i; ++j)
           if (values[i] == values[j] || (typed(values[i]).is_number() && typed(values[i]) == typed(values[j])))
             r.fail(it->second, "axes." + key, "the value " + values[i] + " comes twice: two points would be one");
-      // An axis may lie inside a set: key (it refines it), not at or above one (it would replace it), nor overlap
-      // another axis (the same key, one inside the other).
-      for (const auto& set : s.sets)
-        if (const std::string k = set.substr(0, set.find('=')); within(k, key))
-          r.fail(it->first, "axes." + key, k == key ? "also set under set:" : "would replace " + k + " under set:");
-      for (const auto& [k, v] : axes)
-        if (within(key, k) || within(k, key)) r.fail(it->first, "axes." + key, "overlaps the axis " + k);
+      refuse_overlaps(it->first, "axes." + key, key);
       axes.emplace_back(key, std::move(values));
       axis_nodes.push_back(it->second);
     }
@@ -347,12 +350,7 @@ Sweep load_sweep(const fs::path& file, bool every_point) {
       const auto axis = r.scalar<std::string>(it->second, "follow." + key, "an axis of this sweep");
       if (std::none_of(axes.begin(), axes.end(), [&](const auto& a) { return a.first == axis; }))
         r.fail(it->second, "follow." + key, "'" + axis + "' is not an axis of this sweep");
-      for (const auto& [k, v] : axes)
-        if (within(key, k) || within(k, key))
-          r.fail(it->first, "follow." + key, k == key ? "also an axis" : "overlaps the axis " + k);
-      for (const auto& set : s.sets)
-        if (const std::string k = set.substr(0, set.find('=')); within(k, key))
-          r.fail(it->first, "follow." + key, k == key ? "also set under set:" : "would replace " + k + " under set:");
+      refuse_overlaps(it->first, "follow." + key, key);
       for (const auto& [k, a] : s.follows)
         if (k == key) r.fail(it->first, "follow." + key, "follows twice");
       s.follows.emplace_back(key, axis);
