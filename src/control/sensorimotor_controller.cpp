@@ -122,6 +122,11 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
       eye.saccade_left = o_.saccade_steps + (o_.ballistic_saccades ? 2 : 0);  // ballistic: a cap, not the end
       eye.tick_t = p.t;
     }
+  } else if (eye.saccade_left > 0 && o_.retarget_saccades) {
+    // A saccade under way: this frame's error, read from where the eye is now, renews its goal: through the map
+    // where it was trained (errors above the threshold), through C nearer the fovea, where C was learned.
+    eye.goal = s.norm() > o_.saccade_threshold_px ? Eigen::Vector2d(q + eye.map.predict(s))
+                                                  : Eigen::Vector2d(q - eye.rls.C() * s);
   }
   eye.had_target = true;
 
@@ -131,7 +136,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.ballistic_saccades) {
       // Renewed at the gyro's rate until its model rests on the goal (ballistic() ends it), at the latest after
       // saccade_steps frames; a rate left standing after it would carry the eye past the goal.
-      eye.rate = ballistic(eye, p.t, q, v);
+      eye.rate = ballistic(eye, eye.goal, p.t, q, v);
       if (eye.saccade_left > 0 && --eye.saccade_left == 0) {
         eye.rate.setZero();
         eye.landing = true;
@@ -173,6 +178,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
 }
 
 std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
+  promote(p.t);
   landing_deg_ = foveate_steps_ = std::nan("");
   onset_ = 0.0;
   // C is learned while nothing but the eyes turns the view (the paper's first stage: the neck still).
@@ -201,13 +207,52 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     sigma_ = noise_.sigma();
     eta_ = noise_.next();
   }
-  combine();
   if (o_.neck) {
     const double mean_pan = read.size() > 1 ? 0.5 * (read[0].q[0] + read[1].q[0]) : read[0].q[0];
     neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);        // eq. 11
     neck_tilt_rate_ = neck_tilt_pd_.update(read[0].q[1], 0.0, p.dt);  // eq. 14
   }
+  // This frame's decision goes out now and reaches the joints after the loop's latency; until then the gyro's
+  // renewals act on the one before it.
+  Decision d = decision();
+  combine(d);
+  if (o_.latency > 0.0) {
+    on_the_way_.emplace_back(p.t + o_.latency, d);
+  } else {
+    on_the_way_.clear();
+    arrive(d, p.t);
+  }
   return commands(p.t);
+}
+
+SensorimotorController::Decision SensorimotorController::decision() const {
+  Decision d;
+  for (const auto& e : eyes_) {
+    d.rates.push_back(e.rate);
+    d.goals.push_back(o_.ballistic_saccades && e.saccade_left > 0 ? std::optional(e.goal) : std::nullopt);
+    d.valid.push_back(e.valid);
+  }
+  d.eta = eta_;
+  d.neck_pan = neck_pan_rate_;
+  d.neck_tilt = neck_tilt_rate_;
+  return d;
+}
+
+void SensorimotorController::arrive(const Decision& d, double t) {
+  // A ballistic saccade's goal that arrives starts (or renews) its braking curve from here.
+  for (size_t k = 0; k < eyes_.size() && k < d.goals.size(); ++k)
+    if (d.goals[k]) {
+      eyes_[k].arrived = false;
+      eyes_[k].tick_t = t;
+    }
+  arrived_ = d;
+}
+
+void SensorimotorController::promote(double t) {
+  while (!on_the_way_.empty() && on_the_way_.front().first <= t + 1e-9) {
+    arrive(on_the_way_.front().second, t);
+    on_the_way_.pop_front();
+  }
 }
 
 void SensorimotorController::teach_vor(double t) {
@@ -228,22 +273,24 @@ void SensorimotorController::teach_vor(double t) {
   }
 }
 
-void SensorimotorController::combine() {
-  const Eye& first = eyes_.front();
-  pan_rate_ = first.rate[0];
-  tilt_rate_ = first.rate[1];
-  second_rate_ = first.rate[0];  // a second eye without a target of its own turns with the first
-  if (eyes_.size() > 1 && eyes_[1].valid) {
-    second_rate_ = eyes_[1].rate[0];
-    tilt_rate_ = first.valid ? 0.5 * (first.rate[1] + eyes_[1].rate[1]) : eyes_[1].rate[1];  // averaged (Sec. 4.2)
+void SensorimotorController::combine(const Decision& d) {
+  const Eigen::Vector2d& first = d.rates.front();
+  pan_rate_ = first[0];
+  tilt_rate_ = first[1];
+  second_rate_ = first[0];  // a second eye without a target of its own turns with the first
+  if (d.rates.size() > 1 && d.valid[1]) {
+    second_rate_ = d.rates[1][0];
+    tilt_rate_ = d.valid[0] ? 0.5 * (first[1] + d.rates[1][1]) : d.rates[1][1];  // averaged (Sec. 4.2)
   }
-  pan_rate_ += eta_[0];
-  tilt_rate_ += eta_[1];
-  second_rate_ += eta_[2];
+  pan_rate_ += d.eta[0];
+  tilt_rate_ += d.eta[1];
+  second_rate_ += d.eta[2];
+  neck_pan_rate_ = d.neck_pan;
+  neck_tilt_rate_ = d.neck_tilt;
 }
 
-Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t, const Eigen::Vector2d& q,
-                                                  const Eigen::Vector2d& v) {
+Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, const Eigen::Vector2d& goal, double t,
+                                                  const Eigen::Vector2d& q, const Eigen::Vector2d& v) {
   // Each axis on the braking curve towards the goal from where the encoders put the eye now: the fastest rate
   // from which it still stops there at the planned acceleration, capped at the joint's speed, and taken for the
   // distance left once the current rate has acted for a tick. Renewed at the gyro's rate between frames.
@@ -253,15 +300,19 @@ Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t, const Eige
   Eigen::Vector2d rate;
   const JointName* joint[2] = {&eye.pan, &joints_.tilt};
   for (int i = 0; i < 2; ++i) {
-    const double e = eye.goal[i] - q[i] - 0.5 * v[i] * tick;
+    const double e = goal[i] - q[i] - 0.5 * v[i] * tick;
     const auto m = vmax_.find(*joint[i]);
     const double vmax = m != vmax_.end() && m->second > 0 ? m->second : 1e9;
-    rate[i] = std::copysign(std::min(vmax, std::sqrt(2.0 * o_.saccade_accel * std::abs(e))), e);
+    // Within a tick of the goal, the rate that covers what is left in one tick: the braking curve's rate there
+    // would carry the eye past the goal and back, tick after tick, and it would never come to rest on it.
+    const double braking = std::sqrt(2.0 * o_.saccade_accel * std::abs(e));
+    rate[i] = std::copysign(std::min({vmax, braking, std::abs(e) / tick}), e);
   }
   // On the goal and nearly still: the saccade is over, and the eye is told to stop there.
-  if ((eye.goal - q).norm() < 2e-3 && v.norm() < 0.05) {
+  if ((goal - q).norm() < 2e-3 && v.norm() < 0.05) {
     eye.saccade_left = 0;
     eye.landing = true;
+    eye.arrived = true;
     rate.setZero();
   }
   return rate;
@@ -269,16 +320,21 @@ Eigen::Vector2d SensorimotorController::ballistic(Eye& eye, double t, const Eige
 
 std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen::Vector3d& omega,
                                                           const std::vector<JointState>& joints) {
+  promote(t);
+  for (auto& [joint, vor] : vor_) vor.on_gyro(t, Vor::project(omega, axes_.at(joint)));
+  if (!arrived_) return {};
+  // The decision that has reached the joints, with each ballistic saccade's rate renewed from the encoders.
+  Decision d = *arrived_;
   bool moving = false;
-  for (auto& e : eyes_)
-    if (e.saccade_left > 0 && o_.ballistic_saccades) {
+  for (size_t k = 0; k < eyes_.size() && k < d.goals.size(); ++k)
+    if (d.goals[k]) {
+      Eye& e = eyes_[k];
       const EyeReading r = read_eye(joints, e.pan, joints_.tilt);
-      e.rate = ballistic(e, t, r.q, r.v);
+      d.rates[k] = e.arrived ? Eigen::Vector2d::Zero() : ballistic(e, *d.goals[k], t, r.q, r.v);
       moving = true;
     }
-  if (moving) combine();
   if (vor_.empty() && !moving) return {};
-  for (auto& [joint, vor] : vor_) vor.on_gyro(t, Vor::project(omega, axes_.at(joint)));
+  combine(d);
   return commands(t);
 }
 

@@ -655,11 +655,13 @@ struct SensorimotorChoice {
     o.vor_options.timeout = std::numeric_limits<double>::infinity();
     o.vor_options.freeze_samples = 0;
     if (name == "best") {
-      o.map.local_linear = true;     // local linear units: the map interpolates between its units
-      o.pursuit = 1.0;               // feed the target's own rate forward: pursuit without the 1/λ lag
-      o.gain = 10.0;                 // a stiffer closed loop (40% of the error per 40 ms step)
-      o.ballistic_saccades = true;   // saccades on a braking curve at the gyro's rate, not one rate per frame
-      o.map_residual = true;         // training pairs include the error still left at "foveated"
+      o.map.local_linear = true;    // local linear units: the map interpolates between its units
+      o.pursuit = 1.0;              // feed the target's own rate forward: pursuit without the 1/λ lag
+      o.gain = 10.0;                // a stiffer closed loop (40% of the error per 40 ms step)
+      o.ballistic_saccades = true;  // saccades on a braking curve at the gyro's rate, not one rate per frame
+      o.map_residual = true;        // training pairs include the error still left at "foveated"
+      o.retarget_saccades = true;   // each frame of a saccade aims it again, from an error read nearer the fovea
+      o.saccade_accel = 12000.0 * 3.141592653589793 / 180.0;  // 60% of human-like eye drives' 20000 deg/s^2
       o.map.units = 12;              // fewer units: each learns from more of the few hundred pairs an hour gives
       o.map.anneal_samples = 300;    // and they settle within those pairs (the gas's default anneals over 2000)
       o.vor_options.timeout = 0.04;  // a stalled gyro fades the VOR out (iCub's IMU timeout)
@@ -797,6 +799,8 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .doc("", "a training pair's motion includes, through C, the error still left when it counts as foveated")
       .degrees("saccade_accel_deg_s2", [](auto& c) -> double& { return c.o.saccade_accel; })
       .doc("deg/s^2", "the acceleration a ballistic saccade plans its braking curve with (below the eye drives' own)")
+      .flag("retarget_saccades", [](auto& c) -> bool& { return c.o.retarget_saccades; })
+      .doc("", "each frame of a saccade renews its goal from that frame's error through the map (nearer the fovea)")
       .nested(
           "map", [](auto& c) -> SensorimotorChoice& { return c; }, map)
       .doc("", "each eye's saccade map Δq = f(s) (eq. 10), a neural gas")
@@ -964,7 +968,7 @@ ControllerRegistry build_controllers() {
       "Metta, Gasteratos & Sandini: learned inverse Jacobian (RLS), saccade maps (neural gas), neck from the eyes, VOR",
       {}, sensorimotor_schema(),
       [](const SensorimotorChoice& choice, const ControllerContext& ctx) -> std::unique_ptr<GazeController> {
-        const SensorimotorOptions& o = choice.o;
+        SensorimotorOptions o = choice.o;
         SensorimotorController::Joints j;
         size_t k = 0;
         j.pan = ctx.needed.at(k++);
@@ -983,6 +987,7 @@ ControllerRegistry build_controllers() {
           for (const auto& [joint, a] : gyro->joint_axes) axes[joint] = {a[0], a[1], a[2]};
         std::map<JointName, double> vmax;
         for (const auto& c : ctx.caps) vmax[c.joint] = c.max_velocity;
+        o.latency = ctx.latency;  // when a frame's decision reaches the joints
         return std::make_unique<SensorimotorController>(o, j, cameras, axes, vmax);
       });
   r.at("sensorimotor").traits.command_mode = [](const std::any&) { return CommandMode::velocity; };

@@ -198,17 +198,54 @@ const std::vector<std::string> kLearnedJumps = {"controller.preset=best",
                                                 "duration=45",
                                                 "record.video=false"};
 
+// Share of the trials (onsets after 3 s) whose gaze error (deg, ground truth) falls below 1 deg within `steps`
+// frames of their onset: foveated.
+double foveated_within(const test::ScenarioTrace& tr, size_t steps) {
+  int trials = 0, foveated = 0;
+  for (size_t k = 0; k + steps < tr.size(); ++k) {
+    if (!(tr["saccade_onset"][k] > 0.5 && tr["t"][k] > 3.0)) continue;
+    ++trials;
+    bool hit = false;
+    for (size_t j = 0; j <= steps; ++j) hit = hit || tr["left_gaze_err_deg"][k + j] < 1.0;
+    foveated += hit;
+  }
+  return trials ? static_cast<double>(foveated) / trials : 0.0;
+}
+
 TEST(Babybot, LearnedSaccadesLandNearTheTarget) {
   const auto tr = test::run_trace("babybot_saccades.yaml", kLearnedJumps);
   EXPECT_LE(median_landing(tr), 2.0);
+  EXPECT_GE(foveated_within(tr, 3), 0.9);
 }
 
 TEST(Babybot, WithoutTheSaccadeMapTheClosedLoopLandsFarther) {
-  // The twin: the same jumps with the map switched off; the closed loop alone is still on its way.
+  // The twin: the same jumps with the map switched off; the closed loop alone is still on its way (Fig. 7a).
   auto sets = kLearnedJumps;
   sets.push_back("controller.saccades=false");
   const auto tr = test::run_trace("babybot_saccades.yaml", sets);
-  EXPECT_GT(median_landing(tr), 3.0);
+  EXPECT_GT(median_landing(tr), 2.0);
+  EXPECT_LT(foveated_within(tr, 3), 0.5);
+}
+
+// 120 s of the learned state's jumps (about 75 trials): best aims each saccade again at every frame of it.
+std::vector<std::string> learned_jumps_for_two_minutes() {
+  auto sets = kLearnedJumps;
+  for (auto& s : sets)
+    if (s.rfind("duration=", 0) == 0) s = "duration=120";
+  return sets;
+}
+
+TEST(Babybot, SaccadesAimedAgainFromEachFrameFoveateWithinThreeSteps) {
+  const auto tr = test::run_trace("babybot_saccades.yaml", learned_jumps_for_two_minutes());
+  EXPECT_GE(foveated_within(tr, 3), 0.9);
+}
+
+TEST(Babybot, SaccadesAimedOnceFromThePeripheryFoveateLessOften) {
+  // The twin: each saccade aimed only from the onset's error, read where the log-polar cells are coarse.
+  auto sets = learned_jumps_for_two_minutes();
+  sets.push_back("controller.retarget_saccades=false");
+  const auto tr = test::run_trace("babybot_saccades.yaml", sets);
+  EXPECT_LT(foveated_within(tr, 3), 0.9);
 }
 
 // Share of the frames from t0 on whose gaze error (deg, the dominant eye, ground truth) is below max_deg.

@@ -24,5 +24,17 @@ TEST(DelayLine, ValuesComeOutOnceDueInOrderOfDueTime) {
   EXPECT_TRUE(line.empty());
 }
 
+TEST(DelayLine, ValuesDueTogetherToRoundingComeOutInTheOrderPushed) {
+  // A frame's command sent at 0.1 s with 0.02 s of latency, and a gyro's sent at once at its 0.12 s tick: due
+  // at the same instant but for the last bits of their sums, the one decided later (the gyro's) comes out last
+  // and is the one the joints keep.
+  DelayLine<std::string> line;
+  const double frame_due = 0.1 + 0.02, gyro_due = 24 * 0.005;
+  ASSERT_NE(frame_due, gyro_due);  // 0.12000000000000001 against 0.12
+  line.push(frame_due, "frame");
+  line.push(gyro_due, "gyro");
+  EXPECT_EQ(line.pop_due(0.12), (std::vector<std::string>{"frame", "gyro"}));
+}
+
 }  // namespace
 }  // namespace gazelab

@@ -489,5 +489,62 @@ TEST(SensorimotorVor, ALearningVorGoesOnFromTheGainItSaved) { EXPECT_DOUBLE_EQ(r
 
 TEST(SensorimotorVor, ASetGainIsKeptWhateverWasSaved) { EXPECT_DOUBLE_EQ(reloaded_vor_gain(false), 0.2); }
 
+// A frame's decision reaches the joints one latency after the frame, and the gyro's renewals between frames act on
+// the decision that has arrived: a saccade decided at a frame does not start before its latency has passed. The
+// twin, the same controller without a latency, starts the saccade at the next gyro sample.
+std::vector<double> pan_rates_after_a_jump(double latency) {
+  // A learned.json whose map and C say: turn the pan by -0.004 rad a pixel of error (a target to the right, pan to
+  // the right being negative).
+  NeuralGas gas(2, 2, NeuralGasOptions{.units = 4});
+  InverseJacobianRls rls(2, 2);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector2d s(std::cos(0.7 * k) * 60.0, std::sin(1.3 * k) * 60.0);
+    gas.train(s, -0.004 * s);
+    rls.update(s, -0.004 * s);
+  }
+  nlohmann::json j{{"controller", "sensorimotor"},
+                   {"eyes", {{{"pan", "pan"}, {"tilt", "tilt"}, {"jacobian", rls.to_json()}, {"map", gas.to_json()}}}}};
+  const auto file = test::scratch_dir("decision_latency") / "learned.json";
+  std::ofstream(file) << j.dump();
+  SensorimotorOptions o;
+  o.learn_jacobian = false;
+  o.learn_saccades = false;
+  o.ballistic_saccades = true;
+  o.map_min_samples = 1;
+  o.second_eye = false;
+  o.load = file.string();
+  o.latency = latency;
+  const SensorimotorController::Joints joints{
+      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
+  SensorimotorController c(o, joints, {0, 0}, {}, {});
+  std::filesystem::remove_all(file.parent_path());
+  const std::vector<JointState> still{{"pan", 0.0, 0.0}, {"tilt", 0.0, 0.0}};
+  Percept p;
+  p.t = 0.0;
+  p.dt = 0.04;
+  p.cameras = {Intrinsics{.width = 256, .height = 256, .fx = 220.0, .fy = 220.0, .cx = 128.0, .cy = 128.0}};
+  p.targets = {Target{.valid = true, .pixel = {188.0, 128.0}}};  // 60 px right: above the saccade threshold
+  p.joints = still;
+  c.update(p);
+  std::vector<double> pan;
+  for (int tick = 1; tick <= 6; ++tick) {
+    const auto out = c.on_gyro(0.005 * tick, Eigen::Vector3d::Zero(), still);
+    pan.push_back(out.empty() ? std::nan("") : out.front().value);
+  }
+  return pan;
+}
+
+TEST(SensorimotorLatency, AFramesSaccadeStartsOnceItsLatencyHasPassed) {
+  const auto pan = pan_rates_after_a_jump(0.02);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isnan(pan[k])) << "tick " << k + 1;  // nothing has arrived yet
+  EXPECT_LT(pan[3], -1.0);                                                          // at 0.02 s: turning right, rad/s
+  EXPECT_LT(pan[5], -1.0);
+}
+
+TEST(SensorimotorLatency, WithoutALatencyTheSaccadeStartsAtOnce) {
+  const auto pan = pan_rates_after_a_jump(0.0);
+  EXPECT_LT(pan[0], -1.0);
+}
+
 }  // namespace
 }  // namespace gazelab

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -64,6 +65,13 @@ struct SensorimotorOptions {
   // kept below the drives' own so that they follow the plan.
   bool ballistic_saccades = false;
   double saccade_accel = 4000.0 * 3.141592653589793 / 180.0;  // below every eye drive's limit: they follow it
+  // Past the paper: each frame of a saccade aims it again, at q + f(s) from that frame's error. The onset's error
+  // is read in the periphery, where a log-polar cell spans several pixels (a few tenths of a degree of noise in
+  // the map's input, whatever the map); each frame on reads it nearer the fovea, where the cells are finer.
+  bool retarget_saccades = false;
+  // The loop's dead time (s) from a command to its joint: a ballistic saccade plans from where the commands
+  // already on their way will have put the eye (the scenario's latency, not a key of its own).
+  double latency = 0.0;
   NeuralGasOptions map;
 
   // Eqs. 11 and 14: the neck follows the eyes.
@@ -127,15 +135,30 @@ class SensorimotorController : public GazeController {
     // The retinal slip this frame (rad/s, pan and tilt, in the joints' sense): C (s - s_prev) / dt, the gaze's rate
     // in space less the target's (see teach_vor); none across a jump, a saccade or a lost target.
     std::optional<Eigen::Vector2d> slip;
+    bool arrived = false;  // the gyro's renewals have brought it to rest on the goal they were given
   };
   // q, v: the eye's pan and the common tilt as the encoders read them.
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v, bool learn_now,
                const Eigen::Vector2d& head_rate);
   std::vector<JointCommand> commands(double t);
   void teach_vor(double t);  // each eye's slip to the VOR of its axes (learn_gain)
-  void combine();            // the eyes' rates (and exploration) into the joints' rates
   // q, v: the eye's pan and tilt as its encoders read them now.
-  Eigen::Vector2d ballistic(Eye& eye, double t, const Eigen::Vector2d& q, const Eigen::Vector2d& v);
+  Eigen::Vector2d ballistic(Eye& eye, const Eigen::Vector2d& goal, double t, const Eigen::Vector2d& q,
+                            const Eigen::Vector2d& v);
+  // What a frame decided, as the joints get it once the loop's latency has passed: each eye's rate, or the goal
+  // of its ballistic saccade; the exploration and the neck's rates. The gyro's renewals between frames act on the
+  // decision that has arrived, not on the one still on its way.
+  struct Decision {
+    std::vector<Eigen::Vector2d> rates;
+    std::vector<std::optional<Eigen::Vector2d>> goals;  // a ballistic saccade's
+    std::vector<bool> valid;
+    Eigen::Vector3d eta = Eigen::Vector3d::Zero();
+    double neck_pan = 0.0, neck_tilt = 0.0;
+  };
+  Decision decision() const;                 // this frame's
+  void promote(double t);                    // the decisions that have arrived by t
+  void arrive(const Decision& d, double t);  // d reaches the joints at t
+  void combine(const Decision& d);           // its rates into the joints' rates
   void load(const std::string& file);
 
   SensorimotorOptions o_;
@@ -151,7 +174,9 @@ class SensorimotorController : public GazeController {
   // Events of this frame, for the log (nan when none).
   double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
   bool jacobian_done_ = false;
-  Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
+  Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();       // this frame's exploration
+  std::deque<std::pair<double, Decision>> on_the_way_;  // decisions sent, each with when it arrives
+  std::optional<Decision> arrived_;                     // the last one that has
 };
 
 }  // namespace gazelab

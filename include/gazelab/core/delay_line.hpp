@@ -12,11 +12,11 @@ namespace gazelab {
 template <class T>
 class DelayLine {
  public:
-  // Kept in order of due time (values due at the same time in the order pushed): a value due sooner is not held
-  // behind one due later.
+  // Kept in order of due time (values due at the same time, to within 1e-9 s, in the order pushed: the one
+  // decided last is the one left standing): a value due sooner is not held behind one due later.
   void push(double due, T value) {
     auto it = queue_.end();
-    while (it != queue_.begin() && std::prev(it)->first > due) --it;
+    while (it != queue_.begin() && std::prev(it)->first > due + 1e-9) --it;
     queue_.emplace(it, due, std::move(value));
   }
   // Every value due by `now`, oldest first.
