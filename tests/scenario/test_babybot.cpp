@@ -69,7 +69,7 @@ TEST(Babybot, TheInverseJacobianIsLearnedFromZero) {
   EXPECT_LT(error_after(best, 10), 0.3);
   EXPECT_LT(error_after(best, 200), 0.1);
   // The paper's own preset, on the log-polar centroid: stable after ten steps too; its 200-step figure (about
-  // 0.15 here) is bounded by the log-polar centroid's bias, not by the learning.
+  // 0.22 here) is bounded by the log-polar centroid's bias, not by the learning.
   const auto paper = test::run_trace("babybot_jacobian.yaml");
   EXPECT_LT(error_after(paper, 10), 0.3);
   EXPECT_LT(error_after(paper, 200), 0.25);

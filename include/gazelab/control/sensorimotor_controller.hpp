@@ -65,12 +65,13 @@ struct SensorimotorOptions {
   // kept below the drives' own so that they follow the plan.
   bool ballistic_saccades = false;
   double saccade_accel = 4000.0 * 3.141592653589793 / 180.0;  // below every eye drive's limit: they follow it
-  // Past the paper: each frame of a saccade aims it again, at q + f(s) from that frame's error. The onset's error
-  // is read in the periphery, where a log-polar cell spans several pixels (a few tenths of a degree of noise in
-  // the map's input, whatever the map); each frame on reads it nearer the fovea, where the cells are finer.
+  // Past the paper: each frame of a saccade aims it again from that frame's error: at q + f(s) through the map
+  // while the error is above the saccade threshold (where the map was trained), at q - C s below it (where C was).
+  // The onset's error is read in the periphery, where a log-polar cell spans several pixels (0.7 deg of noise per
+  // axis in the map's input on the Babybot, whatever the map); each frame on reads it nearer the fovea.
   bool retarget_saccades = false;
-  // The loop's dead time (s) from a command to its joint: a ballistic saccade plans from where the commands
-  // already on their way will have put the eye (the scenario's latency, not a key of its own).
+  // The loop's dead time (s): a frame's decision reaches the joints this long after its frame, and the gyro's
+  // renewals in between act on the decision that has arrived (the scenario's latency, not a key of its own).
   double latency = 0.0;
   NeuralGasOptions map;
 
