@@ -216,12 +216,10 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   // renewals act on the one before it.
   Decision d = decision();
   combine(d);
-  if (o_.latency > 0.0) {
-    on_the_way_.emplace_back(p.t + o_.latency, d);
-  } else {
-    on_the_way_.clear();
+  if (o_.latency > 0.0)
+    on_the_way_.push(p.t + o_.latency, d);
+  else
     arrive(d, p.t);
-  }
   return commands(p.t);
 }
 
@@ -249,10 +247,7 @@ void SensorimotorController::arrive(const Decision& d, double t) {
 }
 
 void SensorimotorController::promote(double t) {
-  while (!on_the_way_.empty() && on_the_way_.front().first <= t + 1e-9) {
-    arrive(on_the_way_.front().second, t);
-    on_the_way_.pop_front();
-  }
+  for (const Decision& d : on_the_way_.pop_due(t)) arrive(d, t);
 }
 
 void SensorimotorController::teach_vor(double t) {

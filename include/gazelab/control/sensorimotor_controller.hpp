@@ -19,7 +19,6 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
-#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,6 +26,7 @@
 
 #include "gazelab/control/gaze_controller.hpp"
 #include "gazelab/control/sensorimotor_learning.hpp"
+#include "gazelab/core/delay_line.hpp"
 
 namespace gazelab {
 
@@ -176,7 +176,7 @@ class SensorimotorController : public GazeController {
   double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
   bool jacobian_done_ = false;
   Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();       // this frame's exploration
-  std::deque<std::pair<double, Decision>> on_the_way_;  // decisions sent, each with when it arrives
+  DelayLine<Decision> on_the_way_;                      // decisions sent, each due when it arrives
   std::optional<Decision> arrived_;                     // the last one that has
 };
 
