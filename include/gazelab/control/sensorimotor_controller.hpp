@@ -175,9 +175,9 @@ class SensorimotorController : public GazeController {
   // Events of this frame, for the log (nan when none).
   double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
   bool jacobian_done_ = false;
-  Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();       // this frame's exploration
-  DelayLine<Decision> on_the_way_;                      // decisions sent, each due when it arrives
-  std::optional<Decision> arrived_;                     // the last one that has
+  Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
+  DelayLine<Decision> on_the_way_;                 // decisions sent, each due when it arrives
+  std::optional<Decision> arrived_;                // the last one that has
 };
 
 }  // namespace gazelab
