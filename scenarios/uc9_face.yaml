@@ -4,8 +4,8 @@
 # is then a good cue) and tracks after that (motion becomes useless: Fig. 7).
 # The paper reports no other skin-coloured object in its scene, and warns that colour alone is not enough if one
 # is present. Ours crosses in front of the face from 3 s when switched on (--set distractor.enabled=true): the paper
-# preset holds this photograph through it (100% of frames within 8 px), where colour and motion alone lose the face
-# to it (27%; Uc9Face.ThePaperPresetHoldsTheFaceAsTheDistractorCrosses and its twin). On most faces of the corpus it
+# preset holds this photograph through it (99% of frames within 8 px), where colour and motion alone lose the face
+# to it (19%; Uc9Face.ThePaperPresetHoldsTheFaceAsTheDistractorCrosses and its twin). On most faces of the corpus it
 # does not (README).
 # uc9_face_best.yaml runs with it on.
 head: uc9
@@ -20,7 +20,7 @@ latency: 0.02
 duration: 10
 controller_start: 1.0
 seed: 1
-tracker: {type: democratic, target: face, estimate: centroid, shape_start: blend}   # see uc9_step.yaml
+tracker: {type: democratic, target: face, estimate: argmax, shape_start: blend}   # see uc9_step.yaml
 controller:
   type: partitioned
   predictor: true

@@ -1,6 +1,6 @@
 # Oscillatory input (Fig. 6 right of Kim, Lau & Triesch), the paper preset: the paper as written, as uc9_step.yaml
 # says (eq. 7 without the neck's efference copy, Table 2's gains for all five loops, the shape template blended in
-# by eq. 5, the centroid kept as the one departure). The tennis-ball pendulum swings +-40 px across the left eye's
+# by eq. 5, eq. 2's argmax as the estimate). The tennis-ball pendulum swings +-40 px across the left eye's
 # 160x120 view; the tracker bootstraps its cues on the motion and the head tracks it from t = 0.5 s, the eye at
 # once and the neck slowly after it ("the visual error follows the oscillation of the swinging ball with the same
 # frequency"). uc9_pendulum_best.yaml takes the best preset's departures.
@@ -16,7 +16,7 @@ latency: 0.02
 duration: 10
 controller_start: 0.5
 seed: 1
-tracker: {type: democratic, target: ball, estimate: centroid, shape_start: blend}   # see uc9_step.yaml
+tracker: {type: democratic, target: ball, estimate: argmax, shape_start: blend}   # see uc9_step.yaml
 controller:
   type: partitioned
   predictor: true
@@ -35,14 +35,14 @@ expect:
       (25.5 deg / sqrt(2) = 18 deg)"
   # Pursuit, bounded from the step response rather than from this run: the same eye and neck loops, with the
   # neck's pull on the eye taken out by its efference copy, settle a step within 1.5 s (uc9_step.yaml with the copy
-  # on: 1.16 s in metrics.json's 2% band; Uc9Step.TheEfferenceCopyRemovesTheOvershoot). As a first-order loop that
+  # on: 1.27 s in metrics.json's 2% band; Uc9Step.TheEfferenceCopyRemovesTheOvershoot). As a first-order loop that
   # is a time constant of at most 1.5 / 4 = 0.375 s, which at this swing's 0.5 Hz (w tau <= 1.18) follows with
   # gain >= 1 / sqrt(1 + 1.18^2) = 0.65 and lags by at most atan(1.18) = 50 deg, plus 10 deg for the loop's dead
   # time (20 ms latency and a 33 ms frame), leaving a retinal error of at most 1.18 / sqrt(1 + 1.18^2) = 0.76 of the
   # swing's 18 deg RMS, 13.7 deg. Without the copy (the paper's eq. 7, here) the neck's turn is not taken back out
   # of the eye's command: it carries the eye along toward the ball, so the gaze follows at least as closely (gain
-  # 0.91 and 43 deg of lag here; 0.71 and 43 deg with --set controller.neck_compensation=true). uc9_step's own
-  # 3.2 s is its overshoot's, not pursuit's.
+  # 0.92 and 42 deg of lag here; 0.71 and 43 deg with --set controller.neck_compensation=true). uc9_step's own
+  # 2.9 s is its overshoot's, not pursuit's.
   - that: oscillation.gain >= 0.64
     why: "pursuit: the gaze follows at least 0.65 of the swing (see above); an eye loop at a quarter of Table 2's
       gain follows at 0.34, 74 deg behind, 17.8 deg RMS (test_pursuit.py)"

@@ -8,8 +8,8 @@
 #   the 33 ms frame and about 25 ms for the eye servo to make a frame's step (swept in the README);
 # - tracker.estimate: centroid (eq. 2's estimate the centroid of the result map's top 10%, not its argmax) and
 #   tracker.shape_start: whole (the shape template taken whole from an agreed, still patch, not blended in from an
-#   arbitrary one): DI's defaults. The paper preset (uc9_step.yaml) sets the shape start back to blend and keeps the
-#   centroid, since the bare argmax holds a resting ball on its colour plateau's edge (3.7 px off, against 1.7 px);
+#   arbitrary one): DI's defaults. The paper preset (uc9_step.yaml) sets them back to blend and argmax; the bare
+#   argmax holds a resting ball on its colour plateau's edge (3.7 px off, against the centroid's 1.7 px);
 # - controller.neck_compensation: the neck's efference copy;
 # - each eye its own tracker and its own pursuit (binocular: both_eyes, the paper's Sec. 4.2), since vergence on
 #   the disparity at the left image's centre acts only on a still target.
@@ -46,8 +46,8 @@ expect:
     why: "the sub-pixel read-out: a mean centre error of at most 1 px (issue 11; CSRT's 0.6-0.8 px)"
   - that: oscillation.gain between 0.9 and 1.1
     why: "predictive pursuit: the gaze follows the swing at unity gain, as human smooth pursuit does at 0.5 Hz
-      (issue 11; the paper preset follows at 0.91 and the efference copy alone at 0.71, both lagging 43 deg)"
+      (issue 11; the paper preset follows at 0.92 and the efference copy alone at 0.71, both lagging 42-43 deg)"
   - that: oscillation.phase_deg between -10 and 10
-    why: "predictive pursuit: the gaze within 10 deg of the swing's phase (issue 11; the paper preset lags 43 deg)"
+    why: "predictive pursuit: the gaze within 10 deg of the swing's phase (issue 11; the paper preset lags 42 deg)"
   - that: oscillation.rms_retinal_error <= 3
-    why: "predictive pursuit: at most 3 deg of RMS retinal error (issue 11; the paper's PD leaves 12.7 deg)"
+    why: "predictive pursuit: at most 3 deg of RMS retinal error (issue 11; the paper's PD leaves 12.5 deg)"

@@ -1,9 +1,10 @@
 # uc9_step (Fig. 6 left of Kim, Lau & Triesch) with the best preset's departures from the paper, each a named
 # option (uc9_pendulum_best.yaml says what each does): the tracker's whole-template shape start
-# (tracker.shape_start), its sub-pixel read-out (tracker.subpixel),
+# (tracker.shape_start), the centroid of the result map's top as eq. 2's estimate (tracker.estimate), its sub-pixel
+# read-out (tracker.subpixel),
 # predictive pursuit (controller.predictive) and the neck's efference copy (controller.neck_compensation). The eye
 # goes to where the filter puts the ball at once instead of closing eq. 6's PD on the error. The gaze settles in
-# 2.0 s, against 3.2 s for uc9_step (the paper preset) but 1.16 s with the efference copy alone: once on the ball,
+# 2.0 s, against 2.9 s for uc9_step (the paper preset) but 1.27 s with the efference copy alone: once on the ball,
 # the eye's last ticks decide it (see the expect below; README).
 head: uc9
 stimulus:
@@ -38,7 +39,7 @@ expect:
   - that: tracking.precision_2px >= 0.9
     why: "the sub-pixel read-out: within 2 px of the ball's centre on 90% of frames (issue 11)"
   - that: step_response.visual_error_px.settling_time <= 2.5
-    why: "the gaze settles within 2.5 s of switch-on (2.0 s; uc9_step, the paper preset, 3.2 s): the band is 1.5 px
+    why: "the gaze settles within 2.5 s of switch-on (2.0 s; uc9_step, the paper preset, 2.9 s): the band is 1.5 px
       about the final error, and the eye comes to rest a tick (0.55 px) either side of the ball, so the neck's last
       ticks decide it (0.52 s with the renderer's own colour as the prior, resting 0.6 px the other side)"
   - that: step_response.visual_error_px.peak >= -5

@@ -16,9 +16,9 @@ latency: 0.02
 duration: 2.5
 controller_start: 1.0
 seed: 1
-# eq. 2's estimate as in uc9_step.yaml: the centroid, a departure, since the bare argmax lands on the edge of the
-# cues' plateaus (here 5.1 px off the ball's centre on average, the centroid 3.4 px; metrics.json's tracking).
-tracker: {type: democratic, target: ball, estimate: centroid, shape_start: blend}
+# eq. 2's estimate as in uc9_step.yaml: the bare argmax, which lands on the edge of the cues' plateaus (here 5.1 px
+# off the ball's centre on average, the best preset's centroid 3.4 px; metrics.json's tracking).
+tracker: {type: democratic, target: ball, estimate: argmax, shape_start: blend}
 controller:
   type: partitioned
   neck_compensation: false
@@ -34,7 +34,9 @@ expect:
   - that: -4 <= step_response.visual_error_px.y_final <= 4
     why: "and keeps it within 4 px, well inside its 7 px radius: DI's estimate drifts about 3 px off the ball's
       centre as the colour model, adapted from the ColorChecker prior by the paper's 3x3 patch rule, settles on the
-      part of the ball nearest the prior's colour, and the eye centres the estimate (y_final -2.0 px; 0 with the
-      renderer's ball colour as the prior)"
-  - that: gaze.eye_deviation_deg.max_abs <= 1
-    why: "the left eye, on the ball already, stays within 1 deg of where it was while the right eye converges"
+      part of the ball nearest the prior's colour, and the eye centres the estimate (y_final -2.3 px with the
+      argmax, -2.0 with the centroid; 0 with the renderer's ball colour as the prior)"
+  - that: gaze.eye_deviation_deg.max_abs <= 2
+    why: "the left eye, on the ball already, stays on it while the right eye converges: it moves only to centre the
+      argmax, which rests on the edge of the colour plateau about 2 px off where it was at switch-on (1.4 deg; the
+      centroid 0.7 deg); the right eye's offset is 9 deg"

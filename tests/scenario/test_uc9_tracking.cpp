@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gazelab/sim/stimuli.hpp"
 #include "scenario_trace.hpp"
 
 namespace gazelab {
@@ -25,15 +26,31 @@ double share_within(const ScenarioTrace& tr, size_t from, double px) {
   return static_cast<double>(ok) / static_cast<double>(tr.size() - from);
 }
 
-// Step response: settled index (first frame after which the gaze error stays below 2 deg), or size() if never.
-// The band is over the floor the tracker leaves: its colour model, adapted by the paper's rule from the
-// ColorChecker prior (its 3x3 patch at the estimate, where the prior matched), holds its estimate about 1.5 px off
-// the ball's centre, and the gaze about 1 deg off it (of the ball's 3.4 deg radius) once the head rests.
+// The ball's angular radius from the head, at the step's distance (deg): a gaze error under it is on the ball.
+double ball_radius_deg(const ScenarioTrace& tr) {
+  const StimulusSpec spec = tr.scenario.stimulus_spec();
+  return rad2deg(std::atan(Stimuli(spec, 1).target_radius() / spec.step.distance));
+}
+
+// The gaze error where the step response rests: its mean over the last 0.5 s (deg).
+double resting_gaze_err(const ScenarioTrace& tr) {
+  double sum = 0;
+  const size_t from = tr.at(tr["t"].back() - 0.5);
+  for (size_t k = from; k < tr.size(); ++k) sum += tr["left_gaze_err_deg"][k];
+  return sum / static_cast<double>(tr.size() - from);
+}
+
+// Step response: settled index (first frame after which the gaze error stays within 1 deg of where it rests), or
+// size() if it never does or rests off the ball. The band is about the resting error, not about zero: eq. 2's
+// argmax (the paper preset) holds the resting ball on the edge of its colour plateau, about 3.7 px (2.4 deg) off its
+// centre, the centroid about 1.5 px (1.3 deg; see WithTheBareArgmaxTheRestingBallIsHeldAtItsEdge).
 size_t settled(const ScenarioTrace& tr, size_t from) {
+  const double rest = resting_gaze_err(tr);
+  if (!(rest < ball_radius_deg(tr))) return tr.size();
   size_t last_bad = from;
   bool any_bad = false;
   for (size_t k = from; k < tr.size(); ++k)
-    if (!(tr["left_gaze_err_deg"][k] < 2.0)) {
+    if (!(std::abs(tr["left_gaze_err_deg"][k] - rest) <= 1.0)) {
       last_bad = k;
       any_bad = true;
     }
@@ -41,10 +58,10 @@ size_t settled(const ScenarioTrace& tr, size_t from) {
 }
 
 // The step's shape from switch-on (the ball 75 px right of the image centre, cx = 79.5): how far the visual error
-// overshoots past the centre (px), when the gaze settles (s after switch-on), the eye's pan at its peak, 0.2 s in and
-// at the end, the neck's 0.2 s in and at the end (deg), the gaze error at the end (deg), and the frames after the
-// eye's peak on which eye and neck turn in opposite directions (the paper's compensatory eye movement near the end
-// of the move).
+// overshoots past where it comes to rest (px; its mean over the last 0.5 s), when the gaze settles (s after switch-on),
+// the eye's pan at its peak, 0.2 s in and at the end, the neck's 0.2 s in and at the end (deg), the gaze error at the
+// end (deg), and the frames after the eye's peak on which eye and neck turn in opposite directions (the paper's
+// compensatory eye movement near the end of the move).
 struct StepShape {
   double overshoot_px = 0, settle_s = INFINITY, eye_peak = 0, eye_early = 0, neck_early = 0, eye_end = 0, neck_end = 0,
          end_gaze_err_deg = INFINITY;
@@ -56,10 +73,12 @@ StepShape step_shape(const ScenarioTrace& tr) {
   const size_t on = tr.at(tr.scenario.controller_start), done = settled(tr, on),
                early = tr.at(tr.scenario.controller_start + 0.2);
   if (done < tr.size()) s.settle_s = tr["t"][done] - tr["t"][on];
-  const double cx = 79.5;
+  const size_t last = tr.at(tr["t"].back() - 0.5);
+  double rest_x = 0;
+  for (size_t k = last; k < tr.size(); ++k) rest_x += tr["left_truth_x"][k] / static_cast<double>(tr.size() - last);
   size_t peak = on;
   for (size_t k = on; k < tr.size(); ++k) {
-    s.overshoot_px = std::max(s.overshoot_px, cx - tr["left_truth_x"][k]);
+    s.overshoot_px = std::max(s.overshoot_px, rest_x - tr["left_truth_x"][k]);
     if (std::abs(tr["left_eye_pan_pos"][k]) > s.eye_peak) s.eye_peak = std::abs(tr["left_eye_pan_pos"][k]), peak = k;
   }
   for (size_t k = peak + 1; k < tr.size(); ++k) {
@@ -87,20 +106,23 @@ void expect_eye_first_then_neck(const StepShape& s) {
   EXPECT_LE(std::abs(s.eye_end), 0.2 * s.eye_peak);
 }
 
-// The paper's controller (uc9_step: eq. 7 without the efference copy, Table 2's gains): "Near the end of the
-// movement, the eye will move in the opposite direction of the neck movement ... There is an overshoot in the visual
-// error at the end of the movement." Over 5 px past the centre, the bound the paper tuned its eye gains to with the
-// neck off, which the neck's own motion then carries the eye past.
+// The paper's controller (uc9_step: eq. 7 without the efference copy, Table 2's gains, eq. 2's argmax): "Near the
+// end of the movement, the eye will move in the opposite direction of the neck movement ... There is an overshoot in
+// the visual error at the end of the movement." Over 5 px past where the error comes to rest (7.9 px), the bound the
+// paper tuned its eye gains to with the neck off, which the neck's own motion then carries the eye past; it ends on
+// the ball (within its angular radius, 3.4 deg: the argmax rests 2.4 deg off its centre).
 TEST(Uc9Step, ThePapersControllerOvershootsAtTheEndOfTheMove) {
-  const StepShape s = step_shape(run_trace("uc9_step.yaml"));
+  const ScenarioTrace tr = run_trace("uc9_step.yaml");
+  const StepShape s = step_shape(tr);
   expect_eye_first_then_neck(s);
   EXPECT_GT(s.overshoot_px, 5.0);
-  EXPECT_LT(s.end_gaze_err_deg, 1.5);  // and ends on the ball (it settles more slowly: 2.0 s in settled()'s band)
+  EXPECT_LT(s.end_gaze_err_deg, ball_radius_deg(tr));
+  EXPECT_LT(s.settle_s, 4.0);  // 2.9 s
 }
 
 // The twin, the best preset's departure: the neck's efference copy counter-rotates the eyes by each neck command, so
-// the neck's motion no longer carries the eye past the ball: at most 5 px of overshoot (issue 3's bound), settled
-// within 1.5 s.
+// the neck's motion no longer carries the eye past the ball: at most 5 px of overshoot (issue 3's bound; 1.1 px),
+// settled within 1.5 s (1.1 s).
 TEST(Uc9Step, TheEfferenceCopyRemovesTheOvershoot) {
   const StepShape s = step_shape(run_trace("uc9_step.yaml", {"controller.neck_compensation=true"}));
   expect_eye_first_then_neck(s);
@@ -108,11 +130,11 @@ TEST(Uc9Step, TheEfferenceCopyRemovesTheOvershoot) {
   EXPECT_LE(s.settle_s, 1.5);
 }
 
-// Why uc9_step keeps eq. 2's centroid (a departure): colour and shape give plateaus as wide as the ball, and the bare
-// argmax lands on a plateau's edge wherever motion or prediction tip it. Over the last 2 s, the ball and the head
-// at rest, the argmax's estimate stays on the ball but over 3 px off its centre (3.7 px on average; 10 px ball), the
-// gaze ends over 2 deg off; the centroid's, the twin, averages under 2.5 px (1.7 px) and ends within 1.5 deg (the paper
-// preset's test above).
+// Eq. 2's argmax, the paper preset's estimate, against the centroid of the result map's top (the best preset's
+// departure): colour and shape give plateaus as wide as the ball, and the bare argmax lands on a plateau's edge
+// wherever motion or prediction tip it. Over the last 2 s, the ball and the head at rest, the argmax's estimate stays
+// on the ball but over 3 px off its centre (3.7 px on average; 10 px ball), the gaze ends over 2 deg off; the
+// centroid's averages under 2.5 px (1.7 px).
 double resting_error(const ScenarioTrace& tr) {
   double sum = 0;
   const size_t from = tr.at(tr["t"].back() - 2.0);
@@ -121,7 +143,7 @@ double resting_error(const ScenarioTrace& tr) {
 }
 
 TEST(Uc9Step, WithTheBareArgmaxTheRestingBallIsHeldAtItsEdge) {
-  const ScenarioTrace tr = run_trace("uc9_step.yaml", {"tracker.estimate=argmax"});
+  const ScenarioTrace tr = run_trace("uc9_step.yaml");
   for (size_t k = tr.at(tr["t"].back() - 2.0); k < tr.size(); ++k) {
     ASSERT_GT(centre_error(tr, k), 3.0) << k;
     ASSERT_LT(centre_error(tr, k), 5.0) << k;  // on the ball (its 5 px radius), not lost (centre_error's 1e9)
@@ -130,7 +152,7 @@ TEST(Uc9Step, WithTheBareArgmaxTheRestingBallIsHeldAtItsEdge) {
 }
 
 TEST(Uc9Step, TheCentroidHoldsTheRestingBallNearerItsCentre) {
-  EXPECT_LT(resting_error(run_trace("uc9_step.yaml")), 2.5);
+  EXPECT_LT(resting_error(run_trace("uc9_step.yaml", {"tracker.estimate=centroid"})), 2.5);
 }
 
 TEST(Uc9Step, WithoutTheNeckTheEyeStaysDeviated) {
@@ -271,7 +293,7 @@ TEST(Uc9Pendulum, WithoutAControllerTheEyeDoesNotFollow) {
 //   quality was zero on every one of the n frames since the start (0.55 * 0.9^30 = 0.023 here);
 // - within 1.5 s of switch-on (the neck starts 0.2 s after it) it falls below the least the head-still control
 //   reaches in that time, and over the 1.5 s after that its mean stays below the least the control reaches in them
-//   (on the paper preset it falls 0.7 s after switch-on, and averages 0.087 over those 1.5 s where the control
+//   (on the paper preset it falls 0.7 s after switch-on, and averages 0.088 over those 1.5 s where the control
 //   averages 0.113; after them, as the head slows towards the face's turn at 4 s, motion is a useful cue again and
 //   earns more than in the control);
 // - by their end colour and shape together hold more than their equal share of the four cues (2/4);
@@ -350,10 +372,10 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
 //   left eye's gaze error + one tracking pixel (the disparity's resolution: 0.68 deg at f = 83.9 px)
 //                         + half a tick of the right eye's pan servo (0.17 deg of its 0.33),
 // the pixel and the tick read from the head and the scenario. It must hold within `frames` frames of switch-on and
-// at the end; the left eye must fixate (1 deg) at switch-on and still hold the ball at the end, within 3 deg
-// (the ball's radius is 4.8 deg at 0.4 m: its estimate drifts about 3 px below the ball's centre as the colour
-// model, adapted from the ColorChecker prior by the paper's rule, settles on the part of the ball nearest the
-// prior's colour; see uc9_vergence.yaml), and the right one start off (5 deg).
+// at the end; the left eye must fixate (1 deg) at switch-on and still hold the ball at the end, within its angular
+// radius (4.8 deg at 0.4 m: eq. 2's argmax rests 5 px, 3.7 deg, off the ball's centre, on the edge of the colour
+// model's plateau, which adapted from the ColorChecker prior by the paper's rule settles on the part of the ball
+// nearest the prior's colour; see uc9_vergence.yaml), and the right one start off (5 deg).
 ::testing::AssertionResult right_eye_converges(const ScenarioTrace& tr, size_t frames) {
   const HeadSpec& head = tr.scenario.head;
   const CameraSpec* right = nullptr;
@@ -377,7 +399,7 @@ TEST(Uc9Face, ColourAndMotionAloneLoseTheFaceToTheDistractor) {
     return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"][on + frames] << " deg off after "
                                          << frames << " frames, budget "
                                          << tr["left_gaze_err_deg"][on + frames] + slack;
-  if (!(tr["left_gaze_err_deg"].back() < 3.0))
+  if (!(tr["left_gaze_err_deg"].back() < ball_radius_deg(tr)))
     return ::testing::AssertionFailure() << "the left eye lost the ball: " << tr["left_gaze_err_deg"].back();
   if (!within(tr.size() - 1))
     return ::testing::AssertionFailure() << "right eye " << tr["right_gaze_err_deg"].back() << " deg off at the end";
