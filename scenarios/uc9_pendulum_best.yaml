@@ -4,8 +4,13 @@
 #   estimate, not the blurred result map's peak. `gazelab replay RUN --tracker democratic` on its frames (--set
 #   record.frames=true) scores it against the recorded truth;
 # - controller.predictive: a Kalman filter per axis follows the ball's direction (the measured gaze plus the retinal
-#   error) and the eyes go where it will be lead_s ahead, in eq. 6's place. lead_s 0.06 s: the 20 ms latency, half
-#   the 33 ms frame and about 25 ms for the eye servo to make a frame's step (swept in the README);
+#   error) and the eyes go where it will be lead_s ahead, in eq. 6's place;
+# - controller.renew: between frames each eye's command is renewed, the frame's advanced at the filter's rate, so
+#   each servo takes an up-to-date aim on its own slot of the 22.5 ms serial line instead of a frame's step whose
+#   start waits on that slot (0-22.5 ms at 79 deg/s is up to 1.8 deg). lead_s 0.04 s: the 20 ms latency and about
+#   20 ms for the servo to take and make a renewal (swept in the README; 0.06 without renewals, with half a frame);
+# - controller.gains.neck_horizontal [0.0378, 0.1], twice Table 2's K_P: the neck takes more of the +-25 deg swing,
+#   so the right eye no longer runs into its +-19 deg range at the swing's ends (on 29 of 210 frames at Table 2's);
 # - tracker.estimate: centroid (eq. 2's estimate the centroid of the result map's top 10%, not its argmax) and
 #   tracker.shape_start: whole (the shape template taken whole from an agreed, still patch, not blended in from an
 #   arbitrary one): DI's defaults. The paper preset (uc9_step.yaml) sets them back to blend and argmax; the bare
@@ -29,11 +34,13 @@ tracker: {type: democratic, target: ball, estimate: centroid, shape_start: whole
 controller:
   type: partitioned
   predictive: true
-  lead_s: 0.06
+  renew: true
+  lead_s: 0.04
   pursuit_accel: 10
   pursuit_noise_px: 0.2
   neck_compensation: true
   binocular: both_eyes
+  gains: {neck_horizontal: [0.0378, 0.1]}
 rig: rigs/sim.yaml
 record: {video: true}
 expect:

@@ -124,6 +124,8 @@ std::vector<JointCommand> PartitionedController::update(const Percept& in) {
   const Intrinsics& K = in.cameras[cams[0]];
   const double to_tracking = static_cast<double>(options_.tracking_width) / K.width;
   const bool both = options_.binocular == PartitionedOptions::Binocular::both_eyes;
+  const bool renewing = options_.renew && options_.predictive;
+  Renewals renewals{in.t + options_.latency, {}};
   std::vector<JointCommand> out;
   for (int i = 0; i < 2; ++i) {
     Axis& a = axes_[i];
@@ -220,7 +222,34 @@ std::vector<JointCommand> PartitionedController::update(const Percept& in) {
     out.push_back({a.eye, CommandMode::position, a.eye0 + a.eye_ticks * a.eye_tick});
     out.push_back({a.neck, CommandMode::position, a.neck0 + a.neck_ticks * a.neck_tick});
     out.push_back({a.right_eye, CommandMode::position, right});
+    if (renewing) {
+      // Each eye at its own filter's rate; a conjugate right eye at the left's, as it copies the left's deviation.
+      auto renew = [&](int eye, const JointName& joint, double command, double from, double tick, double lo,
+                       double hi) {
+        const int filter = both ? eye : 0;
+        if (!a.pursuing[filter]) return;
+        renewals.eyes.push_back({.joint = joint,
+                                 .command = command,
+                                 .rate = a.pursuit[filter].statePost.at<double>(1),
+                                 .lo = from + lo * tick,
+                                 .hi = from + hi * tick});
+      };
+      renew(0, a.eye, a.eye0 + a.eye_ticks * a.eye_tick, a.eye0, a.eye_tick, a.eye_lo, a.eye_hi);
+      renew(1, a.right_eye, right, a.right0, a.right_tick, a.right_lo, a.right_hi);
+    }
   }
+  if (renewing) next_renewals_.push(renewals.due, std::move(renewals));
+  return out;
+}
+
+std::vector<JointCommand> PartitionedController::between_frames(double t) {
+  for (auto& arrived : next_renewals_.pop_due(t)) renewals_ = std::move(arrived);  // frame commands at the joints
+  std::vector<JointCommand> out;
+  if (!renewals_) return out;
+  const double since = t - renewals_->due;
+  if (since <= 0.0 || since > 1.5 * options_.frame_period) return out;  // no frame since: the eyes hold
+  for (const auto& r : renewals_->eyes)
+    out.push_back({r.joint, CommandMode::position, std::clamp(r.command + r.rate * since, r.lo, r.hi)});
   return out;
 }
 

@@ -898,6 +898,10 @@ ControllerRegistry build_controllers() {
           .number(
               "lead_s", [](auto& o) -> double& { return o.lead_s; }, -1.0, 10.0)
           .doc("s", "predictive: how far ahead the eyes aim; below 0, the loop's latency plus half a frame")
+          .flag("renew", [](auto& o) -> bool& { return o.renew; })
+          .doc("",
+               "predictive: between frames, on every round of the servo line, each eye's command is renewed, the "
+               "frame's advanced by the filter's rate for the time since it reached the line")
           .number(
               "pursuit_accel", [](auto& o) -> double& { return o.pursuit_accel; }, 1e-6, 1e6)
           .doc("rad/s^2", "predictive: the Kalman filter's process noise, the target's angular acceleration")
@@ -931,7 +935,15 @@ ControllerRegistry build_controllers() {
         const int rendered = dom < ctx.cameras.size() ? ctx.cameras[dom].width : o.full_width;
         o.tracking_width = ctx.tracker ? tracking_width(*ctx.tracker, rendered) : rendered;
         o.dominant_camera = dom;
+        if (o.renew && !ctx.between_frames) {
+          // No renewals on this rig (a serial board): each frame's command stands for a frame, so a lead given for
+          // renewed commands aims half a frame further.
+          o.renew = false;
+          if (o.lead_s >= 0) o.lead_s += 0.5 * ctx.frame_period;
+        }
         if (o.lead_s < 0) o.lead_s = ctx.latency + 0.5 * ctx.frame_period;
+        o.latency = ctx.latency;
+        o.frame_period = ctx.frame_period;
         for (size_t c = 0; c < ctx.head.cameras.size(); ++c)
           if (c != dom) {
             o.second_camera = c;

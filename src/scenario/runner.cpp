@@ -373,7 +373,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                                    .cameras = intrinsics,
                                                    .tracker = &s.tracker,
                                                    .latency = s.latency,
-                                                   .frame_period = 1.0 / s.cameras.fps});
+                                                   .frame_period = 1.0 / s.cameras.fps,
+                                                   .between_frames = sim && rig.actuators.simulated()});
   SafetyOptions safety;
   safety.rest = head.rest;
   SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(), now,
@@ -522,6 +523,14 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         while (sim->world.time() < t_frame - 0.5 * dt) {
           if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
           if (delay.has_due(sim->world.time())) deliver(sim->world.time());
+          // Renewals of the frame's commands, if the controller makes any, to the simulated drives on every step:
+          // each servo takes the latest on its own slot of the line. (A serial board's line is not paced by its
+          // servos' slots here: sent once a round, a renewal waits for its slot as a frame's command does.)
+          if (rig.actuators.simulated() && sim->world.time() >= s.controller_start - 1e-9 && !guard.hold())
+            if (auto renewed = controller->between_frames(sim->world.time()); !renewed.empty()) {
+              delay.push(sim->world.time(), std::move(renewed));
+              deliver(sim->world.time());
+            }
           if (sim->world.time() >= next_tick - 1e-9) {  // one round of commands per update period
             actuators.tick();
             next_tick += tick_period;

@@ -81,12 +81,17 @@ TEST_P(ReplayBest, TheSubpixelReadOutMeetsIssue11sBar) {
   const Scenario s =
       load_scenario(data_dir() / ("scenarios/" + name + ".yaml"), {"record.frames=true", "record.video=false"});
   run_scenario(s, load_rig(s.rig), {.out_dir = dir / "run"});
-  EXPECT_TRUE(meets_issue_11s_bar(replay(dir / "run", {"democratic"}).at(0)));
+  const ReplayResult with = replay(dir / "run", {"democratic"}).at(0);
+  EXPECT_TRUE(meets_issue_11s_bar(with));
   // The twin: the same frames, read out at eq. 2's estimate (its centroid, no sub-pixel read-out). It sits where the
-  // colour model, adapted from its ColorChecker prior, settled on the target, and where the face's cues peak: 2.4 and
-  // 2.6 px off on average (README), and the same check fails.
+  // colour model, adapted from its ColorChecker prior, settled on the target, and where the face's cues peak: over
+  // twice the read-out's mean error on both (the face 2.6 px against 0.69, the pendulum 0.64 against 0.21), and on
+  // the face's frames it misses the bar. On the pendulum's it meets the bar too (0.92 within 2 px), since the
+  // renewed eyes hold the ball near the image's centre (README).
   without_subpixel(dir / "run");
-  EXPECT_FALSE(meets_issue_11s_bar(replay(dir / "run", {"democratic"}).at(0)));
+  const ReplayResult without = replay(dir / "run", {"democratic"}).at(0);
+  EXPECT_GT(without.score.mean, 2.0 * with.score.mean);
+  if (name == "uc9_face_best") EXPECT_FALSE(meets_issue_11s_bar(without));
   std::filesystem::remove_all(dir);
 }
 

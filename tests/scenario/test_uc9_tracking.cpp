@@ -266,6 +266,38 @@ TEST(Uc9Pendulum, TwoTrackersSharingModelsDriveEachEye) {
   EXPECT_TRUE(both_eyes_hold(run_trace("uc9_pendulum.yaml", {"controller.binocular=both_eyes", "tracker.eyes=both"})));
 }
 
+// uc9_pendulum_best (issue 11): each eye on its own tracker and predictive pursuit, the commands renewed between
+// frames and the neck at twice Table 2's K_P. From 3 s on, the share of frames on which the right eye looks within
+// 1 deg of the ball (95.7%; the left eye 92.4%).
+double right_eye_on_ball(const ScenarioTrace& tr) {
+  const size_t from = tr.at(3.0);
+  size_t on = 0;
+  for (size_t k = from; k < tr.size(); ++k) on += tr["right_gaze_err_deg"][k] <= 1.0;
+  return static_cast<double>(on) / static_cast<double>(tr.size() - from);
+}
+
+TEST(Uc9PendulumBest, TheRightEyeStaysWithinADegreeOfTheSwingingBall) {
+  EXPECT_GE(right_eye_on_ball(run_trace("uc9_pendulum_best.yaml")), 0.9);
+}
+
+// The twins. Without renewals each eye steps once a frame, its step starting whenever the line's slot for it comes
+// (0-22.5 ms at up to 79 deg/s; 86.7% at the best lead without them, 0.06 s). At Table 2's neck gain the neck takes
+// too little of the swing and the right eye runs into its 19 deg limit at the swing's ends (80.0%).
+TEST(Uc9PendulumBest, WithoutRenewalsTheRightEyeFallsBehindMoreOften) {
+  EXPECT_LT(
+      right_eye_on_ball(run_trace("uc9_pendulum_best.yaml", {"controller.renew=false", "controller.lead_s=0.06"})),
+      0.9);
+}
+
+TEST(Uc9PendulumBest, AtTableTwosNeckGainTheRightEyeRunsIntoItsLimit) {
+  const ScenarioTrace tr = run_trace("uc9_pendulum_best.yaml", {"controller.gains.neck_horizontal=[0.0189, 0.1]"});
+  EXPECT_LT(right_eye_on_ball(tr), 0.9);
+  const double limit = rad2deg(tr.scenario.head.joint("right_eye_pan")->upper);
+  double widest = 0;
+  for (double q : tr["right_eye_pan_pos"]) widest = std::max(widest, std::abs(q));
+  EXPECT_GT(widest, limit - 1.0);
+}
+
 // The twin: the same two trackers, but the right eye conjugate with the left (each eye's own error switched off):
 // the right tracker still sees the ball, the right eye does not look at it.
 TEST(Uc9Pendulum, WithConjugateEyesTheRightEyeIsNotOnTheBall) {

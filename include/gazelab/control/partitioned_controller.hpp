@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "gazelab/control/gaze_controller.hpp"
+#include "gazelab/core/delay_line.hpp"
 
 namespace gazelab {
 
@@ -50,6 +51,15 @@ struct PartitionedOptions {
   double lead_s = -1.0;           // how far ahead (s); below 0: the loop's latency plus half a frame
   double pursuit_accel = 5.0;     // rad/s^2: the Kalman filter's process noise, the target's angular acceleration
   double pursuit_noise_px = 0.5;  // the measurement's noise, tracking pixels of retinal error
+  // Past the paper (the best preset), with predictive: between frames, on every round of the servo line, each eye's
+  // command is renewed, the frame's own advanced by the filter's rate for the time since it reached the line, so the
+  // eye follows the target in the line's steps (22.5 ms on uc9) instead of one step a frame whose start waits on the
+  // line's slot. The frame's command reaches the joints `latency` after its frame, and renewals start from it then.
+  // The loop renews on every physics step for the simulated drives only; on a serial board's rig the controller is
+  // built without renewals, and a lead_s given for renewed commands aims half a frame further.
+  bool renew = false;
+  double latency = 0.0;       // s from a frame to its command (the scenario's; set by the loop)
+  double frame_period = 0.0;  // s (set by the loop): renewals advance a command by at most 1.5 of them
 };
 
 class PartitionedController : public GazeController {
@@ -62,6 +72,7 @@ class PartitionedController : public GazeController {
   std::string name() const override { return "partitioned"; }
   std::vector<JointName> required_joints() const override;
   std::vector<JointCommand> update(const Percept& input) override;
+  std::vector<JointCommand> between_frames(double t) override;
 
   // The eye's estimated deviation from centre (eq. 7), ticks, per axis (0 horizontal, 1 vertical).
   double eye_estimate(int axis) const { return axes_[axis].eye_ticks; }
@@ -92,6 +103,18 @@ class PartitionedController : public GazeController {
 
   PartitionedOptions options_;
   std::array<Axis, 2> axes_;
+  // renew: each eye's frame command (rad), the filter's rate (rad/s) and its limits, from when the command reaches
+  // the joints: the frames' on their way (a latency may span frames), and the one in force.
+  struct Renewal {
+    JointName joint;
+    double command = 0, rate = 0, lo = 0, hi = 0;
+  };
+  struct Renewals {
+    double due = 0;
+    std::vector<Renewal> eyes;
+  };
+  DelayLine<Renewals> next_renewals_;
+  std::optional<Renewals> renewals_;
 };
 
 }  // namespace gazelab

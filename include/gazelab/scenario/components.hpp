@@ -63,6 +63,7 @@ struct ControllerContext {
   std::vector<JointName> needed = {};  // the controller's needs, resolved on the head, in their order
   double latency = 0.0;                // s, the scenario's processing latency (the loop's dead time)
   double frame_period = 0.0;           // s, between the dominant camera's frames (how often the law acts)
+  bool between_frames = false;         // the loop calls between_frames() on every physics step (simulated drives)
 };
 // Resolves the controller's needs into ctx.needed and builds it; throws std::invalid_argument for one unmet.
 std::unique_ptr<GazeController> make_controller(const ComponentChoice& choice, const ControllerContext& ctx);
