@@ -900,8 +900,8 @@ ControllerRegistry build_controllers() {
           .doc("s", "predictive: how far ahead the eyes aim; below 0, the loop's latency plus half a frame")
           .flag("renew", [](auto& o) -> bool& { return o.renew; })
           .doc("",
-               "predictive: between frames, on every round of the servo line, each eye's command is renewed, the "
-               "frame's advanced by the filter's rate for the time since it reached the line")
+               "predictive: between frames (simulated drives only), each eye's command is renewed on every physics "
+               "step, the frame's advanced by the filter's rate for the time since it reached the joints")
           .number(
               "pursuit_accel", [](auto& o) -> double& { return o.pursuit_accel; }, 1e-6, 1e6)
           .doc("rad/s^2", "predictive: the Kalman filter's process noise, the target's angular acceleration")

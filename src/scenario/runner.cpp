@@ -524,8 +524,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
           if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
           if (delay.has_due(sim->world.time())) deliver(sim->world.time());
           // Renewals of the frame's commands, if the controller makes any, to the simulated drives on every step:
-          // each servo takes the latest on its own slot of the line. (A serial board's line is not paced by its
-          // servos' slots here: sent once a round, a renewal waits for its slot as a frame's command does.)
+          // each servo takes the latest on its own slot of the line. A serial board gets none (the controller is
+          // built without them): the loop does not know its servos' slots, and renewals sent once a round reached
+          // them staler than a frame's command.
           if (rig.actuators.simulated() && sim->world.time() >= s.controller_start - 1e-9 && !guard.hold())
             if (auto renewed = controller->between_frames(sim->world.time()); !renewed.empty()) {
               delay.push(sim->world.time(), std::move(renewed));

@@ -41,7 +41,8 @@ struct Rig {
   Intrinsics K = Intrinsics::from_fovy(160, 120, 1.0);
   Rig() {
     for (const auto& axis : joints)
-      for (const auto& j : axis) caps.push_back({.joint = j, .min_position = -1.0, .max_position = 1.0, .resolution = 1e-4});
+      for (const auto& j : axis)
+        caps.push_back({.joint = j, .min_position = -1.0, .max_position = 1.0, .resolution = 1e-4});
   }
   // Frame k: the head held at zero, the target seen by both eyes kRate * t to the left of their axes.
   Percept frame(int k) const {

@@ -45,8 +45,8 @@ class GazeController {
                                             const std::vector<JointState>& /*joints*/) {
     return {};
   }
-  // Between frames, once on every round of the actuators' line (its update period) in simulation: commands that
-  // renew the frame's, sent at once. None by default.
+  // Between frames, on every physics step while the simulated drives run (not through a serial board): commands
+  // that renew the frame's, sent at once. None by default.
   virtual std::vector<JointCommand> between_frames(double /*t*/) { return {}; }
   // Named per-frame values for the log, fixed names, values after each update().
   virtual std::vector<std::string> diagnostic_names() const { return {}; }

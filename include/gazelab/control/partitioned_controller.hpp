@@ -51,12 +51,12 @@ struct PartitionedOptions {
   double lead_s = -1.0;           // how far ahead (s); below 0: the loop's latency plus half a frame
   double pursuit_accel = 5.0;     // rad/s^2: the Kalman filter's process noise, the target's angular acceleration
   double pursuit_noise_px = 0.5;  // the measurement's noise, tracking pixels of retinal error
-  // Past the paper (the best preset), with predictive: between frames, on every round of the servo line, each eye's
-  // command is renewed, the frame's own advanced by the filter's rate for the time since it reached the line, so the
-  // eye follows the target in the line's steps (22.5 ms on uc9) instead of one step a frame whose start waits on the
-  // line's slot. The frame's command reaches the joints `latency` after its frame, and renewals start from it then.
-  // The loop renews on every physics step for the simulated drives only; on a serial board's rig the controller is
-  // built without renewals, and a lead_s given for renewed commands aims half a frame further.
+  // Past the paper (the best preset), with predictive: between frames, on every physics step, each eye's command is
+  // renewed, the frame's own advanced by the filter's rate for the time since it reached the joints, so each servo
+  // takes the aim of the moment on its own slot of the line (every 22.5 ms on uc9) instead of a frame's step whose
+  // start waits 0-22.5 ms for that slot. The frame's command reaches the joints `latency` after its frame, and renewals
+  // start from it then. The loop renews on every physics step for the simulated drives only; on a serial board's rig
+  // the controller is built without renewals, and a lead_s given for renewed commands aims half a frame further.
   bool renew = false;
   double latency = 0.0;       // s from a frame to its command (the scenario's; set by the loop)
   double frame_period = 0.0;  // s (set by the loop): renewals advance a command by at most 1.5 of them
