@@ -366,6 +366,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   for (size_t c = 0; c < head.cameras.size(); ++c)
     intrinsics.push_back(sim ? sim->cameras->intrinsics(c)
                              : Intrinsics::from_fovy(s.cameras.width, s.cameras.height, head.cameras[c].fovy));
+  // The simulated drives take renewals of a frame's commands between frames (on every physics step); a serial board
+  // does not (the loop does not know its servos' slots on the line).
+  const bool renewals = sim && rig.actuators.simulated();
   // The controller is built against what the backend can do, and its needs are checked before anything moves.
   auto controller = make_controller(s.controller, {.head = head,
                                                    .caps = backend->capabilities(),
@@ -374,7 +377,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                                    .tracker = &s.tracker,
                                                    .latency = s.latency,
                                                    .frame_period = 1.0 / s.cameras.fps,
-                                                   .between_frames = sim && rig.actuators.simulated()});
+                                                   .between_frames = renewals});
   SafetyOptions safety;
   safety.rest = head.rest;
   SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(), now,
@@ -523,11 +526,9 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         while (sim->world.time() < t_frame - 0.5 * dt) {
           if (board && sim->world.time() >= options.unplug_at) board.reset();  // the board's cable is pulled
           if (delay.has_due(sim->world.time())) deliver(sim->world.time());
-          // Renewals of the frame's commands, if the controller makes any, to the simulated drives on every step:
-          // each servo takes the latest on its own slot of the line. A serial board gets none (the controller is
-          // built without them): the loop does not know its servos' slots, and renewals sent once a round reached
-          // them staler than a frame's command.
-          if (rig.actuators.simulated() && sim->world.time() >= s.controller_start - 1e-9 && !guard.hold())
+          // Renewals of the frame's commands, if the controller makes any: each servo takes the latest on its own
+          // slot of the line. (Sent once a round to a serial board, they reached its servos staler than a frame's.)
+          if (renewals && sim->world.time() >= s.controller_start - 1e-9 && !guard.hold())
             if (auto renewed = controller->between_frames(sim->world.time()); !renewed.empty()) {
               delay.push(sim->world.time(), std::move(renewed));
               deliver(sim->world.time());
