@@ -14,7 +14,13 @@
 # - tracker.alpha_cue 0.02 (the paper's 0.05): the colour and shape models follow the estimate more slowly. The
 #   distractor covers the face for about 15 frames; at 0.05 a model keeps 0.95^15 = 46% of the face's by the end
 #   of it and DI followed the distractor away (on f1, f3, f4, f6 and the side light), at 0.02 it keeps 74% and
-#   the face is held.
+#   the face is held;
+# - tracker.world_prediction and tracker.occlusion_hold: the prediction cue extrapolates the estimates as directions
+#   in the world (through the camera's pose from the joints) instead of in the image, and while the distractor has
+#   merged with the face's colour region the estimate coasts on the face's direction at its rate before the merge,
+#   with DI's reliabilities and models left as they were. Without them the crossing is a toss-up: the estimate rides
+#   the distractor for a few frames, and the image's prediction, fed the eyes' own motion, carries the head after it
+#   (f6 at 0.89; at lead_s 0.03-0.07 1 to 4 of the 8 faces lost, README).
 # The distractor is on (the paper reports none in its scene: uc9_face.yaml). `gazelab replay RUN --tracker democratic`
 # scores the read-out on its frames (--set record.frames=true).
 head: uc9
@@ -30,7 +36,7 @@ duration: 10
 controller_start: 1.0
 seed: 1
 tracker: {type: democratic, target: face, estimate: centroid, shape_start: whole, subpixel: true, motion_interval: 3,
-  brightness_width: 255, alpha_cue: 0.02}
+  brightness_width: 255, alpha_cue: 0.02, world_prediction: true, occlusion_hold: true}
 controller:
   type: partitioned
   predictive: true       # see uc9_pendulum_best.yaml

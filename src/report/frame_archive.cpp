@@ -49,6 +49,11 @@ void FrameArchiveWriter::finish() {
                     {"radius_px", f.truth->radius_px},
                     {"in_view", f.truth->in_view}};
     }
+    if (f.pose) {
+      const Eigen::Matrix3d& r = f.pose->rotation;
+      e["pose"] = {{"position", {f.pose->position.x(), f.pose->position.y(), f.pose->position.z()}},
+                   {"rotation", {r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)}}};
+    }
     frames.push_back(e);
   }
   j["frames"] = frames;
@@ -86,6 +91,17 @@ std::vector<Frame> read_frame_archive(const std::filesystem::path& dir) {
         t.radius_px = e["truth"].at("radius_px").get<double>();
         t.in_view = e["truth"].at("in_view").get<bool>();
         f.truth = t;
+      }
+      if (e.contains("pose")) {
+        // The camera's pose as the joints reported it (Frame::pose): rotation row by row.
+        const auto& p = e["pose"].at("position");
+        const auto& r = e["pose"].at("rotation");
+        if (p.size() != 3 || r.size() != 9)
+          throw ConfigError(index.string(), 0, "frames.pose", "a pose is a position of 3 and a rotation of 9 numbers");
+        CameraPose pose;
+        pose.position = {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()};
+        for (int i = 0; i < 9; ++i) pose.rotation(i / 3, i % 3) = r.at(i).get<double>();
+        f.pose = pose;
       }
       const auto file = dir / e.at("image").get<std::string>();
       f.image = cv::imread(file.string(), cv::IMREAD_COLOR);

@@ -326,7 +326,31 @@ TrackerRegistry build_trackers() {
               "refine_growth", [](auto& o) -> double& { return o.d.refine_growth; }, 1.0, 100.0)
           .doc("",
                "subpixel: a region grown past this many times its last accepted area has merged with something of "
-               "the target's colour; for up to 30 frames the last offset from eq. 2's estimate stands in"),
+               "the target's colour; for up to 30 frames the last offset from eq. 2's estimate stands in")
+          .flag("world_prediction", [](auto& o) -> bool& { return o.d.world_prediction; })
+          .doc("",
+               "past the paper: the prediction cue extrapolates the last two estimates as directions through the "
+               "camera's pose at their frames (from the joints) and projects them through this frame's, not in the "
+               "image (eq. 14, which takes the eyes' own motion for the target's); frames without a pose use eq. 14")
+          .custom(
+              "occlusion_hold",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, DemocraticChoice& o) {
+                o.d.occlusion_hold = c.r.scalar<bool>(n, k, "true or false");
+                if (o.d.occlusion_hold && !(o.d.subpixel && o.d.world_prediction))
+                  c.r.fail(n, k,
+                           "needs subpixel: true (which finds the merge) and world_prediction: true (whose "
+                           "directions it coasts on)");
+              },
+              [](YAML::Emitter& out, const DemocraticChoice& o) { out << o.d.occlusion_hold; })
+          .type("true or false")
+          .doc("",
+               "past the paper, with subpixel and world_prediction: while the colour region has merged with "
+               "something of the target's colour, the estimate is the target's direction coasting at its rate "
+               "before the merge, and the reliabilities and models are not adapted")
+          .number(
+              "hold_velocity_frames", [](auto& o) -> int& { return o.d.hold_velocity_frames; }, 1.0, 1000.0)
+          .doc("frames",
+               "occlusion_hold: the coasting rate is the mean over this many frames before the merge (1: held still)"),
       [](const DemocraticChoice& o, const TrackerContext& ctx) {
         DemocraticOptions d = o.d;
         // The tracking image keeps the camera's aspect ratio at the chosen width.

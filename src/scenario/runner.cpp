@@ -32,6 +32,7 @@
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/head_file.hpp"
+#include "gazelab/sim/kinematics.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"
@@ -413,6 +414,8 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   // Commands reach the actuators one processing latency after the frame that caused them.
   DelayLine<std::vector<JointCommand>> delay;
   Perception perception(s, head.cameras.size(), s.cameras.width, s.cameras.height);
+  std::unique_ptr<HeadKinematics> kinematics;
+  if (sim) kinematics = std::make_unique<HeadKinematics>(s.head);
   std::deque<FrameArchiveWriter> archives;  // (each owns its PNG thread: not movable)
   if (s.record_frames)
     for (const auto& c : head.cameras) archives.emplace_back(dir / "frames" / c.name);
@@ -577,6 +580,11 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       }
       guard.cameras(images, fresh, now(), wanted);  // a frozen or stopped camera is not fresh
       clock.lap("render");
+      if (sim) {
+        // Where each camera was, as the joints report it (what a tracker may predict with, Frame::pose).
+        const auto poses = kinematics->camera_poses(sim->drives->read());
+        for (size_t c = 0; c < images.size() && c < poses.size(); ++c) images[c].pose = poses[c];
+      }
       perception.head_still(head_still);
       perception.see(images, fresh, clock);
       guard.targets(perception.targets(), now());  // an estimate that is not a number is none

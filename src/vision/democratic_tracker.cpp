@@ -1,5 +1,6 @@
 #include "gazelab/vision/democratic_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -33,6 +34,10 @@ DemocraticTracker::DemocraticTracker(DemocraticOptions options) : options_(optio
   if (options_.template_size % 2 == 0 || options_.motion_blur % 2 == 0 || options_.color_blur % 2 == 0)
     throw std::invalid_argument("template and blur sizes must be odd");
   if (options_.motion_interval < 1) throw std::invalid_argument("the motion interval must be at least one frame");
+  if (options_.occlusion_hold && !(options_.subpixel && options_.world_prediction))
+    throw std::invalid_argument(
+        "occlusion_hold needs subpixel (which finds the merge) and world_prediction (whose directions it coasts on)");
+  if (options_.hold_velocity_frames < 1) throw std::invalid_argument("hold_velocity_frames must be at least 1");
   for (int i = 0; i < 4; ++i)
     if (options_.disabled[i]) options_.initial_reliability[i] = 0.0;
   reliability_ = options_.initial_reliability;
@@ -129,11 +134,38 @@ void DemocraticTracker::shape_cue(const cv::Mat& gray) {
   }
 }
 
-void DemocraticTracker::prediction_cue() {
+std::optional<Eigen::Vector3d> DemocraticTracker::direction_of(const Frame& frame, cv::Point2d tracking) const {
+  if (!frame.pose) return std::nullopt;
+  // Tracking pixels to the frame's (pixel centres at integers in both), then the ray into the world.
+  const double sx = static_cast<double>(frame.image.cols) / options_.width;
+  const double sy = static_cast<double>(frame.image.rows) / options_.height;
+  const Eigen::Vector2d pixel((tracking.x + 0.5) * sx - 0.5, (tracking.y + 0.5) * sy - 0.5);
+  return (frame.pose->rotation * frame.K.ray(pixel)).normalized();
+}
+
+std::optional<cv::Point2d> DemocraticTracker::tracking_pixel_of(const Frame& frame,
+                                                                const Eigen::Vector3d& direction) const {
+  if (!frame.pose) return std::nullopt;
+  const Eigen::Vector3d c = frame.pose->rotation.transpose() * direction;
+  if (c.z() <= 0.0) return std::nullopt;
+  const Eigen::Vector2d pixel = frame.K.project(c);
+  const double sx = static_cast<double>(frame.image.cols) / options_.width;
+  const double sy = static_cast<double>(frame.image.rows) / options_.height;
+  return cv::Point2d((pixel.x() + 0.5) / sx - 0.5, (pixel.y() + 0.5) / sy - 0.5);
+}
+
+void DemocraticTracker::prediction_cue(const Frame& frame) {
   cv::Mat& a = saliency_[prediction];
-  const bool known = last_ && before_last_;
-  const cv::Point2d p = known ? *last_ + (*last_ - *before_last_) : cv::Point2d();
-  if (!known || p.x < 0 || p.y < 0 || p.x > a.cols - 1 || p.y > a.rows - 1) {
+  std::optional<cv::Point2d> predicted;
+  if (options_.world_prediction && frame.pose) {
+    // eq. 14 on the directions (constant rate), seen through this frame's pose.
+    if (last_direction_ && before_last_direction_)
+      predicted = tracking_pixel_of(frame, (2.0 * *last_direction_ - *before_last_direction_).normalized());
+  } else if (last_ && before_last_) {
+    predicted = *last_ + (*last_ - *before_last_);  // eq. 14
+  }
+  const cv::Point2d p = predicted.value_or(cv::Point2d());
+  if (!predicted || p.x < 0 || p.y < 0 || p.x > a.cols - 1 || p.y > a.rows - 1) {
     a.setTo(0.1);
     return;
   }
@@ -287,7 +319,7 @@ Target DemocraticTracker::track(const Frame& frame) {
   motion_cue(gray);
   color_cue(yuv);
   shape_cue(gray);
-  prediction_cue();
+  prediction_cue(frame);
 
   // eq. 1 and 2: the weighted sum, and its maximum if above T.
   result_.setTo(0);
@@ -297,6 +329,8 @@ Target DemocraticTracker::track(const Frame& frame) {
   cv::minMaxLoc(result_, nullptr, &result_max_, nullptr, &at);
   const bool detected = result_max_ > options_.detection_threshold;
 
+  const auto reliability_before = reliability_;
+  bool coasted = false;  // occlusion_hold: this frame's estimate is the coasting direction's
   if (detected) {
     // eq. 3 and 4: quality is the saliency at the estimate above the cue's mean, normalised over cues.
     std::array<double, 4> q{};
@@ -358,12 +392,42 @@ Target DemocraticTracker::track(const Frame& frame) {
         pixel = region->centre;
         merged_frames_ = 0;
       } else {
+        if (merged && options_.occlusion_hold && options_.world_prediction && !directions_.empty()) {
+          // The hold: the target's direction before the merge, coasting at its mean rate then.
+          const Eigen::Vector3d from = coasting_ ? coast_ : directions_.back();
+          const Eigen::Vector3d rate =
+              coasting_ ? coast_rate_
+                        : Eigen::Vector3d((directions_.back() - directions_.front()) /
+                                          std::max(1.0, static_cast<double>(directions_.size() - 1)));
+          const Eigen::Vector3d direction = (from + rate).normalized();
+          if (const auto coasting_at = tracking_pixel_of(frame, direction)) {
+            coasted = coasting_ = true;
+            coast_ = direction;
+            coast_rate_ = rate;
+            estimate = *coasting_at;
+            reliability_ = reliability_before;  // nothing learnt from a frame whose maximum may be the distractor's
+            pixel = cv::Point2d((estimate.x + 0.5) * scale_x - 0.5, (estimate.y + 0.5) * scale_y - 0.5);
+          }
+        }
         pixel += refine_offset_;
       }
     }
     ++held_frames_;
     before_last_ = last_;
     last_ = estimate;
+    before_last_direction_ = last_direction_;
+    last_direction_ = direction_of(frame, estimate);
+    if (coasted) {
+      before_last_direction_ = (coast_ - coast_rate_).normalized();  // eq. 14 on them coasts on at the same rate
+    } else {
+      coasting_ = false;
+      if (last_direction_)
+        directions_.push_back(*last_direction_);
+      else
+        directions_.clear();  // a frame without a pose: no rate to coast at
+      while (directions_.size() > static_cast<size_t>(std::max(1, options_.hold_velocity_frames)))
+        directions_.pop_front();
+    }
     target.valid = true;
     target.pixel = {pixel.x, pixel.y};
     target.confidence = result_max_;
@@ -372,13 +436,19 @@ Target DemocraticTracker::track(const Frame& frame) {
     held_frames_ = 0;
     before_last_.reset();
     last_.reset();
+    before_last_direction_.reset();
+    last_direction_.reset();
+    directions_.clear();
+    coasting_ = false;
     region_area_ = 0;  // a target found again starts its sub-pixel read-out afresh
     refine_offset_ = {};
     merged_frames_ = 0;
   }
   // eq. 5: the cue models move towards the features at the estimate, or back to their initial values.
-  adapt_color(yuv, at, detected);
-  adapt_shape(gray, at, detected);
+  if (!coasted) {
+    adapt_color(yuv, at, detected);
+    adapt_shape(gray, at, detected);
+  }
   previous_grays_.push_back(gray);
   while (previous_grays_.size() > static_cast<size_t>(options_.motion_interval)) previous_grays_.pop_front();
   return target;

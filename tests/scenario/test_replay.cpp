@@ -62,14 +62,19 @@ TEST(Replay, ScoresDemocraticTruthAndOpenCvTrackersOnRecordedFrames) {
   return ::testing::AssertionSuccess() << "mean " << s.mean << " px, within 2 px " << s.precision_2;
 }
 
-// The run's own tracker settings with the sub-pixel read-out switched off (the twin): replay builds the run's
-// tracker from its scenario.yaml.
+// The run's own tracker settings with the sub-pixel read-out switched off (the twin), and with it the occlusion
+// hold, which needs the read-out to find the merge: replay builds the run's tracker from its scenario.yaml.
 void without_subpixel(const std::filesystem::path& run) {
   auto yaml = test::read_file(run / "scenario.yaml");
-  const std::string on = "subpixel: true";
-  const auto at = yaml.find(on);
-  ASSERT_NE(at, std::string::npos) << "the run's tracker has no sub-pixel read-out to switch off";
-  yaml.replace(at, on.size(), "subpixel: false");
+  const auto off = [&yaml](const std::string& key) {
+    const std::string on = key + ": true";
+    const auto at = yaml.find(on);
+    if (at == std::string::npos) return false;
+    yaml.replace(at, on.size(), key + ": false");
+    return true;
+  };
+  ASSERT_TRUE(off("subpixel")) << "the run's tracker has no sub-pixel read-out to switch off";
+  off("occlusion_hold");
   std::ofstream(run / "scenario.yaml") << yaml;
 }
 
@@ -85,13 +90,15 @@ TEST_P(ReplayBest, TheSubpixelReadOutMeetsIssue11sBar) {
   EXPECT_TRUE(meets_issue_11s_bar(with));
   // The twin: the same frames, read out at eq. 2's estimate (its centroid, no sub-pixel read-out). It sits where the
   // colour model, adapted from its ColorChecker prior, settled on the target, and where the face's cues peak: over
-  // twice the read-out's mean error on both (the face 2.6 px against 0.69, the pendulum 0.64 against 0.21), and on
+  // twice the read-out's mean error on both (the face 2.47 px against 0.53, the pendulum 0.64 against 0.21), and on
   // the face's frames it misses the bar. On the pendulum's it meets the bar too (0.92 within 2 px), since the
   // renewed eyes hold the ball near the image's centre (README).
   without_subpixel(dir / "run");
   const ReplayResult without = replay(dir / "run", {"democratic"}).at(0);
   EXPECT_GT(without.score.mean, 2.0 * with.score.mean);
-  if (name == "uc9_face_best") EXPECT_FALSE(meets_issue_11s_bar(without));
+  if (name == "uc9_face_best") {
+    EXPECT_FALSE(meets_issue_11s_bar(without));
+  }
   std::filesystem::remove_all(dir);
 }
 

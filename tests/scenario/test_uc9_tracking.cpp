@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gazelab/sim/stimuli.hpp"
 #include "scenario_trace.hpp"
@@ -459,18 +462,22 @@ TEST(Uc9Vergence, TwiceTheGainConvergesWithinTenFrames) {
 
 // Issue 11's bar for the best preset on faces and light: while the distractor crosses, the estimate within 8 px of
 // the face on 90% of the frames it is in view, on each face of the corpus (models/textures/faces/) and on the shipped
-// photograph in four lightings (the photograph in the room's light: uc9_face_best's own expect). f6 (type VI skin)
-// is not held yet (0.89 of its in-view frames; README) and has no test here.
-double share_in_view_within(const ScenarioTrace& tr, double px) {
+// photograph in four lightings (the photograph in the room's light: uc9_face_best's own expect).
+// The share of the in-view frames within px, and whether the face is in view on at least half of the frames.
+std::pair<double, bool> share_and_in_view(const ScenarioTrace& tr, double px) {
   size_t in_view = 0, ok = 0;
   for (size_t k = 0; k < tr.size(); ++k) {
     if (std::isnan(tr["left_truth_x"][k])) continue;
     ++in_view;
     ok += centre_error(tr, k) <= px;
   }
-  if (in_view < tr.size() / 2)
-    ADD_FAILURE() << "the face is in view on " << in_view << " of " << tr.size() << " frames";
-  return in_view ? static_cast<double>(ok) / static_cast<double>(in_view) : 0.0;
+  return {in_view ? static_cast<double>(ok) / static_cast<double>(in_view) : 0.0, in_view >= tr.size() / 2};
+}
+
+double share_in_view_within(const ScenarioTrace& tr, double px) {
+  const auto [share, in_view] = share_and_in_view(tr, px);
+  if (!in_view) ADD_FAILURE() << "the face is out of view on over half of the " << tr.size() << " frames";
+  return share;
 }
 
 struct FaceCase {
@@ -493,12 +500,41 @@ INSTANTIATE_TEST_SUITE_P(
                       FaceCase{"f3", "stimulus.image=models/textures/faces/f3_type3_adult_black.png"},
                       FaceCase{"f4", "stimulus.image=models/textures/faces/f4_type4_adult_brown_glasses.png"},
                       FaceCase{"f5", "stimulus.image=models/textures/faces/f5_type5_child_black.png"},
+                      FaceCase{"f6", "stimulus.image=models/textures/faces/f6_type6_old_grey.png"},
                       FaceCase{"f7", "stimulus.image=models/textures/faces/f7_type6_adult_bald_glasses.png"},
                       FaceCase{"f8", "stimulus.image=models/textures/faces/f8_type2_child_red.png"},
                       FaceCase{"dim", "lighting.intensity=0.5"}, FaceCase{"bright", "lighting.intensity=1.6"},
                       FaceCase{"cool", "lighting.colour=[0.8, 0.95, 1.2]"},
                       FaceCase{"side", "lighting.direction=[-0.4, -0.3, -1]"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// The crossing, with the prediction in the world and the occlusion hold (uc9_face_best): f6 (type VI skin, whose
+// floor-brown match the head wanders to once it has lost the face) is held at every lead from 0.03 to 0.07 s, not
+// only at the shipped 0.06. Its twins lose it at one lead or more: without the hold the estimate rides the
+// distractor and DI learns it (0.62 at 0.05 s); with the prediction in the image (eq. 14; the hold needs the
+// world's directions, so it is off too) the eyes' own motion is fed back as the face's (0.71 at 0.03 s, 0.89 at
+// 0.06 s, 0.74 at 0.07 s). A face out of view on over half of the frames counts as not held (0).
+double f6_worst_over_leads(std::vector<std::string> set) {
+  set.insert(set.end(), {"stimulus.image=models/textures/faces/f6_type6_old_grey.png", "record.video=false"});
+  double worst = 1.0;
+  for (const char* lead : {"0.03", "0.05", "0.07"}) {
+    auto with_lead = set;
+    with_lead.push_back(std::string("controller.lead_s=") + lead);
+    const auto [share, in_view] = share_and_in_view(run_trace("uc9_face_best.yaml", with_lead), 8.0);
+    worst = std::min(worst, in_view ? share : 0.0);
+  }
+  return worst;
+}
+
+TEST(Uc9FaceBest, TheFaceIsHeldThroughTheCrossingAtEveryLead) { EXPECT_GE(f6_worst_over_leads({}), 0.9); }
+
+TEST(Uc9FaceBest, WithoutTheOcclusionHoldTheDistractorTakesTheFaceAtSomeLead) {
+  EXPECT_LT(f6_worst_over_leads({"tracker.occlusion_hold=false"}), 0.9);
+}
+
+TEST(Uc9FaceBest, WithThePredictionInTheImageTheFaceIsLostAtSomeLead) {
+  EXPECT_LT(f6_worst_over_leads({"tracker.world_prediction=false", "tracker.occlusion_hold=false"}), 0.9);
+}
 
 // The twin: on f1 with the paper's consecutive-frame motion cue (motion_interval 1), the best preset's other
 // settings kept, DI does not hold the face (0.09 of the frames within 8 px; 0.98 with motion_interval 3).

@@ -1,9 +1,12 @@
 // Democratic Integration on synthetic frames with known answers: a disc of the colour prior's colour on a grey
 // field, moved and then held still, at the tracking resolution and at four times it; the motion cue's extent; the
-// shape template taken on the disc; a disc creeping slower than the paper's difference image sees.
+// shape template taken on the disc; a disc creeping slower than the paper's difference image sees; a camera that
+// turns and stops (the prediction in the world); a larger disc crossing in front (the occlusion hold).
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 
 #include "gazelab/vision/democratic_tracker.hpp"
@@ -276,4 +279,99 @@ TEST(DemocraticTracker, ConsecutiveFramesMissADiscCreepingAFifthOfAPixelAFrame) 
 }
 
 }  // namespace
+}  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+// The camera turned by yaw (rad) about its own y axis (down), in the convention of CameraPose (columns: its axes).
+CameraPose turned(double yaw) {
+  CameraPose p;
+  p.rotation << std::cos(yaw), 0.0, std::sin(yaw), 0.0, 1.0, 0.0, -std::sin(yaw), 0.0, std::cos(yaw);
+  return p;
+}
+
+// A disc fixed in the world, seen by a camera that turns 1.5 deg a frame for 15 frames (the disc sweeps about 2.9
+// px a frame across the image) and then stops: where the prediction cue puts the disc on the first frame after the
+// stop, against where it is.
+double prediction_error_at_the_stop(const DemocraticOptions& o) {
+  DemocraticTracker di(o);
+  const Intrinsics K = Intrinsics::from_fovy(160, 120, 1.0);
+  const Eigen::Vector3d disc = K.ray({110.0, 60.5}).normalized();  // its direction at yaw 0
+  const double step = 1.5 * std::numbers::pi / 180.0;
+  cv::Point2d at;
+  for (int k = 0; k <= 15; ++k) {
+    const CameraPose pose = turned(std::min(k, 14) * step);  // frames 14 and 15 at the same pose
+    const Eigen::Vector2d c = K.project(pose.rotation.transpose() * disc);
+    Frame f = disc_frame(160, 120, {c.x(), c.y()}, 5.0, k / 30.0);
+    f.pose = pose;
+    const Target t = di.track(f);
+    EXPECT_TRUE(k == 0 || t.valid) << "frame " << k;
+    at = {c.x(), c.y()};
+  }
+  cv::Point peak;
+  cv::minMaxLoc(di.saliency(DemocraticTracker::prediction), nullptr, nullptr, nullptr, &peak);
+  return std::hypot(peak.x - at.x, peak.y - at.y);
+}
+
+}  // namespace
+
+// world_prediction (the best preset): the last two estimates are directions through the camera's pose at their
+// frames, so a disc still in the world is predicted where it is when the camera stops, within a pixel. The twin,
+// eq. 14 in the image, predicts the disc sweeping on as the camera did (about 3 px past it).
+TEST(DemocraticTracker, TheWorldPredictionSeesTheCameraStop) {
+  DemocraticOptions o;
+  o.disabled = {true, false, true, true};
+  o.initial_reliability = {0.0, 1.0, 0.0, 0.0};
+  o.world_prediction = true;
+  EXPECT_LT(prediction_error_at_the_stop(o), 1.0);
+  o.world_prediction = false;
+  EXPECT_GT(prediction_error_at_the_stop(o), 2.0);
+}
+
+}  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+// A disc moving right at 2 px a frame for 20 frames (found by motion, as in move_then_hold), then drifting on at
+// 0.3 px a frame, the camera still; from frame 50 a larger disc of its colour (radius 8 against 5, as the
+// distractor is nearer than the face) comes from the right at 2 px a frame, passes over it (frames 70-82) and leaves
+// on its left. The worst error from the first disc's centre from frame 50 on (1e9 for a frame without an estimate).
+double crossing_error(const DemocraticOptions& o) {
+  DemocraticTracker di(o);
+  const CameraPose still;
+  cv::Point2d a(30.25, 60.5), b(140.25, 61.5);
+  double worst = 0;
+  for (int k = 0; k < 120; ++k) {
+    Frame f = disc_frame(160, 120, a, 5.0, k / 30.0);
+    if (k >= 50) {
+      cv::circle(f.image, cv::Point(cvRound(b.x * 16), cvRound(b.y * 16)), 8 * 16, bgr_of(), cv::FILLED, cv::LINE_AA,
+                 4);
+      b.x -= 2.0;
+    }
+    f.pose = still;
+    const Target t = di.track(f);
+    if (k >= 50) worst = std::max(worst, t.valid ? error(t, a) : 1e9);
+    a.x += k < 20 ? 2.0 : 0.3;
+  }
+  return worst;
+}
+
+}  // namespace
+
+// occlusion_hold (the best preset): while the larger disc covers the first, the colour region has grown past
+// refine_growth, and the estimate coasts on the first disc's direction at its rate before (0.3 px a frame): within
+// half a pixel of it throughout, and DI's models, not adapted meanwhile, are still the first disc's when it comes
+// out. The twin, without the hold: eq. 2's maximum rides the larger disc, DI learns it and follows it away.
+TEST(DemocraticTracker, TheOcclusionHoldCoastsThroughACrossingDisc) {
+  DemocraticOptions o;
+  o.subpixel = true;
+  o.world_prediction = true;
+  o.occlusion_hold = true;
+  EXPECT_LT(crossing_error(o), 0.5);
+  o.occlusion_hold = false;
+  EXPECT_GT(crossing_error(o), 20.0);
+}
+
 }  // namespace gazelab

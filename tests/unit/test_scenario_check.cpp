@@ -140,6 +140,21 @@ TEST(Overrides, TheNoseGradientKernelMustBeOdd) {
   EXPECT_EQ(good.exit_code, 0) << good.output;
 }
 
+// DI's occlusion hold finds the merge by the sub-pixel read-out and coasts on the world's directions: without
+// either it is refused at its own key (file, line, key), not left to do nothing; with both it passes.
+TEST(Overrides, TheOcclusionHoldNeedsTheReadOutAndTheWorldsPrediction) {
+  const std::string path = data_dir().string() + "/scenarios/uc9_face_best.yaml";
+  for (const char* off : {"tracker.world_prediction=false", "tracker.subpixel=false"}) {
+    const auto bad = test::run_gazelab("check " + path + " --set " + off);
+    EXPECT_EQ(bad.exit_code, 2) << off << ": " << bad.output;
+    EXPECT_NE(bad.output.find("uc9_face_best.yaml:"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("tracker.occlusion_hold: needs subpixel: true"), std::string::npos) << bad.output;
+  }
+  const auto good =
+      test::run_gazelab("check " + path + " --set tracker.world_prediction=false --set tracker.occlusion_hold=false");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+}
+
 TEST(ShippedScenarios, AllPassCheck) {
   for (const auto& entry : std::filesystem::directory_iterator(data_dir() / "scenarios")) {
     if (entry.path().extension() != ".yaml") continue;

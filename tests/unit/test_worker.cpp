@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <future>
 #include <opencv2/core.hpp>
@@ -85,6 +86,12 @@ Frame noise_frame(int k) {
   f.truth = GroundTruth{};
   f.truth->pixel = Eigen::Vector2d(k, 2.0 * k);
   f.truth->in_view = true;
+  if (k % 2 == 0) {  // every other frame with the camera's pose (Frame::pose): turned k deg about its y axis
+    const double a = k * 3.14159265358979 / 180.0;
+    f.pose = CameraPose{};
+    f.pose->position = Eigen::Vector3d(0.1 * k, -0.2, 1.5);
+    f.pose->rotation << std::cos(a), 0.0, std::sin(a), 0.0, 1.0, 0.0, -std::sin(a), 0.0, std::cos(a);
+  }
   return f;
 }
 
@@ -102,6 +109,11 @@ TEST(FrameArchive, EveryFrameIsWrittenAndReadsBackLossless) {
     EXPECT_DOUBLE_EQ(back[k].t, want.t);
     ASSERT_TRUE(back[k].truth.has_value());
     EXPECT_EQ(back[k].truth->pixel, want.truth->pixel);
+    ASSERT_EQ(back[k].pose.has_value(), want.pose.has_value()) << "frame " << k;
+    if (want.pose) {
+      EXPECT_EQ(back[k].pose->position, want.pose->position) << "frame " << k;
+      EXPECT_EQ(back[k].pose->rotation, want.pose->rotation) << "frame " << k;
+    }
     EXPECT_EQ(cv::norm(back[k].image, want.image, cv::NORM_INF), 0.0) << "frame " << k;
   }
   std::filesystem::remove_all(dir.parent_path());

@@ -51,6 +51,11 @@ struct Frame {
   cv::Mat image;  // BGR, 8 bit, top row first
   Intrinsics K;
   std::optional<GroundTruth> truth;
+  // Where the camera was at the frame as the head's joints report it (their readings through the head's
+  // kinematics, in its model's frame): what a real head's encoders tell, not the simulator's truth. The loop
+  // sets it in simulation; none on hardware or from a video (the joints are read only after the frame's processing
+  // there), and a recorded frame keeps the one it had.
+  std::optional<CameraPose> pose;
 };
 
 // A tracker's answer for one image.

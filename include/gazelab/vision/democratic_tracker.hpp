@@ -68,6 +68,21 @@ struct DemocraticOptions {
   int refine_iterations = 2;
   double refine_growth = 1.3;   // a region grown past this times its last accepted area has merged with another
   int refine_hold_frames = 30;  // ... for at most this many frames; after them it is taken as the target's
+  // Past the paper (the best preset): the prediction cue in the world. Eq. 14 extrapolates the last two estimates
+  // in the image; on a moving head that predicts a target that turns with the eyes, and a target the eyes hold at
+  // the image's centre is predicted to stay there whatever the eyes do, which feeds the eyes' own motion back as
+  // the target's. With world_prediction the two estimates are directions through the camera's pose at their frames
+  // (Frame::pose, from the joints), extrapolated there and projected through this frame's pose. A frame without a
+  // pose predicts in the image, as eq. 14.
+  bool world_prediction = false;
+  // Past the paper (the best preset), with subpixel and world_prediction: an occlusion hold. While the colour region
+  // has merged with something of the target's colour (refine_growth: a distractor crossing in front of the target),
+  // eq. 2's maximum lies on whichever of the two the cues tip it to. Then the estimate is the target's direction
+  // coasting at its mean rate over the last hold_velocity_frames frames before the merge (1: held still), and the
+  // reliabilities and the colour and shape models are not adapted (they would learn the distractor), until the
+  // region is the target's alone again or refine_hold_frames have passed. A frame without a pose is not held.
+  bool occlusion_hold = false;
+  int hold_velocity_frames = 8;
 };
 
 class DemocraticTracker : public Tracker {
@@ -96,7 +111,10 @@ class DemocraticTracker : public Tracker {
   void motion_cue(const cv::Mat& gray);
   void color_cue(const cv::Mat& yuv);
   void shape_cue(const cv::Mat& gray);
-  void prediction_cue();
+  void prediction_cue(const Frame& frame);
+  // Between tracking pixels and directions through the frame's pose (none without a pose, or behind the camera).
+  std::optional<Eigen::Vector3d> direction_of(const Frame& frame, cv::Point2d tracking) const;
+  std::optional<cv::Point2d> tracking_pixel_of(const Frame& frame, const Eigen::Vector3d& direction) const;
   void adapt_color(const cv::Mat& yuv, cv::Point at, bool detected);
   void adapt_shape(const cv::Mat& gray, cv::Point at, bool detected);
   cv::Mat slice_table(double hue, double saturation) const;
@@ -124,6 +142,12 @@ class DemocraticTracker : public Tracker {
   int merged_frames_ = 0;      // subpixel: frames since the region grew past refine_growth
   cv::Point2d refine_offset_;  // subpixel: the last accepted refinement, from eq. 2's estimate
   std::optional<cv::Point2d> last_, before_last_;
+  // world_prediction: the last two estimates' directions; occlusion_hold: the last hold_velocity_frames ones before
+  // a merge, and the held direction and its rate per frame while one lasts.
+  std::optional<Eigen::Vector3d> last_direction_, before_last_direction_;
+  std::deque<Eigen::Vector3d> directions_;
+  bool coasting_ = false;
+  Eigen::Vector3d coast_ = Eigen::Vector3d::Zero(), coast_rate_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace gazelab
