@@ -508,14 +508,10 @@ INSTANTIATE_TEST_SUITE_P(
                       FaceCase{"side", "lighting.direction=[-0.4, -0.3, -1]"}),
     [](const auto& info) { return std::string(info.param.name); });
 
-// The crossing, with the prediction in the world and the occlusion hold (uc9_face_best): f6 (type VI skin, whose
-// floor-brown match the head wanders to once it has lost the face) is held at every lead from 0.03 to 0.07 s, not
-// only at the shipped 0.06. Its twins lose it at one lead or more: without the hold the estimate rides the
-// distractor and DI learns it (0.62 at 0.05 s); with the prediction in the image (eq. 14; the hold needs the
-// world's directions, so it is off too) the eyes' own motion is fed back as the face's (0.71 at 0.03 s, 0.89 at
-// 0.06 s, 0.74 at 0.07 s). A face out of view on over half of the frames counts as not held (0).
-double f6_worst_over_leads(std::vector<std::string> set) {
-  set.insert(set.end(), {"stimulus.image=models/textures/faces/f6_type6_old_grey.png", "record.video=false"});
+// The crossing, held at every lead from 0.03 to 0.07 s, not only at the shipped 0.06: the worst share of one
+// variant (its one key) over the three leads. A face out of view on over half of the frames counts as not held (0).
+double worst_over_leads(const std::string& variant, std::vector<std::string> set) {
+  set.insert(set.end(), {variant, "record.video=false"});
   double worst = 1.0;
   for (const char* lead : {"0.03", "0.05", "0.07"}) {
     auto with_lead = set;
@@ -526,14 +522,39 @@ double f6_worst_over_leads(std::vector<std::string> set) {
   return worst;
 }
 
-TEST(Uc9FaceBest, TheFaceIsHeldThroughTheCrossingAtEveryLead) { EXPECT_GE(f6_worst_over_leads({}), 0.9); }
+const std::string kF6 = "stimulus.image=models/textures/faces/f6_type6_old_grey.png";
+const std::string kBright = "lighting.intensity=1.6";
+
+// With the prediction in the world and the occlusion hold, f6 (type VI skin, whose floor-brown match the head
+// wanders to once it has lost the face) is held at every lead (0.99). Its twins lose it at one lead or more:
+// without the hold the estimate rides the distractor and DI learns it (0.62 at 0.05 s); with the prediction in the
+// image (eq. 14; the hold needs the world's directions, so it is off too) the eyes' own motion is fed back as the
+// face's (0.71 at 0.03 s, 0.74 at 0.07 s; 0.89 at the shipped 0.06 s).
+TEST(Uc9FaceBest, TheFaceIsHeldThroughTheCrossingAtEveryLead) { EXPECT_GE(worst_over_leads(kF6, {}), 0.9); }
 
 TEST(Uc9FaceBest, WithoutTheOcclusionHoldTheDistractorTakesTheFaceAtSomeLead) {
-  EXPECT_LT(f6_worst_over_leads({"tracker.occlusion_hold=false"}), 0.9);
+  EXPECT_LT(worst_over_leads(kF6, {"tracker.occlusion_hold=false"}), 0.9);
 }
 
 TEST(Uc9FaceBest, WithThePredictionInTheImageTheFaceIsLostAtSomeLead) {
-  EXPECT_LT(f6_worst_over_leads({"tracker.world_prediction=false", "tracker.occlusion_hold=false"}), 0.9);
+  EXPECT_LT(worst_over_leads(kF6, {"tracker.world_prediction=false", "tracker.occlusion_hold=false"}), 0.9);
+}
+
+// alpha_cue 0.02: with the hold every variant is held at the shipped lead at the paper's 0.05 too, but the slower
+// models keep the crossing robust: the bright light is held at every lead (0.99), and at 0.05 it is lost at 0.05 s
+// and 0.07 s (0.67, 0.63; README).
+TEST(Uc9FaceBest, TheBrightLightIsHeldAtEveryLead) { EXPECT_GE(worst_over_leads(kBright, {}), 0.9); }
+
+TEST(Uc9FaceBest, AtThePapersAlphaCueTheBrightLightIsLostAtSomeLead) {
+  EXPECT_LT(worst_over_leads(kBright, {"tracker.alpha_cue=0.05"}), 0.9);
+}
+
+// brightness_width 255: the twin, the paper's brightness check (70 either side of the prior's Y), refuses f6's
+// skin, which renders at Y 90, and the face is never held (0.04 of its in-view frames).
+TEST(FacesAndLightTwin, WithThePapersBrightnessCheckTheDarkestSkinIsRefused) {
+  const auto [share, in_view] = share_and_in_view(
+      run_trace("uc9_face_best.yaml", {kF6, "record.video=false", "tracker.brightness_width=70"}), 8.0);
+  EXPECT_LT(in_view ? share : 0.0, 0.9);
 }
 
 // The twin: on f1 with the paper's consecutive-frame motion cue (motion_interval 1), the best preset's other
