@@ -20,7 +20,8 @@
 #   merged with the face's colour region the estimate coasts on the face's direction at its rate before the merge,
 #   with DI's reliabilities and models left as they were. Without them the crossing is a toss-up: the estimate rides
 #   the distractor for a few frames, and the image's prediction, fed the eyes' own motion, carries the head after it
-#   (f6 at 0.89; at lead_s 0.03-0.07 1 to 4 of the 8 faces lost, README).
+#   (without both, f6 at 0.89, and lost at lead_s 0.03 and 0.07; with the world's prediction alone, 4 faces lost at
+#   0.05; README).
 # The distractor is on (the paper reports none in its scene: uc9_face.yaml). `gazelab replay RUN --tracker democratic`
 # scores the read-out on its frames (--set record.frames=true).
 head: uc9
