@@ -580,9 +580,13 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       }
       guard.cameras(images, fresh, now(), wanted);  // a frozen or stopped camera is not fresh
       clock.lap("render");
+      // What the joints measure: the simulated head's sensors in simulation, read at the frame (nothing moves until
+      // the physics steps again) and placing each camera for the trackers (Frame::pose); on hardware they are read
+      // once the frame is processed, below (an emulated one-way board only echoes).
+      std::vector<JointState> states;
       if (sim) {
-        // Where each camera was, as the joints report it (what a tracker may predict with, Frame::pose).
-        const auto poses = kinematics->camera_poses(sim->drives->read());
+        states = sim->drives->read();
+        const auto poses = kinematics->camera_poses(states);
         for (size_t c = 0; c < images.size() && c < poses.size(); ++c) images[c].pose = poses[c];
       }
       perception.head_still(head_still);
@@ -592,8 +596,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       const double t = sim ? sim->world.time() : images[perception.dominant_index()].t;
       const double frame_dt = t - last_t;  // since the previous frame (one frame period on the first)
       for (size_t c = 0; c < images.size() && c < intrinsics.size(); ++c) intrinsics[c] = images[c].K;
-      // What the joints measure: the simulated head's sensors in simulation (an emulated one-way board only echoes).
-      const auto states = sim ? sim->drives->read() : backend->read();
+      if (!sim) states = backend->read();
       // Still: no joint turning and, with a gyro, the head not turned by anything else (the torso) either.
       head_still = !gyro_sample || gyro_sample->norm() < std::max(kStillRate, 4.0 * std::sqrt(3.0) * gyro_noise);
       for (const auto& st : states) head_still = head_still && std::abs(st.velocity) < kStillRate;

@@ -134,13 +134,22 @@ void DemocraticTracker::shape_cue(const cv::Mat& gray) {
   }
 }
 
-std::optional<Eigen::Vector3d> DemocraticTracker::direction_of(const Frame& frame, cv::Point2d tracking) const {
-  if (!frame.pose) return std::nullopt;
-  // Tracking pixels to the frame's (pixel centres at integers in both), then the ray into the world.
+cv::Point2d DemocraticTracker::frame_pixel(const Frame& frame, cv::Point2d tracking) const {
   const double sx = static_cast<double>(frame.image.cols) / options_.width;
   const double sy = static_cast<double>(frame.image.rows) / options_.height;
-  const Eigen::Vector2d pixel((tracking.x + 0.5) * sx - 0.5, (tracking.y + 0.5) * sy - 0.5);
-  return (frame.pose->rotation * frame.K.ray(pixel)).normalized();
+  return {(tracking.x + 0.5) * sx - 0.5, (tracking.y + 0.5) * sy - 0.5};
+}
+
+cv::Point2d DemocraticTracker::tracking_pixel(const Frame& frame, cv::Point2d pixel) const {
+  const double sx = static_cast<double>(frame.image.cols) / options_.width;
+  const double sy = static_cast<double>(frame.image.rows) / options_.height;
+  return {(pixel.x + 0.5) / sx - 0.5, (pixel.y + 0.5) / sy - 0.5};
+}
+
+std::optional<Eigen::Vector3d> DemocraticTracker::direction_of(const Frame& frame, cv::Point2d tracking) const {
+  if (!frame.pose) return std::nullopt;
+  const cv::Point2d pixel = frame_pixel(frame, tracking);
+  return (frame.pose->rotation * frame.K.ray({pixel.x, pixel.y})).normalized();
 }
 
 std::optional<cv::Point2d> DemocraticTracker::tracking_pixel_of(const Frame& frame,
@@ -149,9 +158,7 @@ std::optional<cv::Point2d> DemocraticTracker::tracking_pixel_of(const Frame& fra
   const Eigen::Vector3d c = frame.pose->rotation.transpose() * direction;
   if (c.z() <= 0.0) return std::nullopt;
   const Eigen::Vector2d pixel = frame.K.project(c);
-  const double sx = static_cast<double>(frame.image.cols) / options_.width;
-  const double sy = static_cast<double>(frame.image.rows) / options_.height;
-  return cv::Point2d((pixel.x() + 0.5) / sx - 0.5, (pixel.y() + 0.5) / sy - 0.5);
+  return tracking_pixel(frame, {pixel.x(), pixel.y()});
 }
 
 void DemocraticTracker::prediction_cue(const Frame& frame) {
@@ -371,9 +378,7 @@ Target DemocraticTracker::track(const Frame& frame) {
       estimate = {sx / sw, sy / sw};
     }
     // Between the tracking image's pixels and the frame's (pixel centres at integers in both).
-    const double scale_x = static_cast<double>(frame.image.cols) / options_.width;
-    const double scale_y = static_cast<double>(frame.image.rows) / options_.height;
-    cv::Point2d pixel((estimate.x + 0.5) * scale_x - 0.5, (estimate.y + 0.5) * scale_y - 0.5);
+    cv::Point2d pixel = frame_pixel(frame, estimate);
     if (options_.subpixel) {
       cv::Mat frame_yuv = yuv;
       if (frame.image.size() != size) cv::cvtColor(frame.image, frame_yuv, cv::COLOR_BGR2YUV);
@@ -392,7 +397,7 @@ Target DemocraticTracker::track(const Frame& frame) {
         pixel = region->centre;
         merged_frames_ = 0;
       } else {
-        if (merged && options_.occlusion_hold && options_.world_prediction && !directions_.empty()) {
+        if (merged && options_.occlusion_hold && !directions_.empty()) {  // (the hold comes with world_prediction)
           // The hold: the target's direction before the merge, coasting at its mean rate then.
           const Eigen::Vector3d from = coasting_ ? coast_ : directions_.back();
           const Eigen::Vector3d rate =
@@ -406,7 +411,7 @@ Target DemocraticTracker::track(const Frame& frame) {
             coast_rate_ = rate;
             estimate = *coasting_at;
             reliability_ = reliability_before;  // nothing learnt from a frame whose maximum may be the distractor's
-            pixel = cv::Point2d((estimate.x + 0.5) * scale_x - 0.5, (estimate.y + 0.5) * scale_y - 0.5);
+            pixel = frame_pixel(frame, estimate);
           }
         }
         pixel += refine_offset_;

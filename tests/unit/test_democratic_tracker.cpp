@@ -5,10 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "gazelab/core/units.hpp"
 #include "gazelab/vision/democratic_tracker.hpp"
 
 namespace gazelab {
@@ -287,7 +288,7 @@ namespace {
 // The camera turned by yaw (rad) about its own y axis (down), in the convention of CameraPose (columns: its axes).
 CameraPose turned(double yaw) {
   CameraPose p;
-  p.rotation << std::cos(yaw), 0.0, std::sin(yaw), 0.0, 1.0, 0.0, -std::sin(yaw), 0.0, std::cos(yaw);
+  p.rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return p;
 }
 
@@ -298,7 +299,7 @@ double prediction_error_at_the_stop(const DemocraticOptions& o) {
   DemocraticTracker di(o);
   const Intrinsics K = Intrinsics::from_fovy(160, 120, 1.0);
   const Eigen::Vector3d disc = K.ray({110.0, 60.5}).normalized();  // its direction at yaw 0
-  const double step = 1.5 * std::numbers::pi / 180.0;
+  const double step = deg2rad(1.5);
   cv::Point2d at;
   for (int k = 0; k <= 15; ++k) {
     const CameraPose pose = turned(std::min(k, 14) * step);  // frames 14 and 15 at the same pose

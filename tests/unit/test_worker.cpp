@@ -3,14 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <future>
 #include <opencv2/core.hpp>
 #include <thread>
 
+#include "gazelab/core/units.hpp"
 #include "gazelab/core/worker.hpp"
 #include "gazelab/report/frame_archive.hpp"
 #include "test_support.hpp"
@@ -87,10 +88,9 @@ Frame noise_frame(int k) {
   f.truth->pixel = Eigen::Vector2d(k, 2.0 * k);
   f.truth->in_view = true;
   if (k % 2 == 0) {  // every other frame with the camera's pose (Frame::pose): turned k deg about its y axis
-    const double a = k * 3.14159265358979 / 180.0;
     f.pose = CameraPose{};
     f.pose->position = Eigen::Vector3d(0.1 * k, -0.2, 1.5);
-    f.pose->rotation << std::cos(a), 0.0, std::sin(a), 0.0, 1.0, 0.0, -std::sin(a), 0.0, std::cos(a);
+    f.pose->rotation = Eigen::AngleAxisd(deg2rad(k), Eigen::Vector3d::UnitY()).toRotationMatrix();
   }
   return f;
 }

@@ -112,6 +112,9 @@ class DemocraticTracker : public Tracker {
   void color_cue(const cv::Mat& yuv);
   void shape_cue(const cv::Mat& gray);
   void prediction_cue(const Frame& frame);
+  // Between the tracking image's pixels and the frame's (pixel centres at integers in both).
+  cv::Point2d frame_pixel(const Frame& frame, cv::Point2d tracking) const;
+  cv::Point2d tracking_pixel(const Frame& frame, cv::Point2d pixel) const;
   // Between tracking pixels and directions through the frame's pose (none without a pose, or behind the camera).
   std::optional<Eigen::Vector3d> direction_of(const Frame& frame, cv::Point2d tracking) const;
   std::optional<cv::Point2d> tracking_pixel_of(const Frame& frame, const Eigen::Vector3d& direction) const;
