@@ -10,7 +10,7 @@ duration: 300.0
 latency: 0.02
 stimulus: {type: toy, motion: jumps, field_deg: 15, interval: 1.5, approach_time: 1.0, first_hold: 14, distance: 0.8}
 # lost_frames 0: the toy keeps its colour, so the tracker keeps its model when a jump takes it out of sight.
-tracker: {type: colour, lost_frames: 0}
+tracker: {type: colour, eyes: both, lost_frames: 0}
 controller_start: 1.0
 controller: {type: sensorimotor, preset: paper, exploration: {half_life: 50}}
 record: {video: false}

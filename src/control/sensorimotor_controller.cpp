@@ -51,6 +51,7 @@ SensorimotorController::SensorimotorController(const SensorimotorOptions& option
     e.rls = InverseJacobianRls(2, 2, o_.rls);
     e.map = NeuralGas(2, 2, o_.map);
   }
+  neck_gas_ = NeuralGas(2, 1, o_.neck_map_options);
   if (o_.vor)
     for (const auto& j : {joints.pan, joints.tilt, joints.second_pan})
       if (!j.empty()) {
@@ -69,7 +70,6 @@ std::vector<JointName> SensorimotorController::required_joints() const {
 
 void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v,
                                      bool learn_now, const Eigen::Vector2d& head_rate) {
-  const bool dominant = &eye == &eyes_.front();
   eye.valid = eye.camera < p.targets.size() && p.targets[eye.camera].valid && eye.camera < p.cameras.size();
   if (!eye.valid) {
     eye.last_s.reset();
@@ -94,7 +94,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   eye.last_q = q;
 
   // A saccade just ended: where it landed.
-  if (eye.landing && dominant) landing_deg_ = error_deg;
+  if (eye.landing) eye.landing_deg = error_deg;
   eye.landing = false;
   // The trial: a training pair once the error is zeroed (eq. 10).
   if (eye.in_trial) {
@@ -104,7 +104,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
       const Eigen::Vector2d dq =
           q - eye.q0 - (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
       if (o_.learn_saccades) eye.map.train(eye.s0, dq);
-      if (dominant) foveate_steps_ = eye.trial_steps;
+      eye.foveate_steps = eye.trial_steps;
       eye.in_trial = false;
     } else if (eye.trial_steps > o_.max_trial_steps) {
       eye.in_trial = false;
@@ -116,7 +116,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     eye.trial_steps = 0;
     eye.s0 = s;
     eye.q0 = q;
-    if (dominant) onset_ = 1.0;
+    eye.onset = 1.0;
     if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
       eye.goal = q + eye.map.predict(s);
       eye.saccade_left = o_.saccade_steps + (o_.ballistic_saccades ? 2 : 0);  // ballistic: a cap, not the end
@@ -142,7 +142,9 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
         eye.landing = true;
       }
     } else {
-      eye.rate = o_.saccade_step_gain * (eye.goal - q) / dt;
+      // From where the eye will be when this rate reaches the joints (saccade_lead), or from where it is.
+      const Eigen::Vector2d from = o_.saccade_lead ? Eigen::Vector2d(q + in_flight(eye) * o_.latency) : q;
+      eye.rate = o_.saccade_step_gain * (eye.goal - from) / dt;
       eye.landing = --eye.saccade_left == 0;
     }
   } else {
@@ -179,10 +181,12 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
 
 std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   promote(p.t);
-  landing_deg_ = foveate_steps_ = std::nan("");
-  onset_ = 0.0;
+  for (auto& e : eyes_) {
+    e.landing_deg = e.foveate_steps = std::nan("");
+    e.onset = 0.0;
+  }
   // C is learned while nothing but the eyes turns the view (the paper's first stage: the neck still).
-  const bool head_still = !o_.neck && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, well above the gyro's noise
+  const bool head_still = !neck_active_ && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, above the gyro's noise
   if (o_.learn_jacobian && noise_.sigma() < o_.learn_until_sigma) jacobian_done_ = true;
   const bool learn_now = o_.learn_jacobian && !jacobian_done_ && head_still;
   std::vector<EyeReading> read;
@@ -208,9 +212,9 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
     eta_ = noise_.next();
   }
   if (o_.neck) {
-    const double mean_pan = read.size() > 1 ? 0.5 * (read[0].q[0] + read[1].q[0]) : read[0].q[0];
-    neck_pan_rate_ = neck_pan_pd_.update(mean_pan, 0.0, p.dt);        // eq. 11
-    neck_tilt_rate_ = neck_tilt_pd_.update(read[0].q[1], 0.0, p.dt);  // eq. 14
+    std::vector<Eigen::Vector2d> q;
+    for (const auto& r : read) q.push_back(r.q);
+    run_neck(p, q);
   }
   // This frame's decision goes out now and reaches the joints after the loop's latency; until then the gyro's
   // renewals act on the one before it.
@@ -221,6 +225,66 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   else
     arrive(d, p.t);
   return commands(p.t);
+}
+
+void SensorimotorController::run_neck(const Percept& p, const std::vector<Eigen::Vector2d>& q) {
+  neck_onset_ = 0.0;
+  // The third phase begins once the eye loops work: every eye's map holds its pairs. Until then the neck is still.
+  if (!neck_active_)
+    neck_active_ = std::all_of(eyes_.begin(), eyes_.end(),
+                               [&](const Eye& e) { return e.map.samples() >= o_.neck_after_map_samples; });
+  if (!neck_active_) {
+    neck_pan_rate_ = neck_tilt_rate_ = 0.0;
+    return;
+  }
+  const double dt = p.dt > 0 ? p.dt : 0.04;
+  double q1 = 0.0;
+  for (const auto& st : p.joints)
+    if (st.joint == joints_.neck_pan) q1 = st.position;
+  // Eq. 13: each eye's predicted position, its current one plus the saccade the map commands (its goal).
+  std::vector<Eigen::Vector2d> predicted;
+  for (size_t k = 0; k < eyes_.size(); ++k) predicted.push_back(eyes_[k].saccade_left > 0 ? eyes_[k].goal : q[k]);
+  const auto mean_pan = [](const std::vector<Eigen::Vector2d>& v) {
+    return v.size() > 1 ? 0.5 * (v[0][0] + v[1][0]) : v[0][0];
+  };
+  // Eq. 12's trial: a training pair once the eyes are centred in their orbits after a gaze shift.
+  if (neck_trial_.active) {
+    ++neck_trial_.steps;
+    if (std::abs(mean_pan(q)) < o_.neck_centred && !neck_trial_.saccade) {
+      if (o_.learn_neck_map) neck_gas_.train(neck_trial_.x, Eigen::VectorXd::Constant(1, q1 - neck_trial_.q0));
+      neck_trial_.active = false;
+    } else if (neck_trial_.steps > o_.neck_max_trial_steps) {
+      neck_trial_.active = false;
+      neck_trial_.saccade = false;
+    }
+  }
+  if (eyes_.front().onset > 0.5) {
+    neck_trial_ = NeckTrial{};
+    neck_trial_.active = true;
+    neck_trial_.x = {predicted[0][0], predicted.back()[0]};
+    neck_trial_.q0 = q1;
+    neck_onset_ = 1.0;
+    if (o_.neck_map && neck_gas_.samples() >= o_.neck_map_min_samples) {
+      neck_trial_.saccade = true;
+      neck_trial_.goal = q1 + neck_gas_.predict(neck_trial_.x)[0];
+    }
+  }
+  if (neck_trial_.saccade) {
+    // The map's motion as a rate per frame, from where the neck will be when the rate reaches it.
+    const double from = q1 + (arrived_ ? arrived_->neck_pan : 0.0) * o_.latency;
+    neck_pan_rate_ = (neck_trial_.goal - from) / dt;
+    if (std::abs(neck_trial_.goal - q1) < 0.25 * 3.141592653589793 / 180.0) neck_trial_.saccade = false;
+    neck_pan_pd_.reset();  // the PD takes over from here without a derivative across the map's motion
+  } else {
+    neck_pan_rate_ = neck_pan_pd_.update(mean_pan(o_.neck_predicted ? predicted : q), 0.0, p.dt);  // eq. 11
+  }
+  neck_tilt_rate_ = neck_tilt_pd_.update((o_.neck_predicted ? predicted : q)[0][1], 0.0, p.dt);  // eq. 14
+}
+
+Eigen::Vector2d SensorimotorController::in_flight(const Eye& eye) const {
+  if (!arrived_) return Eigen::Vector2d::Zero();
+  const Rates r = combined(*arrived_);
+  return {&eye == &eyes_.front() ? r.pan : r.second, r.tilt};
 }
 
 SensorimotorController::Decision SensorimotorController::decision() const {
@@ -268,18 +332,27 @@ void SensorimotorController::teach_vor(double t) {
   }
 }
 
-void SensorimotorController::combine(const Decision& d) {
+SensorimotorController::Rates SensorimotorController::combined(const Decision& d) const {
   const Eigen::Vector2d& first = d.rates.front();
-  pan_rate_ = first[0];
-  tilt_rate_ = first[1];
-  second_rate_ = first[0];  // a second eye without a target of its own turns with the first
+  Rates r;
+  r.pan = first[0];
+  r.tilt = first[1];
+  r.second = first[0];  // a second eye without a target of its own turns with the first
   if (d.rates.size() > 1 && d.valid[1]) {
-    second_rate_ = d.rates[1][0];
-    tilt_rate_ = d.valid[0] ? 0.5 * (first[1] + d.rates[1][1]) : d.rates[1][1];  // averaged (Sec. 4.2)
+    r.second = d.rates[1][0];
+    r.tilt = d.valid[0] ? 0.5 * (first[1] + d.rates[1][1]) : d.rates[1][1];  // averaged (Sec. 4.2)
   }
-  pan_rate_ += d.eta[0];
-  tilt_rate_ += d.eta[1];
-  second_rate_ += d.eta[2];
+  r.pan += d.eta[0];
+  r.tilt += d.eta[1];
+  r.second += d.eta[2];
+  return r;
+}
+
+void SensorimotorController::combine(const Decision& d) {
+  const Rates r = combined(d);
+  pan_rate_ = r.pan;
+  tilt_rate_ = r.tilt;
+  second_rate_ = r.second;
   neck_pan_rate_ = d.neck_pan;
   neck_tilt_rate_ = d.neck_tilt;
 }
@@ -355,21 +428,38 @@ std::vector<JointCommand> SensorimotorController::commands(double t) {
 }
 
 std::vector<std::string> SensorimotorController::diagnostic_names() const {
-  return {"exploration_sigma",   "jacobian_samples", "map_samples", "saccade_onset",
-          "saccade_landing_deg", "foveate_steps",    "vor_weight",  "vor_gain"};
+  std::vector<std::string> names{"exploration_sigma",   "jacobian_samples", "map_samples", "saccade_onset",
+                                 "saccade_landing_deg", "foveate_steps",    "vor_weight",  "vor_gain"};
+  if (eyes_.size() > 1)
+    for (const char* n : {"jacobian_samples", "map_samples", "saccade_onset", "saccade_landing_deg", "foveate_steps"})
+      names.push_back(joints_.second_prefix + "_" + n);
+  if (o_.neck) names.insert(names.end(), {"neck_phase", "neck_map_samples", "neck_onset"});
+  return names;
 }
 
 std::vector<double> SensorimotorController::diagnostics() const {
+  const auto eye = [](const Eye& e) {
+    return std::vector<double>{static_cast<double>(e.rls.samples()), static_cast<double>(e.map.samples()), e.onset,
+                               e.landing_deg, e.foveate_steps};
+  };
   const Eye& e = eyes_.front();
   const Vor* vor = vor_.empty() ? nullptr : &vor_.at(joints_.pan);
-  return {
-      sigma_,         static_cast<double>(e.rls.samples()), static_cast<double>(e.map.samples()), onset_, landing_deg_,
-      foveate_steps_, vor ? vor->weight() : std::nan(""),   vor ? vor->gain() : std::nan("")};
+  const std::vector<double> first = eye(e);
+  std::vector<double> out{sigma_, first[0], first[1], first[2], first[3], first[4], vor ? vor->weight() : std::nan(""),
+                          vor ? vor->gain() : std::nan("")};
+  if (eyes_.size() > 1) {
+    const std::vector<double> second = eye(eyes_[1]);
+    out.insert(out.end(), second.begin(), second.end());
+  }
+  if (o_.neck)
+    out.insert(out.end(), {neck_active_ ? 1.0 : 0.0, static_cast<double>(neck_gas_.samples()), neck_onset_});
+  return out;
 }
 
-std::optional<LearnedJacobian> SensorimotorController::learned_jacobian() const {
-  const Eye& e = eyes_.front();
-  return LearnedJacobian{e.camera, {joints_.pan, joints_.tilt}, e.rls.C()};
+std::vector<LearnedJacobian> SensorimotorController::learned_jacobians() const {
+  std::vector<LearnedJacobian> out;
+  for (const auto& e : eyes_) out.push_back(LearnedJacobian{e.camera, {e.pan, joints_.tilt}, e.rls.C()});
+  return out;
 }
 
 std::string SensorimotorController::learned_state() const {
@@ -379,6 +469,7 @@ std::string SensorimotorController::learned_state() const {
   for (const auto& e : eyes_)
     j["eyes"].push_back(
         {{"pan", e.pan}, {"tilt", joints_.tilt}, {"jacobian", e.rls.to_json()}, {"map", e.map.to_json()}});
+  if (o_.neck) j["neck_map"] = neck_gas_.to_json();
   if (!vor_.empty()) {
     j["vor_gains"] = nlohmann::ordered_json::object();
     for (const auto& [joint, vor] : vor_) j["vor_gains"][joint] = vor.gain();
@@ -397,6 +488,7 @@ void SensorimotorController::load(const std::string& file) {
       eyes_[i].rls = InverseJacobianRls::from_json(eyes[i].at("jacobian"));
       eyes_[i].map = NeuralGas::from_json(eyes[i].at("map"));
     }
+    if (j.contains("neck_map")) neck_gas_ = NeuralGas::from_json(j["neck_map"]);
     // A VOR that learns its gain goes on from the gains learned before; a set gain stays as set.
     if (o_.vor_options.learn_gain && j.contains("vor_gains"))
       for (auto& [joint, vor] : vor_)

@@ -1,5 +1,6 @@
 #include "gazelab/control/sensorimotor_learning.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -44,24 +45,44 @@ Eigen::MatrixXd json_matrix(const nlohmann::json& j, Eigen::Index rows, Eigen::I
 // ---------------------------------------------------------------------------------------------------------------------
 
 InverseJacobianRls::InverseJacobianRls(int n_q, int n_s, RlsOptions options)
-    : options_(options), C_(Eigen::MatrixXd::Zero(n_q, n_s)), P_(options.p0 * Eigen::MatrixXd::Identity(n_s, n_s)) {
+    : options_(options), C_(Eigen::MatrixXd::Zero(n_q, n_s)) {
   require(n_q > 0 && n_s > 0, "InverseJacobianRls: n_q and n_s must be positive");
   require(options.p0 > 0.0, "InverseJacobianRls: p0 must be positive");
   require(options.lambda_f > 0.0 && options.lambda_f <= 1.0, "InverseJacobianRls: lambda_f must be in (0, 1]");
   require(options.min_excitation >= 0.0, "InverseJacobianRls: min_excitation must not be negative");
+  const bool forward = options.fit == RlsOptions::Fit::forward;
+  if (forward) J_ = Eigen::MatrixXd::Zero(n_s, n_q);
+  P_ = options.p0 * Eigen::MatrixXd::Identity(forward ? n_q : n_s, forward ? n_q : n_s);
 }
 
 bool InverseJacobianRls::update(const Eigen::VectorXd& ds, const Eigen::VectorXd& dq) {
   require(ds.size() == C_.cols() && dq.size() == C_.rows(), "InverseJacobianRls::update: wrong sizes");
-  if (!(ds.norm() >= options_.min_excitation) || !dq.allFinite()) return false;  // also refuses NaN
+  if (!(ds.norm() >= options_.min_excitation) || !dq.allFinite() || !ds.allFinite()) return false;  // also NaN
+  const bool forward = options_.fit == RlsOptions::Fit::forward;
+  // One RLS step of y ≈ B x: forward x = Δq, y = Δs, B = J; inverse x = Δs, y = Δq, B = C.
+  const Eigen::VectorXd& x = forward ? dq : ds;
+  const Eigen::VectorXd& y = forward ? ds : dq;
+  Eigen::MatrixXd& B = forward ? J_ : C_;
   const double lambda = options_.lambda_f;
-  const Eigen::VectorXd Px = P_ * ds;
-  const Eigen::VectorXd k = Px / (lambda + ds.dot(Px));
-  C_ += (dq - C_ * ds) * k.transpose();
+  const Eigen::VectorXd Px = P_ * x;
+  const Eigen::VectorXd k = Px / (lambda + x.dot(Px));
+  B += (y - B * x) * k.transpose();
   P_ = (P_ - k * Px.transpose()) / lambda;
   P_ = 0.5 * (P_ + P_.transpose());  // rounding would otherwise let P drift off symmetric
   ++samples_;
+  if (forward) invert();
   return true;
+}
+
+void InverseJacobianRls::invert() {
+  // Eq. 8's C = J⁻¹, as the pseudo-inverse: a direction J has not been excited in yet (after a single pair, say)
+  // stays out of C rather than entering it at the size of the prior's residue.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  Eigen::VectorXd inv = Eigen::VectorXd::Zero(sv.size());
+  for (Eigen::Index i = 0; i < sv.size(); ++i)
+    if (sv[i] > 1e-6 * sv[0] && sv[i] > 0.0) inv[i] = 1.0 / sv[i];
+  C_ = svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
 }
 
 double InverseJacobianRls::relative_error(const Eigen::MatrixXd& truth) const {
@@ -72,14 +93,18 @@ double InverseJacobianRls::relative_error(const Eigen::MatrixXd& truth) const {
 }
 
 nlohmann::json InverseJacobianRls::to_json() const {
-  return {{"n_q", C_.rows()},
-          {"n_s", C_.cols()},
-          {"p0", options_.p0},
-          {"lambda_f", options_.lambda_f},
-          {"min_excitation", options_.min_excitation},
-          {"samples", samples_},
-          {"C", matrix_json(C_)},
-          {"P", matrix_json(P_)}};
+  const bool forward = options_.fit == RlsOptions::Fit::forward;
+  nlohmann::json j = {{"n_q", C_.rows()},
+                      {"n_s", C_.cols()},
+                      {"fit", forward ? "forward" : "inverse"},
+                      {"p0", options_.p0},
+                      {"lambda_f", options_.lambda_f},
+                      {"min_excitation", options_.min_excitation},
+                      {"samples", samples_},
+                      {"C", matrix_json(C_)},
+                      {"P", matrix_json(P_)}};
+  if (forward) j["J"] = matrix_json(J_);
+  return j;
 }
 
 InverseJacobianRls InverseJacobianRls::from_json(const nlohmann::json& j) {
@@ -87,11 +112,16 @@ InverseJacobianRls InverseJacobianRls::from_json(const nlohmann::json& j) {
   o.p0 = j.at("p0").get<double>();
   o.lambda_f = j.at("lambda_f").get<double>();
   o.min_excitation = j.at("min_excitation").get<double>();
+  const std::string fit = j.value("fit", std::string("inverse"));
+  require(fit == "forward" || fit == "inverse", "fit: expected forward or inverse, got " + fit);
+  o.fit = fit == "forward" ? RlsOptions::Fit::forward : RlsOptions::Fit::inverse;
   const int n_q = j.at("n_q").get<int>(), n_s = j.at("n_s").get<int>();
   InverseJacobianRls rls(n_q, n_s, o);
   rls.samples_ = j.at("samples").get<int>();
   rls.C_ = json_matrix(j.at("C"), n_q, n_s, "C");
-  rls.P_ = json_matrix(j.at("P"), n_s, n_s, "P");
+  const bool forward = o.fit == RlsOptions::Fit::forward;
+  rls.P_ = json_matrix(j.at("P"), forward ? n_q : n_s, forward ? n_q : n_s, "P");
+  if (forward) rls.J_ = json_matrix(j.at("J"), n_s, n_q, "J");
   return rls;
 }
 

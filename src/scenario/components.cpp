@@ -73,7 +73,8 @@ auto odd_blur_writer(int DemocraticOptions::*size) {
   return odd_size_writer<DemocraticChoice>([size](auto& o) -> auto& { return o.d.*size; });
 }
 
-// The colour tracker's options and on which cameras it runs (each camera bootstraps its own object model).
+// The colour tracker's options and on which cameras it runs (a second camera's takes the dominant one's object model
+// once that one tracks).
 struct ColourChoice {
   ColourTrackerOptions c;
   bool both_eyes = false;
@@ -365,7 +366,7 @@ TrackerRegistry build_trackers() {
           .choice(
               "eyes", [](auto& o) -> bool& { return o.both_eyes; },
               std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
-          .doc("", "both: a tracker per camera, each bootstrapping its own object model")
+          .doc("", "both: a tracker per camera, the second taking the dominant one's object model once that one tracks")
           .flag("logpolar", [](auto& o) -> bool& { return o.c.logpolar; })
           .doc(
               "",
@@ -678,7 +679,18 @@ struct SensorimotorChoice {
     o.map.local_linear = false;
     o.vor_options.timeout = std::numeric_limits<double>::infinity();
     o.vor_options.freeze_samples = 0;
+    // C fitted as the paper says: J from (Δq, Δs), C its inverse (eq. 8), learned for as long as there are pairs.
+    o.rls.fit = RlsOptions::Fit::forward;
+    o.learn_until_sigma = 0.0;
+    // Where the paper is silent on a saccade's execution: "the whole joint movement", each frame's rate covering
+    // what is left of it from where the eye will be when the rate arrives, so the latency carries it no further.
+    o.saccade_step_gain = 1.0;
+    o.saccade_lead = true;
+    // Eqs. 11 and 14 are PDs: a small derivative term (the paper gives no gains).
+    o.neck_pan_pd = {2.0, 0.05};
+    o.neck_tilt_pd = {2.0, 0.05};
     if (name == "best") {
+      o.learn_until_sigma = 0.035;  // C frozen once σ < 2 deg/s: later pairs, taken in pursuit, bias it
       o.map.local_linear = true;    // local linear units: the map interpolates between its units
       o.pursuit = 1.0;              // feed the target's own rate forward: pursuit without the 1/λ lag
       o.gain = 10.0;                // a stiffer closed loop (40% of the error per 40 ms step)
@@ -705,7 +717,14 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .number(
           "forgetting", [](auto& c) -> double& { return c.o.rls.lambda_f; }, 0.0, 1.0, true)
       .doc("",
-           "forgetting factor λ_f: a sample k steps old weighs λ_f^k; 1: the plain least-squares fit of every sample");
+           "forgetting factor λ_f: a sample k steps old weighs λ_f^k; 1: the plain least-squares fit of every sample")
+      .choice(
+          "fit", [](auto& c) -> RlsOptions::Fit& { return c.o.rls.fit; },
+          std::vector<std::pair<std::string, RlsOptions::Fit>>{{"forward", RlsOptions::Fit::forward},
+                                                               {"inverse", RlsOptions::Fit::inverse}})
+      .doc("",
+           "forward (the paper's): J from Δs = J Δq, C = J⁻¹ (eq. 8); inverse: C from Δq = C Δs, which the tracker's "
+           "noise in Δs shrinks towards 0");
   Schema<SensorimotorChoice> exploration;
   exploration.degrees("sigma0_deg_s", [](auto& c) -> double& { return c.o.exploration.sigma0; })
       .doc("deg/s",
@@ -823,6 +842,10 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .doc("", "a training pair's motion includes, through C, the error still left when it counts as foveated")
       .degrees("saccade_accel_deg_s2", [](auto& c) -> double& { return c.o.saccade_accel; })
       .doc("deg/s^2", "the acceleration a ballistic saccade plans its braking curve with (below the eye drives' own)")
+      .flag("saccade_lead", [](auto& c) -> bool& { return c.o.saccade_lead; })
+      .doc("",
+           "each frame's saccade rate covers the motion left from where the eye will be when it arrives (the encoders "
+           "plus the rate in flight over the latency); false: from the encoders, which overshoots under a latency")
       .flag("retarget_saccades", [](auto& c) -> bool& { return c.o.retarget_saccades; })
       .doc("", "each frame of a saccade renews its goal from that frame's error through the map (nearer the fovea)")
       .nested(
@@ -834,6 +857,24 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .doc("[1/s, s]", "[kp, kd] of eq. 11's PD: the neck pan's rate from the eyes' mean pan (the paper gives none)")
       .pair("neck_tilt_pd", [](auto& c) -> Eigen::Vector2d& { return c.o.neck_tilt_pd; })
       .doc("[1/s, s]", "[kp, kd] of eq. 14's PD: the neck tilt's rate from the eye tilt (the paper gives none)")
+      .number(
+          "neck_after_map_samples", [](auto& c) -> int& { return c.o.neck_after_map_samples; }, 0.0, 1e9)
+      .doc("",
+           "the third phase: the neck moves only once every eye's saccade map holds this many pairs (0: from the "
+           "start); until then it is still and C may be learned")
+      .flag("neck_predicted", [](auto& c) -> bool& { return c.o.neck_predicted; })
+      .doc("", "eq. 13: during a saccade eqs. 11 and 14 read the eyes' predicted positions (q + the map's Δq)")
+      .flag("neck_map", [](auto& c) -> bool& { return c.o.neck_map; })
+      .doc("",
+           "eq. 12: the neck's own inverse model Δq1 = f(pred q4, pred q5), a neural gas fired at each dominant saccade "
+           "once it holds neck_map_min_samples pairs")
+      .flag("learn_neck_map", [](auto& c) -> bool& { return c.o.learn_neck_map; })
+      .doc("", "train the neck's map on each gaze shift: the eyes' predicted pans, the neck pan's motion until centred")
+      .number(
+          "neck_map_min_samples", [](auto& c) -> int& { return c.o.neck_map_min_samples; }, 0.0, 1e9)
+      .doc("", "the neck's map fires only after this many training pairs")
+      .degrees("neck_centred_deg", [](auto& c) -> double& { return c.o.neck_centred; })
+      .doc("deg", "a neck trial ends, with a training pair, once the eyes' mean pan is within this of the head's axis")
       .flag("vor", [](auto& c) -> bool& { return c.o.vor; })
       .doc("", "a VOR: eye rates that counter-rotate the head's rotation as the gyro measures it, at the gyro's rate")
       .number(

@@ -183,10 +183,13 @@ class Perception {
   void see(const std::vector<Frame>& images, const std::vector<bool>& fresh, StageClock& clock) {
     targets_.resize(trackers_.size());
     auto* lead = dynamic_cast<DemocraticTracker*>(trackers_[dominant_].get());
+    const auto* colour_lead = dynamic_cast<const ColourTracker*>(trackers_[dominant_].get());
     if (fresh[dominant_]) targets_[dominant_] = trackers_[dominant_]->track(images[dominant_]);
     for (size_t c = 0; c < trackers_.size() && c < images.size(); ++c) {
       if (c == dominant_ || !trackers_[c] || !fresh[c]) continue;  // (cameras without a source: c >= images)
       if (auto* di = dynamic_cast<DemocraticTracker*>(trackers_[c].get()); di && lead) di->share_models_from(*lead);
+      if (auto* ct = dynamic_cast<ColourTracker*>(trackers_[c].get()); ct && colour_lead)
+        ct->share_model_from(*colour_lead);
       targets_[c] = trackers_[c]->track(images[c]);
     }
     clock.lap("track");
@@ -303,16 +306,15 @@ double retinal_slip(const Simulation& sim, size_t camera, std::optional<Eigen::V
   return rad2deg(std::acos(std::clamp(d.dot(*before), -1.0, 1.0)) / dt);
 }
 
-// How far a controller's learned inverse image Jacobian is from the true one at this pose, for the target where it
-// is now: ||C - J^+||_F / ||J^+||_F; nan without one.
-double jacobian_error(const Simulation& sim, const GazeController& controller, const std::vector<Intrinsics>& K) {
-  const auto learned = controller.learned_jacobian();
-  if (!learned || !sim.stimuli.has_target() || learned->camera >= K.size()) return std::nan("");
-  const Eigen::MatrixXd J = sim.world.image_jacobian(sim.camera_ids[learned->camera], K[learned->camera],
-                                                     sim.stimuli.target_position(sim.world), learned->joints);
+// How far a learned inverse image Jacobian is from the true one at this pose, for the target where it is now:
+// ||C - J^+||_F / ||J^+||_F; nan where there is no target.
+double jacobian_error(const Simulation& sim, const LearnedJacobian& learned, const std::vector<Intrinsics>& K) {
+  if (!sim.stimuli.has_target() || learned.camera >= K.size()) return std::nan("");
+  const Eigen::MatrixXd J = sim.world.image_jacobian(sim.camera_ids[learned.camera], K[learned.camera],
+                                                     sim.stimuli.target_position(sim.world), learned.joints);
   const Eigen::MatrixXd truth = J.completeOrthogonalDecomposition().pseudoInverse();
-  if (truth.rows() != learned->C.rows() || truth.cols() != learned->C.cols() || truth.norm() == 0) return std::nan("");
-  return (learned->C - truth).norm() / truth.norm();
+  if (truth.rows() != learned.C.rows() || truth.cols() != learned.C.cols() || truth.norm() == 0) return std::nan("");
+  return (learned.C - truth).norm() / truth.norm();
 }
 
 RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
@@ -436,6 +438,12 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   const SensorSpec* gyro_spec = sim ? head.sensor("gyro") : nullptr;
   if (gyro_spec) extra.insert(extra.end(), {"gyro_x", "gyro_y", "gyro_z"});
   if (sim) extra.insert(extra.end(), {"retinal_slip_deg_s", "jacobian_error"});
+  // Each further learned Jacobian (a second eye's): <prefix>_jacobian_error.
+  const size_t learned_count = controller->learned_jacobians().size();
+  if (sim)
+    for (const auto& l : controller->learned_jacobians())
+      if (l.camera != controller->learned_jacobians().front().camera && l.camera < head.cameras.size())
+        extra.push_back(head.cameras[l.camera].log_prefix + "_jacobian_error");
   // Zoom lenses: each one's field of view. A person: the nose in the rig frame, and how far the face is turned
   // from each camera (0 frontal).
   if (sim)
@@ -657,7 +665,11 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
         for (int i = 0; i < 3; ++i) row.extra.push_back(gyro_sample ? (*gyro_sample)[i] : std::nan(""));
       if (sim) {
         row.extra.push_back(retinal_slip(*sim, perception.dominant_index(), last_direction, frame_dt));
-        row.extra.push_back(jacobian_error(*sim, *controller, intrinsics));
+        const auto learned = controller->learned_jacobians();
+        row.extra.push_back(learned.empty() ? std::nan("") : jacobian_error(*sim, learned.front(), intrinsics));
+        for (size_t i = 1; i < learned.size() && i < learned_count; ++i)
+          if (learned[i].camera != learned.front().camera && learned[i].camera < head.cameras.size())
+            row.extra.push_back(jacobian_error(*sim, learned[i], intrinsics));
         for (size_t c = 0; c < head.cameras.size(); ++c)
           if (sim->zoom_joints[c]) row.extra.push_back(rad2deg(sim->world.camera_fovy(sim->camera_ids[c])));
       }

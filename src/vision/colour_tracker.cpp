@@ -265,6 +265,15 @@ Target ColourTracker::track(const Frame& frame) {
   return target;
 }
 
+void ColourTracker::share_model_from(const ColourTracker& lead) {
+  if (lead.state_ != tracking || &lead == this) return;
+  lead.object_.copyTo(object_);
+  lead.region_.copyTo(region_);
+  lead.background_.copyTo(background_);
+  distance_ = lead.distance_;
+  state_ = tracking;
+}
+
 void ColourTracker::reset_object() {
   state_ = bootstrapping;
   moving_.setTo(0);

@@ -51,7 +51,8 @@ class GazeController {
   // Named per-frame values for the log, fixed names, values after each update().
   virtual std::vector<std::string> diagnostic_names() const { return {}; }
   virtual std::vector<double> diagnostics() const { return {}; }
-  virtual std::optional<LearnedJacobian> learned_jacobian() const { return std::nullopt; }
+  // Each learned inverse image Jacobian, the dominant camera's first; none by default.
+  virtual std::vector<LearnedJacobian> learned_jacobians() const { return {}; }
   // What it learned, as JSON text for the run folder's learned.json; empty when it learns nothing.
   virtual std::string learned_state() const { return {}; }
 };

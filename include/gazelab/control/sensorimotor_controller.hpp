@@ -70,6 +70,11 @@ struct SensorimotorOptions {
   // The onset's error is read in the periphery, where a log-polar cell spans several pixels (0.7 deg of noise per
   // axis in the map's input on the Babybot, whatever the map); each frame on reads it nearer the fovea.
   bool retarget_saccades = false;
+  // Our execution where the paper is silent: each frame's rate covers the saccade's remaining motion counted from
+  // where the eye will be when that rate reaches the joints (the encoders' reading plus the rate in flight over the
+  // loop's latency). Without it, per-frame rates computed from the encoders alone are applied a latency late and
+  // carry the eye past its goal.
+  bool saccade_lead = false;
   // The loop's dead time (s): a frame's decision reaches the joints this long after its frame, and the gyro's
   // renewals in between act on the decision that has arrived (the scenario's latency, not a key of its own).
   double latency = 0.0;
@@ -79,6 +84,21 @@ struct SensorimotorOptions {
   bool neck = false;
   Eigen::Vector2d neck_pan_pd{2.0, 0.0};  // [kp 1/s, kd s] (the paper gives none)
   Eigen::Vector2d neck_tilt_pd{2.0, 0.0};
+  // The paper's third phase: the neck moves only once each eye's saccade map holds this many pairs (the eye loops
+  // work); before, it holds still and C may be learned. 0: the neck moves from the start.
+  int neck_after_map_samples = 0;
+  // Eq. 13: while a saccade is under way, eqs. 11 and 14 read each eye's predicted position (q + the map's Δq, its
+  // goal) instead of where it is: the neck starts towards where the eyes will be.
+  bool neck_predicted = false;
+  // Eq. 12: the neck's own inverse model, Δq1 = f(pred q4, pred q5), a neural gas from the eyes' predicted pans to
+  // the neck pan's whole motion, trained on each gaze shift once the eyes are centred in their orbits (the mean
+  // pan within neck_centred_deg) and fired, once it holds neck_map_min_samples pairs, at each dominant saccade.
+  bool neck_map = false;
+  bool learn_neck_map = true;
+  int neck_map_min_samples = 20;
+  double neck_centred = 0.5 * 3.141592653589793 / 180.0;  // rad
+  int neck_max_trial_steps = 75;
+  NeuralGasOptions neck_map_options{.units = 12, .anneal_samples = 200};
 
   // The VOR from the gyro.
   bool vor = false;
@@ -95,6 +115,7 @@ class SensorimotorController : public GazeController {
     JointName pan, tilt;            // the dominant camera's
     JointName second_pan;           // empty: none
     JointName neck_pan, neck_tilt;  // empty: none
+    std::string second_prefix = "right";  // the second camera's log prefix, for its diagnostics' names
   };
   // cameras: the dominant's and (when second_pan) the second camera's index; gyro_axes: each joint's axis in the
   // gyro's frame (head.yaml's sensors), for the VOR.
@@ -108,7 +129,7 @@ class SensorimotorController : public GazeController {
                                     const std::vector<JointState>& joints) override;
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics() const override;
-  std::optional<LearnedJacobian> learned_jacobian() const override;
+  std::vector<LearnedJacobian> learned_jacobians() const override;
   std::string learned_state() const override;
 
  private:
@@ -137,6 +158,17 @@ class SensorimotorController : public GazeController {
     // in space less the target's (see teach_vor); none across a jump, a saccade or a lost target.
     std::optional<Eigen::Vector2d> slip;
     bool arrived = false;  // the gyro's renewals have brought it to rest on the goal they were given
+    // Events of this frame, for the log (nan when none).
+    double landing_deg = std::nan(""), foveate_steps = std::nan(""), onset = 0.0;
+  };
+  // The neck's gaze shift (eq. 12): from a dominant saccade's onset to the eyes centred in their orbits.
+  struct NeckTrial {
+    bool active = false;
+    int steps = 0;
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();  // the eyes' predicted pans at onset
+    double q0 = 0.0;                              // the neck pan then
+    bool saccade = false;                         // the map's motion under way
+    double goal = 0.0;
   };
   // q, v: the eye's pan and the common tilt as the encoders read them.
   void run_eye(Eye& eye, const Percept& p, const Eigen::Vector2d& q, const Eigen::Vector2d& v, bool learn_now,
@@ -159,7 +191,12 @@ class SensorimotorController : public GazeController {
   Decision decision() const;                 // this frame's
   void promote(double t);                    // the decisions that have arrived by t
   void arrive(const Decision& d, double t);  // d reaches the joints at t
+  struct Rates {
+    double pan = 0.0, tilt = 0.0, second = 0.0;  // the dominant eye's pan, the common tilt, the second eye's pan
+  };
+  Rates combined(const Decision& d) const;   // its eye rates as the joints get them
   void combine(const Decision& d);           // its rates into the joints' rates
+  Eigen::Vector2d in_flight(const Eye& eye) const;  // the (pan, tilt) rates reaching this eye's joints now
   void load(const std::string& file);
 
   SensorimotorOptions o_;
@@ -172,9 +209,13 @@ class SensorimotorController : public GazeController {
   PdOnDifference neck_pan_pd_, neck_tilt_pd_;
   double neck_pan_rate_ = 0.0, neck_tilt_rate_ = 0.0;
   double tilt_rate_ = 0.0, pan_rate_ = 0.0, second_rate_ = 0.0;
-  // Events of this frame, for the log (nan when none).
-  double landing_deg_ = std::nan(""), foveate_steps_ = std::nan(""), onset_ = 0.0, sigma_ = 0.0;
+  double sigma_ = 0.0;
   bool jacobian_done_ = false;
+  void run_neck(const Percept& p, const std::vector<Eigen::Vector2d>& predicted);
+  NeuralGas neck_gas_{2, 1};
+  NeckTrial neck_trial_;
+  bool neck_active_ = false;  // the third phase has begun
+  double neck_onset_ = 0.0;
   Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
   DelayLine<Decision> on_the_way_;                 // decisions sent, each due when it arrives
   std::optional<Decision> arrived_;                // the last one that has

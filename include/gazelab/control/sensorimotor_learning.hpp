@@ -26,13 +26,19 @@ namespace gazelab {
 
 // ---------------------------------------------------------------------------------------------------------------------
 // Inverse image Jacobian by recursive least squares. Each control step gives a pair (Δs, Δq): the change of the
-// retinal error and the joint motion over that step, with Δq ≈ C Δs. Each row of C is a linear regression on Δs;
-// all rows share the regressor, so one n_s x n_s covariance P serves them all.
+// retinal error and the joint motion over that step. Two ways to fit it:
+//   forward (the paper's: "the displacement of the object as a function of the displacement of the joint position"):
+//     Δs ≈ J Δq, J = ∂s/∂q fitted row by row on the regressor Δq (one n_q x n_q covariance P for all rows), and
+//     C = J⁻¹ (eq. 8; the pseudo-inverse for n_q != n_s). Δq comes from the encoders, nearly noise-free; the
+//     tracker's noise sits in Δs, the fitted variable, where least squares leaves J unbiased.
+//   inverse: Δq ≈ C Δs, C fitted directly on the regressor Δs (one n_s x n_s covariance). The tracker's noise then
+//     sits in the regressor, and least squares shrinks C towards 0 by the share of Δs's variance that is noise
+//     (errors in variables): the smaller the exploration's steps, the more.
 //
 // The pairs are only clean while the target is still (the paper's hypothesis): a moving target adds its own Δs.
 struct RlsOptions {
-  // Initial covariance P = p0 I: the inverse of the prior's weight on C = 0. Keep it large next to 1/|Δs|² (in the
-  // units of s) so the prior fades after a few samples; 1e6 suits pixels and radians alike.
+  // Initial covariance P = p0 I: the inverse of the prior's weight on a zero estimate. Keep it large next to
+  // 1/|regressor|² (in its units) so the prior fades after a few samples; 1e6 suits pixels and radians alike.
   double p0 = 1e6;
   // Forgetting factor in (0, 1]: a sample k steps old weighs lambda_f^k. 1.0 forgets nothing (the plain least-squares
   // fit of every sample so far); below 1 the estimate follows a plant that changes (memory about 1 / (1 - lambda_f)
@@ -41,28 +47,34 @@ struct RlsOptions {
   // Pairs with |Δs| below this (units of s) are skipped: they carry no information about C and, with lambda_f < 1,
   // would inflate P while the eye is still.
   double min_excitation = 1e-9;
+  enum class Fit { forward, inverse } fit = Fit::forward;
 };
 
 class InverseJacobianRls {
  public:
-  // n_q joints, n_s retinal coordinates. C starts at 0, as in the paper.
+  // n_q joints, n_s retinal coordinates. C starts at 0, as in the paper (forward: J = 0, whose inverse is taken as 0).
   InverseJacobianRls(int n_q, int n_s, RlsOptions options = {});
   // One step's pair; returns false (and learns nothing) when |Δs| < min_excitation or either is not finite.
   bool update(const Eigen::VectorXd& ds, const Eigen::VectorXd& dq);
   const Eigen::MatrixXd& C() const { return C_; }  // n_q x n_s
-  const Eigen::MatrixXd& P() const { return P_; }  // n_s x n_s
+  // forward: the fitted J (n_s x n_q); inverse: none fitted, the empty matrix.
+  const Eigen::MatrixXd& J() const { return J_; }
+  const Eigen::MatrixXd& P() const { return P_; }  // the regressor's covariance: forward n_q x n_q, inverse n_s x n_s
   int samples() const { return samples_; }         // accepted pairs
   // ||C - truth||_F / ||truth||_F: 1.0 for C = 0.
   double relative_error(const Eigen::MatrixXd& truth) const;
   const RlsOptions& options() const { return options_; }
 
-  // The options, C, P and the sample count: from_json(to_json()) continues learning where this one stands.
+  // The options, C (and J), P and the sample count: from_json(to_json()) continues learning where this one stands.
+  // A file without "fit" was written before the forward fit existed: inverse.
   nlohmann::json to_json() const;
   static InverseJacobianRls from_json(const nlohmann::json& j);  // std::invalid_argument on inconsistent shapes
 
  private:
+  void invert();  // C from J (forward)
+
   RlsOptions options_;
-  Eigen::MatrixXd C_, P_;
+  Eigen::MatrixXd C_, J_, P_;
   int samples_ = 0;
 };
 

@@ -103,6 +103,9 @@ class ColourTracker : public Tracker {
   const LogPolarSampler* sampler() const { return sampler_.get(); }
   // The last working image (BGR): the cortical image in log-polar mode, the resized image otherwise.
   cv::Mat last_cortical() const { return working_.clone(); }
+  // Both eyes segment one object (Sec. 4.1: "the centroid is estimated in both eyes"): once the lead tracker (the
+  // dominant camera's) tracks, this one takes its object model, region and background, and tracks with them.
+  void share_model_from(const ColourTracker& lead);
   State state() const { return state_; }
   double distance() const { return distance_; }
   const ColourTrackerOptions& options() const { return options_; }
