@@ -13,8 +13,8 @@ controller: {type: sensorimotor, preset: best, saccades: false, second_eye: fals
 expect:
   - that: learning.jacobian_error_at_steps.10 < 0.3
     why: "Fig. 8: stable values after about ten steps of learning C from 0 (the issue's bound: 0.3)"
-  - that: learning.jacobian_error_at_steps.200 < 0.1
-    why: "Fig. 8: precise convergence after about 200 steps of 40 ms (the issue's bound: 0.1), once the Cartesian
-      centroid has removed the log-polar bias"
-  - that: learning.jacobian_error_at_steps.final < 0.1
+  - that: learning.jacobian_error_at_steps.200 < 0.05
+    why: "Fig. 8: precise convergence after about 200 steps of 40 ms (the issue's bound for best: 0.05; 0.037 here),
+      once the Cartesian centroid has removed the log-polar bias"
+  - that: learning.jacobian_error_at_steps.final < 0.05
     why: "converged: C stays that precise to the end of the run, exploration decayed (the same bound)"

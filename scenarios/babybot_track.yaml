@@ -1,7 +1,8 @@
-# Babybot with everything on, from a learned state (models/heads/babybot/learned.json: C and the saccade maps as
-# `gazelab run scenarios/babybot_saccades.yaml --set controller.preset=best --set duration=600` learned them): a red
-# toy wandering in 3-D (a random walk across, 0.6-1.0 m in depth), followed by the eyes' closed loop and saccades,
-# the neck following the eyes (eqs. 11 and 14) and the VOR counter-rotating the eyes as the neck turns.
+# Babybot with everything on, the paper preset, from the state it learned (models/heads/babybot/learned_paper.json: C,
+# both eyes' saccade maps and the neck's, as scripts/learn_babybot.sh learns them through the paper's phases in
+# babybot_development): a red toy wandering in 3-D (a random walk across, 0.6-1.0 m in depth), followed by both eyes'
+# closed loops and saccades, the neck following the eyes (eqs. 11 and 14) and the VOR counter-rotating the eyes as the
+# neck turns. The best preset's run: babybot_track_best.
 name: babybot_track
 head: babybot
 duration: 30.0
@@ -9,8 +10,9 @@ latency: 0.02
 stimulus: {type: toy, motion: wander, field_deg: 20, speed_deg_s: 10, distance: 0.8, depth_range: 0.2, approach_time: 1.0}
 tracker: {type: colour, eyes: both, lost_frames: 0}
 controller_start: 1.0
-controller: {type: sensorimotor, preset: best, learn_jacobian: false, learn_saccades: false, neck: true, vor: true,
-             load: models/heads/babybot/learned.json}
+controller: {type: sensorimotor, preset: paper, learn_jacobian: false, learn_saccades: false, neck: true, vor: true,
+             neck_predicted: true, neck_map: true, learn_neck_map: false,
+             load: models/heads/babybot/learned_paper.json}
 # Not expected here: the issue's gaze within 2 deg on 90% of frames (99% by left_gaze_err_deg, which
 # test_babybot.cpp checks) has no figure in metrics.json.
 expect:

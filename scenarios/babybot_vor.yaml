@@ -1,8 +1,8 @@
 # Babybot's VOR: the eyes fixate a still toy while the torso turns under the head (0.5 Hz, +-20 deg). First the
 # closed loop learns C (eq. 9) with the head still; from 12 s the torso turns with the VOR off, from 22 s on, and
 # from 32 s the torso steps (+15 deg, back to 0) with the VOR on. The VOR counter-rotates the eyes at the gyro's
-# rate (200 Hz), gain 1; the best preset also fades it out when the gyro stalls (gyro.stall_at, gyro.stall). Pursuit
-# is off and the closed loop keeps the paper preset's gain (4/s): the slip without the VOR is that loop's alone.
+# rate (200 Hz), gain 1, the paper preset (babybot_vor_best: the best preset, which also fades the VOR out when the
+# gyro stalls).
 name: babybot_vor
 head: babybot
 duration: 38.0
@@ -10,7 +10,7 @@ latency: 0.02
 stimulus: {type: toy, motion: jumps, field_deg: 10, interval: 1000, approach_time: 1.0, distance: 0.8}
 controller_start: 1.5
 tracker: {type: colour}
-controller: {type: sensorimotor, preset: best, pursuit: 0, gain: 4, saccades: false, second_eye: true, exploration: {half_life: 50},
+controller: {type: sensorimotor, preset: paper, saccades: false, second_eye: true, exploration: {half_life: 50},
              vor: true, vor_from: 22}
 disturbance:
   joint: torso_yaw

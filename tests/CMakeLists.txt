@@ -58,7 +58,7 @@ set_tests_properties(format.clang_format PROPERTIES LABELS format)
 
 # gazelab test and gazelab sweep through the binary: the suite's verdicts and JUnit, the local executor, and the
 # Slurm executor on a real one-node cluster that the test starts (root needed; it fails and says why otherwise).
-foreach(t suite_cli sweep_cli slurm_sweep shipped_suite run_folders pursuit)
+foreach(t suite_cli sweep_cli slurm_sweep shipped_suite run_folders pursuit babybot_learning)
   add_test(NAME sweep.${t} COMMAND /usr/bin/python3 -m unittest -v test_${t}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/tests/sweep)
   set_tests_properties(sweep.${t} PROPERTIES LABELS sweep TIMEOUT 900

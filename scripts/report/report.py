@@ -143,6 +143,46 @@ def _gaze_label(joints):
     return " + ".join(stems) + (" pan" if all(j.endswith("_pan") for j in joints) else "")
 
 
+def eye_column(run, prefix, column):
+    """An eye's learning column in log.csv: the dominant eye's unprefixed (map_samples), another's under its camera's
+    log prefix (right_map_samples)."""
+    return column if prefix == run.head.dominant["log_prefix"] else f"{prefix}_{column}"
+
+
+def learning_eyes(run, *columns):
+    """The log prefixes of the cameras (the dominant first) whose eyes log all these learning columns."""
+    cameras = [run.head.dominant] + [c for c in run.head.cameras if c is not run.head.dominant]
+    return [c["log_prefix"] for c in cameras if run.has(*(eye_column(run, c["log_prefix"], x) for x in columns))]
+
+
+def eye_trials(run, prefix):
+    """An eye's saccade trials (learning.saccade_trials), from its onset and map columns and its camera's truth gaze
+    error."""
+    return learning.saccade_trials(run[eye_column(run, prefix, "saccade_onset")],
+                                   run[eye_column(run, prefix, "map_samples")], run[f"{prefix}_gaze_err_deg"],
+                                   int((run.scenario.get("controller") or {}).get("map_min_samples", 40)))
+
+
+def focal_px(run, prefix):
+    """The focal length in rendered pixels of the camera logged under prefix."""
+    camera = next(c for c in run.head.cameras if c["log_prefix"] == prefix)
+    return Head.lens(camera, run.scenario.get("cameras", {}))[2]
+
+
+def neck_shifts(run):
+    """The run's gaze shifts for the neck (learning.neck_shifts: the eyes' mean pan after each neck_onset), or None
+    where the log has no neck onsets or not every eye's pan."""
+    eyes = [run.head.camera_joint_of(c["log_prefix"], "pan") for c in run.head.cameras]
+    if not (run.has("neck_onset", "neck_map_samples") and np.any(run["neck_onset"] > 0.5) and eyes
+            and all(run.logs(j) for j in eyes)):
+        return None
+    mean_pan = np.mean([run[f"{j}_pos"] for j in eyes], axis=0)
+    ctrl = run.scenario.get("controller") or {}
+    return learning.neck_shifts(run.t, run["neck_onset"], mean_pan, run["neck_map_samples"],
+                                int(ctrl.get("neck_map_min_samples", 20)),
+                                phase=run["neck_phase"] if run.has("neck_phase") else None)
+
+
 def compute_metrics(run):
     m = {"run": run.name, "scenario": run.scenario.get("name", run.name)}
     if run.missing:
@@ -182,10 +222,32 @@ def compute_metrics(run):
     if run.has("jacobian_error", "jacobian_samples"):
         m["learning"] = {"jacobian_error_at_steps": learning.jacobian_errors(run["jacobian_samples"],
                                                                              run["jacobian_error"])}
+        # Each eye's own C (the dominant's from the unprefixed columns, as above).
+        m["learning"]["eyes"] = {p: {"jacobian_error_at_steps": learning.jacobian_errors(
+            run[eye_column(run, p, "jacobian_samples")], run[eye_column(run, p, "jacobian_error")])}
+            for p in learning_eyes(run, "jacobian_samples", "jacobian_error")}
     if ctrl.get("saccades") and run.has("saccade_onset", "map_samples", run.cam("gaze_err_deg")):
         trials = learning.saccade_trials(run["saccade_onset"], run["map_samples"], run[run.cam("gaze_err_deg")],
                                          int(ctrl.get("map_min_samples", 40)))
         m["saccades_learned"] = learning.saccade_summary(trials)
+        m["saccades_learned"]["trend"] = learning.landing_trend(learning.in_order(trials),
+                                                                focal_px(run, run.head.dominant["log_prefix"]))
+        m["saccades_learned"]["eyes"] = {}
+        for p in learning_eyes(run, "saccade_onset", "map_samples"):
+            if run.has(f"{p}_gaze_err_deg"):
+                eye = eye_trials(run, p)
+                m["saccades_learned"]["eyes"][p] = dict(learning.saccade_summary(eye),
+                                                        trend=learning.landing_trend(learning.in_order(eye),
+                                                                                     focal_px(run, p)))
+    errors = {c["log_prefix"]: learning.gaze_error(t, run[f"{c['log_prefix']}_gaze_err_deg"], run.start() + 1.0)
+              for c in run.head.cameras if run.has(f"{c['log_prefix']}_gaze_err_deg")}
+    if any(e is not None for e in errors.values()):
+        m["gaze_error"] = {p: e for p, e in errors.items() if e is not None}
+    shifts = neck_shifts(run)
+    if shifts is not None:
+        m["neck_learned"] = learning.neck_summary(shifts)
+        phase = np.nonzero(run["neck_phase"] > 0.5)[0] if run.has("neck_phase") else []
+        m["neck_learned"]["phase_from_s"] = float(t[phase[0]]) if len(phase) else None
     pan = run.head.camera_joint("pan")
     disturbed = bool((run.scenario.get("disturbance") or {}).get("joint"))
     if disturbed and run.has("gyro_z", "retinal_slip_deg_s") and ctrl.get("vor") and run.logs(pan):
@@ -452,6 +514,63 @@ def plot_saccade_learning(run, path):
     return _save(fig, path)
 
 
+def running_median(values, n=25):
+    """The median of each value with the n - 1 before it (fewer at the start)."""
+    return [float(np.median(values[max(0, i - n + 1):i + 1])) for i in range(len(values))]
+
+
+def plot_development(run, path):
+    """The paper's learning phases over one run: (a) each eye's C converging (Fig. 8), (b) each eye's saccade
+    landing error trial by trial, dropping once its map fires, (c) where the neck learns, how soon the eyes come
+    back to centre after a gaze shift, before and after the neck's map fires."""
+    shifts = [s for s in (neck_shifts(run) or []) if s["moved"]]
+    fig, axes = plt.subplots(1, 3 if shifts else 2, figsize=(15 if shifts else 11, 4), squeeze=False)
+    a, b = axes[0, 0], axes[0, 1]
+    for k, p in enumerate(learning_eyes(run, "jacobian_samples", "jacobian_error")):
+        a.plot(run[eye_column(run, p, "jacobian_samples")], run[eye_column(run, p, "jacobian_error")],
+               color=f"C{k}", label=f"{p} eye")
+    a.axhline(0.1, color="0.6", lw=0.8, ls="--")
+    a.axhline(0.3, color="0.6", lw=0.8, ls=":")
+    a.set_xlabel("learning steps (40 ms)")
+    a.set_ylabel("relative error of C")
+    a.set_ylim(0, 1.05)
+    a.set_title("(a) the inverse Jacobian C (as Fig. 8)")
+    for k, p in enumerate(learning_eyes(run, "saccade_onset", "map_samples")):
+        if not run.has(f"{p}_gaze_err_deg"):
+            continue
+        trials = eye_trials(run, p)
+        landing = [x["landing_deg"] for x in learning.in_order(trials)]
+        b.plot(range(len(landing)), landing, ".", ms=2, color=f"C{k}", alpha=0.4)
+        b.plot(range(len(landing)), running_median(landing), color=f"C{k}", label=f"{p} eye, median of 25")
+        if trials["after"]:
+            b.axvline(len(trials["before"]), color=f"C{k}", lw=0.8, ls="--", label=f"{p} eye's map fires")
+    b.set_xlabel("trial")
+    b.set_ylabel("gaze error 3 steps after onset (deg)")
+    b.set_title("(b) saccade landing error as the maps learn")
+    if shifts:
+        c = axes[0, 2]
+        n = np.arange(len(shifts))
+        done = np.array([s["centring_time_s"] is not None for s in shifts])
+        times = np.array([s["centring_time_s"] if s["centring_time_s"] is not None else math.nan for s in shifts])
+        horizon = 3.0
+        if done.any():
+            c.plot(n[done], times[done], ".", ms=4, label="centred")
+        if (~done).any():
+            c.plot(n[~done], np.full((~done).sum(), horizon), "x", ms=4, color="C3",
+                   label=f"not centred (within {horizon:g} s, before the next shift)")
+        fired = [i for i, s in enumerate(shifts) if s["group"] == "map"]
+        if fired:
+            c.axvline(fired[0], color="0.4", lw=0.8, ls="--", label="the neck's map fires")
+        c.set_xlabel("gaze shift")
+        c.set_ylabel("eyes back within 2 deg of centre (s)")
+        c.set_title("(c) the neck taking over the eyes' deviation")
+    for ax in axes[0]:
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Development: the learning phases of one run", fontsize=10)
+    return _save(fig, path)
+
+
 def plot_slip(runs, path):
     fig, ax = plt.subplots(figsize=(8, 3.5))
     for run in runs:
@@ -547,6 +666,11 @@ def pictures(runs, all_metrics, folder):
             and runs[0].has("saccade_onset", "map_samples") and any(runs[0]["saccade_onset"] > 0.5)):
         add("saccade_map.png", "Saccade landing error as the map learns; the map itself (Fig. 9)",
             lambda p: plot_saccade_learning(runs[0], p))
+    if (len(runs) == 1 and runs[0].has("saccade_onset", "map_samples", runs[0].cam("gaze_err_deg"), "jacobian_samples",
+                                       "jacobian_error") and any(runs[0]["saccade_onset"] > 0.5)):
+        add("development.png", "The paper's learning phases: each eye's inverse Jacobian C (Fig. 8), each eye's "
+            "saccade landing as its map learns, the eyes' return to centre after a gaze shift as the neck's map "
+            "learns", lambda p: plot_development(runs[0], p))
     if all(r.has("retinal_slip_deg_s") and (r.scenario.get("controller") or {}).get("vor") for r in runs):
         add("slip.png", "Retinal slip with the VOR off and on", lambda p: plot_slip(runs, p))
     if len(runs) == 1 and os.path.exists(os.path.join(runs[0].path, "nose", "info.json")):
@@ -570,16 +694,20 @@ def _fmt(v):
 def metric_rows(all_metrics):
     """(section, metric) -> [value per run], for the scalar metrics every table shows."""
     rows = {}
+
+    def walk(section, block, flat):
+        # Nested blocks (learning.eyes.left.jacobian_error_at_steps) join their keys into the section.
+        for key, value in block.items():
+            if isinstance(value, dict):
+                walk(f"{section}.{key}", value, flat)
+            else:
+                flat.append((section, key, value))
+
     for i, m in enumerate(all_metrics):
         flat = []
         for section in ("step_response", "oscillation", "gaze", "tracking", "learning", "vor", "nose", "stereo",
                         "stability", "tracking_3d"):
-            block = m.get(section, {})
-            for key, value in block.items():
-                if isinstance(value, dict):
-                    flat += [(f"{section}.{key}", k, v) for k, v in value.items()]
-                else:
-                    flat.append((section, key, value))
+            walk(section, m.get(section, {}), flat)
         flat.append(("saccades", "count", len(m["saccades"])))
         for section, key, value in flat:
             rows.setdefault((section, key), [None] * len(all_metrics))[i] = value

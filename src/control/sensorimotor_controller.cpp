@@ -100,9 +100,11 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
   if (eye.in_trial) {
     ++eye.trial_steps;
     if (s.norm() < o_.foveated_px) {
-      // The whole joint motion, plus (past the paper, map_residual) the few pixels still left, through C.
+      // The whole joint motion (the gaze's: the eye's in the head plus the neck's, which is the eye's alone while
+      // the neck is still, and what the eye would have had to turn had the neck not moved), plus (past the paper, map_residual) the few pixels still left, through C.
       const Eigen::Vector2d dq =
-          q - eye.q0 - (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
+          q - eye.q0 + (neck_q_ - eye.neck0) -
+          (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
       if (o_.learn_saccades) eye.map.train(eye.s0, dq);
       eye.foveate_steps = eye.trial_steps;
       eye.in_trial = false;
@@ -116,17 +118,18 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     eye.trial_steps = 0;
     eye.s0 = s;
     eye.q0 = q;
+    eye.neck0 = neck_q_;
     eye.onset = 1.0;
     if (o_.saccades && eye.map.samples() >= o_.map_min_samples) {
-      eye.goal = q + eye.map.predict(s);
+      eye.goal = q + neck_q_ + eye.map.predict(s);  // where the gaze goes: the eye's goal plus the neck's pose
       eye.saccade_left = o_.saccade_steps + (o_.ballistic_saccades ? 2 : 0);  // ballistic: a cap, not the end
       eye.tick_t = p.t;
     }
   } else if (eye.saccade_left > 0 && o_.retarget_saccades) {
     // A saccade under way: this frame's error, read from where the eye is now, renews its goal: through the map
     // where it was trained (errors above the threshold), through C nearer the fovea, where C was learned.
-    eye.goal = s.norm() > o_.saccade_threshold_px ? Eigen::Vector2d(q + eye.map.predict(s))
-                                                  : Eigen::Vector2d(q - eye.rls.C() * s);
+    eye.goal = neck_q_ + (s.norm() > o_.saccade_threshold_px ? Eigen::Vector2d(q + eye.map.predict(s))
+                                                             : Eigen::Vector2d(q - eye.rls.C() * s));
   }
   eye.had_target = true;
 
@@ -136,7 +139,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     if (o_.ballistic_saccades) {
       // Renewed at the gyro's rate until its model rests on the goal (ballistic() ends it), at the latest after
       // saccade_steps frames; a rate left standing after it would carry the eye past the goal.
-      eye.rate = ballistic(eye, eye.goal, p.t, q, v);
+      eye.rate = ballistic(eye, eye.goal - neck_q_, p.t, q, v);
       if (eye.saccade_left > 0 && --eye.saccade_left == 0) {
         eye.rate.setZero();
         eye.landing = true;
@@ -144,7 +147,7 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     } else {
       // From where the eye will be when this rate reaches the joints (saccade_lead), or from where it is.
       const Eigen::Vector2d from = o_.saccade_lead ? Eigen::Vector2d(q + in_flight(eye) * o_.latency) : q;
-      eye.rate = o_.saccade_step_gain * (eye.goal - from) / dt;
+      eye.rate = o_.saccade_step_gain * (eye.goal - neck_q_ - from) / dt;
       eye.landing = --eye.saccade_left == 0;
     }
   } else {
@@ -189,6 +192,7 @@ std::vector<JointCommand> SensorimotorController::update(const Percept& p) {
   const bool head_still = !neck_active_ && (!p.gyro || p.gyro->norm() < 0.02);  // rad/s, above the gyro's noise
   if (o_.learn_jacobian && noise_.sigma() < o_.learn_until_sigma) jacobian_done_ = true;
   const bool learn_now = o_.learn_jacobian && !jacobian_done_ && head_still;
+  if (o_.neck) neck_q_ = read_eye(p.joints, joints_.neck_pan, joints_.neck_tilt).q;
   std::vector<EyeReading> read;
   for (auto& e : eyes_) {
     read.push_back(read_eye(p.joints, e.pan, joints_.tilt));
@@ -243,7 +247,8 @@ void SensorimotorController::run_neck(const Percept& p, const std::vector<Eigen:
     if (st.joint == joints_.neck_pan) q1 = st.position;
   // Eq. 13: each eye's predicted position, its current one plus the saccade the map commands (its goal).
   std::vector<Eigen::Vector2d> predicted;
-  for (size_t k = 0; k < eyes_.size(); ++k) predicted.push_back(eyes_[k].saccade_left > 0 ? eyes_[k].goal : q[k]);
+  for (size_t k = 0; k < eyes_.size(); ++k)
+    predicted.push_back(eyes_[k].saccade_left > 0 ? Eigen::Vector2d(eyes_[k].goal - neck_q_) : q[k]);
   const auto mean_pan = [](const std::vector<Eigen::Vector2d>& v) {
     return v.size() > 1 ? 0.5 * (v[0][0] + v[1][0]) : v[0][0];
   };
@@ -251,7 +256,10 @@ void SensorimotorController::run_neck(const Percept& p, const std::vector<Eigen:
   if (neck_trial_.active) {
     ++neck_trial_.steps;
     if (std::abs(mean_pan(q)) < o_.neck_centred && !neck_trial_.saccade) {
-      if (o_.learn_neck_map) neck_gas_.train(neck_trial_.x, Eigen::VectorXd::Constant(1, q1 - neck_trial_.q0));
+      // The neck's whole motion once the eyes' mean pan is zeroed: its motion so far plus that mean pan, the part
+      // eq. 11 still has to turn (the VOR holds the gaze meanwhile).
+      if (o_.learn_neck_map)
+        neck_gas_.train(neck_trial_.x, Eigen::VectorXd::Constant(1, q1 - neck_trial_.q0 + mean_pan(q)));
       neck_trial_.active = false;
     } else if (neck_trial_.steps > o_.neck_max_trial_steps) {
       neck_trial_.active = false;
@@ -394,11 +402,13 @@ std::vector<JointCommand> SensorimotorController::on_gyro(double t, const Eigen:
   // The decision that has reached the joints, with each ballistic saccade's rate renewed from the encoders.
   Decision d = *arrived_;
   bool moving = false;
+  const Eigen::Vector2d neck =
+      o_.neck ? read_eye(joints, joints_.neck_pan, joints_.neck_tilt).q : Eigen::Vector2d::Zero();
   for (size_t k = 0; k < eyes_.size() && k < d.goals.size(); ++k)
     if (d.goals[k]) {
       Eye& e = eyes_[k];
       const EyeReading r = read_eye(joints, e.pan, joints_.tilt);
-      d.rates[k] = e.arrived ? Eigen::Vector2d::Zero() : ballistic(e, *d.goals[k], t, r.q, r.v);
+      d.rates[k] = e.arrived ? Eigen::Vector2d::Zero() : ballistic(e, *d.goals[k] - neck, t, r.q, r.v);
       moving = true;
     }
   if (vor_.empty() && !moving) return {};
@@ -488,7 +498,7 @@ void SensorimotorController::load(const std::string& file) {
       eyes_[i].rls = InverseJacobianRls::from_json(eyes[i].at("jacobian"));
       eyes_[i].map = NeuralGas::from_json(eyes[i].at("map"));
     }
-    if (j.contains("neck_map")) neck_gas_ = NeuralGas::from_json(j["neck_map"]);
+    if (o_.load_neck_map && j.contains("neck_map")) neck_gas_ = NeuralGas::from_json(j["neck_map"]);
     // A VOR that learns its gain goes on from the gains learned before; a set gain stays as set.
     if (o_.vor_options.learn_gain && j.contains("vor_gains"))
       for (auto& [joint, vor] : vor_)

@@ -896,7 +896,9 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .type("a file path")
       .doc("",
            "a learned.json (a run folder's) to start from, looked up like the scenario's other paths; empty: learn "
-           "from nothing");
+           "from nothing")
+      .flag("load_neck_map", [](auto& c) -> bool& { return c.o.load_neck_map; })
+      .doc("", "load the neck's map (eq. 12) too; false: the eyes' learned state only, the neck's map starts empty");
 }
 
 ControllerRegistry build_controllers() {

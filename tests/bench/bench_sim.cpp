@@ -190,7 +190,7 @@ BENCHMARK_CAPTURE(BM_HeadVsFloor, uc9_pendulum_watch, "uc9_pendulum_watch.yaml",
     ->Unit(benchmark::kSecond);
 // The Babybot with everything on: two 256x256 log-polar colour-tracked eyes at 25 Hz, a 200 Hz gyro, five DC drives;
 // 10 of its 30 s.
-BENCHMARK_CAPTURE(BM_HeadVsFloor, babybot_track, "babybot_track.yaml", {"duration=10"})
+BENCHMARK_CAPTURE(BM_HeadVsFloor, babybot_track_best, "babybot_track_best.yaml", {"duration=10"})
     ->Iterations(3)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);

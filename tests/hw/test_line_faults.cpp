@@ -132,7 +132,7 @@ const std::vector<Pair>& pairs() {
   static const std::vector<Pair> p{
       {"minissc", "uc9_pendulum.yaml", "uc9_emulated.yaml", {}, false, 0.1},
       {"maestro", "uc9_pendulum.yaml", "uc9_maestro_emulated.yaml", {}, false, 0.1},
-      {"dynamixel", "babybot_track.yaml", "babybot_emulated.yaml", {}, true, 0.1},
+      {"dynamixel", "babybot_track_best.yaml", "babybot_emulated.yaml", {}, true, 0.1},
       {"visca",
        "ptz_step.yaml",
        "ptz_emulated.yaml",

@@ -1,6 +1,7 @@
 """report.html from real uc9_step and uc9_pendulum runs: every picture it references exists and is a valid PNG,
 and its metrics table shows the numbers of metrics.json. Needs GAZELAB_BINARY (set by ctest).
-HeadDescription needs no binary: synthetic run folders show that head.json decides which columns are read."""
+HeadDescription needs no binary: synthetic run folders show that head.json decides which columns are read.
+LearningMetrics needs none either: the Babybot's learning figures from synthetic logs."""
 
 import html.parser
 import json
@@ -264,13 +265,13 @@ PAN_TILT = {  # a 2-DoF pan-tilt camera on a post: no neck
 }
 
 
-def write_run(folder, columns, head=None):
-    """A run folder as gazelab writes one: a partitioned controller following a pendulum (period 2 s), no cameras
-    section in scenario.yaml (so the image size can only come from head.json)."""
+def write_run(folder, columns, head=None, scenario=None):
+    """A run folder as gazelab writes one: by default a partitioned controller following a pendulum (period 2 s), no
+    cameras section in scenario.yaml (so the image size can only come from head.json)."""
     os.makedirs(folder)
     with open(os.path.join(folder, "scenario.yaml"), "w") as f:
-        f.write("name: synthetic\nstimulus: {type: pendulum, length: 0.9940}\nduration: 8\ncontroller_start: 0.5\n"
-                "controller: {type: partitioned}\n")
+        f.write(scenario or "name: synthetic\nstimulus: {type: pendulum, length: 0.9940}\nduration: 8\n"
+                "controller_start: 0.5\ncontroller: {type: partitioned}\n")
     with open(os.path.join(folder, "log.csv"), "w") as f:
         f.write(",".join(columns) + "\n")
         for row in zip(*columns.values()):
@@ -380,6 +381,163 @@ class HeadDescription(unittest.TestCase):
         self.assertEqual(head.pan_chain(), ["neck_pan", "eyes_pan", "left_pan"])
         self.assertEqual(head.gaze_joints(), ["left_pan", "eyes_pan", "eyes_tilt", "neck_pan"])
         self.assertIsNone(head.camera_joint("tilt"))
+
+
+BABYBOT = {  # two eyes on a neck, the left dominant (the Babybot's, as head.json gives it)
+    "name": "babybot",
+    "joints": [{"name": n, "part": p, "camera": c, "axis": a} for n, p, c, a in (
+        ("neck_pan", "neck", None, "pan"), ("eye_tilt", "eyes", None, "tilt"),
+        ("right_eye_pan", "camera", "right_eye", "pan"), ("left_eye_pan", "camera", "left_eye", "pan"))],
+    "cameras": [{"name": "left_eye", "dominant": True, "log_prefix": "left", "width": 256, "height": 256,
+                 "fps": 25.0, "fovy_deg": 60.0, "projection": "logpolar"},
+                {"name": "right_eye", "dominant": False, "log_prefix": "right", "width": 256, "height": 256,
+                 "fps": 25.0, "fovy_deg": 60.0, "projection": "logpolar"}],
+}
+BABYBOT_SCENARIO = ("name: development\nstimulus: {type: toy}\nduration: 200\ncontroller_start: 1\n"
+                    "controller: {type: sensorimotor, saccades: true, map_min_samples: 40, neck: true, "
+                    "neck_map_min_samples: 20}\n")
+DT = 0.04  # the Babybot's 25 Hz frames
+
+
+def saccade_log(left_landing, right_landing, every=10):
+    """One saccade trial every `every` frames for each eye: the gaze error 15 deg at onset, the trial's landing
+    error 3 frames later (the figure the report reads), 0.5 deg after; each eye's map samples count its trials (its
+    map fires at the 41st). The jacobian columns fall from 1 as C is learned."""
+    n = every * len(left_landing) + 10
+    t = np.arange(n) * DT
+    cols = {"t": t, "left_eye_pan_pos": np.zeros(n), "right_eye_pan_pos": np.zeros(n), "neck_pan_pos": np.zeros(n)}
+    for prefix, eye, landing in (("", "left", left_landing), ("right_", "right", right_landing)):
+        onset, samples, err = np.zeros(n), np.zeros(n), np.full(n, 0.5)
+        for k, x in enumerate(landing):
+            i = every * k
+            onset[i] = 1.0
+            samples[i:] = k + 1
+            samples[i] = k  # the trial's own sample comes after its onset
+            err[i], err[i + 3] = 15.0, x
+        cols.update({f"{prefix}saccade_onset": onset, f"{prefix}map_samples": samples, f"{eye}_gaze_err_deg": err,
+                     f"{prefix}jacobian_samples": np.arange(n, dtype=float),
+                     f"{prefix}jacobian_error": np.exp(-np.arange(n) / 50.0)})
+    return cols
+
+
+def neck_log(centring, pd_tau=1.0, map_tau=0.2, shifts=40, before=2, every=75, jump=10.0):
+    """Gaze shifts every `every` frames (3 s): `before` of them in the second phase, then `shifts` in the third; at
+    each the eyes jump `jump` deg off centre (alternately left and right) the frame after onset, and (centring) come
+    back exponentially as the neck takes over, slowly (pd_tau, s) while the neck's map has fewer than 20 samples,
+    fast (map_tau) once it fires. Without centring the eyes stay off centre."""
+    n = every * (before + shifts) + 10
+    t = np.arange(n) * DT
+    onset, phase, samples, eyes = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    phase[every * before:] = 1.0
+    for k in range(before + shifts):
+        i = every * k
+        onset[i] = 1.0
+        done = max(0, k - before)  # phase-3 shifts so far: one neck-map sample each
+        samples[i:] = done
+        tau = pd_tau if done < 20 else map_tau
+        after = np.arange(n - i - 1) * DT  # to the end: the next shift overwrites it
+        eyes[i + 1:] = (-1) ** k * jump * (np.exp(-after / tau) if centring else 1.0)
+    return {"t": t, "left_eye_pan_pos": eyes + 0.5, "right_eye_pan_pos": eyes - 0.5, "neck_pan_pos": -eyes,
+            "neck_onset": onset, "neck_phase": phase, "neck_map_samples": samples}
+
+
+class LearningMetrics(unittest.TestCase):
+    """The Babybot's learning figures from synthetic logs (no binary): saccades_learned.trend and .eyes,
+    learning.eyes, gaze_error, neck_learned and the development picture."""
+
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="gazelab-learning-")
+        self.addCleanup(shutil.rmtree, self.tmp, ignore_errors=True)
+
+    def metrics(self, name, columns):
+        import report  # noqa: E402 (scripts/report, on the path above)
+        folder = os.path.join(self.tmp, name)
+        write_run(folder, columns, BABYBOT, BABYBOT_SCENARIO)
+        run = report.Run(folder)
+        return run, report.compute_metrics(run)
+
+    def test_the_landing_trend_compares_the_first_100_trials_with_the_last_100(self):
+        # The left eye learns: 250 trials landing 8 deg off for the first 100, 2 deg for the last 100. The right
+        # eye's twin does not: a constant 5 deg gives a ratio of 1.
+        left = [8.0] * 100 + [4.0] * 50 + [2.0] * 100
+        _, m = self.metrics("trend", saccade_log(left, [5.0] * 250))
+        f = 128 / math.tan(math.radians(30.0))  # 256 px high, fovy 60 deg
+        trend = m["saccades_learned"]["trend"]
+        self.assertEqual((trend["first"]["trials"], trend["last"]["trials"]), (100, 100))
+        self.assertAlmostEqual(trend["first"]["landing_error_deg"]["median"], 8.0, places=5)
+        self.assertAlmostEqual(trend["last"]["landing_error_deg"]["median"], 2.0, places=5)
+        self.assertAlmostEqual(trend["first"]["landing_error_px"]["median"], f * math.tan(math.radians(8.0)), places=3)
+        self.assertAlmostEqual(trend["last"]["landing_error_px"]["median"], f * math.tan(math.radians(2.0)), places=3)
+        self.assertAlmostEqual(trend["ratio"], 0.25, places=5)
+        eyes = m["saccades_learned"]["eyes"]
+        self.assertEqual(sorted(eyes), ["left", "right"])
+        self.assertEqual(eyes["left"]["trend"], trend)  # the dominant eye under its own prefix too
+        self.assertEqual(eyes["left"]["before"], m["saccades_learned"]["before"])
+        self.assertEqual((eyes["right"]["before"]["trials"], eyes["right"]["after"]["trials"]), (40, 210))
+        self.assertAlmostEqual(eyes["right"]["trend"]["ratio"], 1.0, places=6)
+        self.assertEqual(sorted(m["learning"]["eyes"]), ["left", "right"])
+        self.assertEqual(m["learning"]["eyes"]["left"]["jacobian_error_at_steps"],
+                         m["learning"]["jacobian_error_at_steps"])
+        # The right eye 0.5 deg off on every frame but its trials' onsets and landings (2 in 10), from
+        # controller_start + 1 s on; a NaN frame is left out of the median and counts as outside.
+        self.assertAlmostEqual(m["gaze_error"]["right"]["median_deg"], 0.5, places=5)
+        self.assertAlmostEqual(m["gaze_error"]["right"]["within_2deg"], 0.8, delta=0.005)
+        import learning  # noqa: E402
+        self.assertEqual(learning.gaze_error(np.arange(5.0), np.array([9.0, math.nan, 1.0, 3.0, 1.0]), 1.0),
+                         {"median_deg": 1.0, "within_2deg": 0.5})
+        self.assertNotIn("neck_learned", m)  # no neck onsets in this log
+
+    def test_the_landing_trend_of_few_trials_or_none(self):
+        import learning  # noqa: E402
+        # Under 100 trials first and last are the same trials: no trend, whatever the landings.
+        few = learning.landing_trend([{"landing_deg": x} for x in np.linspace(10.0, 1.0, 30)], 100.0)
+        self.assertEqual((few["first"]["trials"], few["last"]["trials"]), (30, 30))
+        self.assertAlmostEqual(few["ratio"], 1.0)
+        self.assertEqual(learning.landing_trend([], 100.0), {"first": {"trials": 0}, "last": {"trials": 0},
+                                                             "ratio": None})
+
+    def test_neck_learned_times_the_eyes_return_to_centre_before_and_after_the_necks_map(self):
+        _, m = self.metrics("neck", neck_log(centring=True))
+        neck = m["neck_learned"]
+        self.assertAlmostEqual(neck["phase_from_s"], 2 * 75 * DT, places=5)
+        # The two shifts before the third phase are left out; 20 under the PD, 20 once the neck's map fires.
+        self.assertEqual((neck["pd"]["shifts"], neck["pd"]["centred"]), (20, 20))
+        self.assertEqual((neck["map"]["shifts"], neck["map"]["centred"]), (20, 20))
+        # 10 exp(-t / tau) falls within 2 deg after tau ln 5, on the next frame, one frame after the onset.
+        for group, tau in (("pd", 1.0), ("map", 0.2)):
+            want = (math.ceil(tau * math.log(5) / DT - 1e-9) + 1) * DT
+            self.assertAlmostEqual(neck[group]["centring_time_s"]["median"], want, places=5, msg=group)
+        self.assertLess(neck["map"]["centring_time_s"]["median"], neck["pd"]["centring_time_s"]["median"])
+
+    def test_neck_learned_of_a_neck_that_never_takes_over_or_eyes_that_never_move(self):
+        # The twins: eyes that stay off centre move but never centre; eyes that move 2 deg make no shift at all.
+        _, m = self.metrics("stuck", neck_log(centring=False))
+        for group in ("pd", "map"):
+            self.assertEqual(m["neck_learned"][group],
+                             {"shifts": 20, "centred": 0, "centring_time_s": {"median": None}})
+        _, m = self.metrics("still", neck_log(centring=True, jump=2.0))
+        for group in ("pd", "map"):
+            self.assertEqual(m["neck_learned"][group]["shifts"], 0)
+
+    def test_the_development_picture_has_the_necks_panel_only_where_the_neck_learned(self):
+        import report  # noqa: E402
+        drawn = []
+        saved = report._save
+        report._save = lambda fig, path: drawn.append((len(fig.axes), report.empty_panels(fig))) or plt.close(fig)
+        try:
+            saccades = saccade_log([8.0] * 100 + [2.0] * 100, [5.0] * 200, every=30)
+            neck = neck_log(centring=True, shifts=78)
+            n = min(len(saccades["t"]), len(neck["t"]))
+            with_neck = {k: v[:n] for k, v in {**saccades, **neck}.items()}
+            run, _ = self.metrics("with_neck", with_neck)
+            report.plot_development(run, "development.png")
+            run, _ = self.metrics("without_neck", saccades)
+            report.plot_development(run, "development.png")
+        finally:
+            report._save = saved
+        # C, the landing errors and the centring times; the twin without neck onsets has no third panel. Neither
+        # has an empty panel.
+        self.assertEqual(drawn, [(3, []), (2, [])])
 
 
 if __name__ == "__main__":

@@ -64,15 +64,21 @@ double error_after(const test::ScenarioTrace& tr, double steps) {
 }
 
 TEST(Babybot, TheInverseJacobianIsLearnedFromZero) {
-  // Past the paper (Cartesian centroid): Fig. 8's "stable after about ten steps, precise after about 200".
-  const auto best = test::run_trace("babybot_jacobian_best.yaml");
-  EXPECT_LT(error_after(best, 10), 0.3);
-  EXPECT_LT(error_after(best, 200), 0.1);
-  // The paper's own preset, on the log-polar centroid: stable after ten steps too; its 200-step figure (about
-  // 0.22 here) is bounded by the log-polar centroid's bias, not by the learning.
+  // The paper's preset: J fitted from (Δq, Δs), C = J⁻¹, on the log-polar centroid: Fig. 8's "stable after about
+  // ten steps, precise after about 200".
   const auto paper = test::run_trace("babybot_jacobian.yaml");
   EXPECT_LT(error_after(paper, 10), 0.3);
-  EXPECT_LT(error_after(paper, 200), 0.25);
+  EXPECT_LT(error_after(paper, 200), 0.1);
+  // Past the paper (the Cartesian centroid): closer still.
+  const auto best = test::run_trace("babybot_jacobian_best.yaml");
+  EXPECT_LT(error_after(best, 10), 0.3);
+  EXPECT_LT(error_after(best, 200), 0.05);
+}
+
+TEST(Babybot, TheInverseJacobianFittedTheOtherWayIsNotPrecise) {
+  // The twin: C regressed on the tracker's noisy Δs (errors in variables) is shrunk towards 0.
+  const auto paper = test::run_trace("babybot_jacobian.yaml", {"controller.rls.fit=inverse"});
+  EXPECT_FALSE(error_after(paper, 200) < 0.1);
 }
 
 TEST(Babybot, WithoutExplorationNothingIsLearned) {
@@ -85,7 +91,7 @@ TEST(Babybot, WithoutExplorationNothingIsLearned) {
 TEST(Babybot, TheInverseJacobianIsLearnedThroughAnEmulatedDynamixelBus) {
   const auto tr = test::run_trace("babybot_jacobian_best.yaml", {}, "babybot_emulated.yaml");
   EXPECT_LT(error_after(tr, 10), 0.3);
-  EXPECT_LT(error_after(tr, 200), 0.1);
+  EXPECT_LT(error_after(tr, 200), 0.05);
 }
 
 // RMS of a column over [from, to), skipping nan.
@@ -113,8 +119,8 @@ double vor_gain(const test::ScenarioTrace& tr, double from, double to) {
 }
 
 TEST(Babybot, TheVorCancelsTheTurningTorso) {
-  // babybot_vor: the torso turns +-20 deg at 0.5 Hz from 12 s, the VOR acts from 22 s.
-  const auto tr = test::run_trace("babybot_vor.yaml");
+  // babybot_vor_best: the torso turns +-20 deg at 0.5 Hz from 12 s, the VOR acts from 22 s.
+  const auto tr = test::run_trace("babybot_vor_best.yaml");
   const double off = rms(tr, "retinal_slip_deg_s", 13.0, 22.0), on = rms(tr, "retinal_slip_deg_s", 23.0, 32.0);
   EXPECT_GT(off, 20.0);  // the torso's peak rate is 63 deg/s: without the VOR the eyes lag far behind it
   EXPECT_LE(on, 0.2 * off);
@@ -124,7 +130,7 @@ TEST(Babybot, TheVorCancelsTheTurningTorso) {
 }
 
 TEST(Babybot, WithoutTheVorTheSlipStays) {
-  const auto tr = test::run_trace("babybot_vor.yaml", {"controller.vor=false"});
+  const auto tr = test::run_trace("babybot_vor_best.yaml", {"controller.vor=false"});
   const double off = rms(tr, "retinal_slip_deg_s", 13.0, 22.0), on = rms(tr, "retinal_slip_deg_s", 23.0, 32.0);
   EXPECT_GT(on, 0.2 * off);
   EXPECT_LT(vor_gain(tr, 23.0, 32.0), 0.9);
@@ -148,12 +154,12 @@ const std::vector<std::string> kHalfGain = {"controller.vor_options.gain=0.5"};
 TEST(Babybot, TheVorLearnsItsGainFromTheSlip) {
   std::vector<std::string> sets = kHalfGain;
   sets.push_back("controller.vor_options.learn_gain=true");
-  EXPECT_TRUE(learned_its_gain(test::run_trace("babybot_vor.yaml", sets)));
+  EXPECT_TRUE(learned_its_gain(test::run_trace("babybot_vor_best.yaml", sets)));
 }
 
 // The twin: the same half gain, not learned.
 TEST(Babybot, AHalfGainVorThatDoesNotLearnLeavesTheSlip) {
-  EXPECT_FALSE(learned_its_gain(test::run_trace("babybot_vor.yaml", kHalfGain)));
+  EXPECT_FALSE(learned_its_gain(test::run_trace("babybot_vor_best.yaml", kHalfGain)));
 }
 
 // The largest gaze error (deg) over [from, to).
@@ -167,7 +173,7 @@ double worst_gaze(const test::ScenarioTrace& tr, double from, double to) {
 TEST(Babybot, AStalledGyroLeavesTheEyesSteady) {
   // The gyro freezes at 26 s while the torso still turns: the best preset's VOR fades out, and the eyes go back to
   // the visual loop alone, no worse than without a VOR (12-22 s).
-  const auto tr = test::run_trace("babybot_vor.yaml", {"gyro={stall_at: 26}"});
+  const auto tr = test::run_trace("babybot_vor_best.yaml", {"gyro={stall_at: 26}"});
   const double without_vor = worst_gaze(tr, 13.0, 22.0);
   EXPECT_LE(worst_gaze(tr, 27.0, 32.0), 1.2 * without_vor);
   EXPECT_LT(tr["vor_weight"][tr.at(27.0)], 0.05);
@@ -175,18 +181,8 @@ TEST(Babybot, AStalledGyroLeavesTheEyesSteady) {
 
 TEST(Babybot, AVorThatTrustsAFrozenGyroDrivesTheEyesOff) {
   // The twin: the paper's VOR, with no stall detection, keeps counter-rotating at the frozen rate.
-  const auto tr = test::run_trace("babybot_vor.yaml", {"gyro={stall_at: 26}", "controller.preset=paper"});
+  const auto tr = test::run_trace("babybot_vor_best.yaml", {"gyro={stall_at: 26}", "controller.preset=paper"});
   EXPECT_GT(worst_gaze(tr, 27.0, 32.0), 1.2 * worst_gaze(tr, 13.0, 22.0));
-}
-
-// Median gaze error (deg) three frames after each trial's onset (a jump of the target above the threshold).
-double median_landing(const test::ScenarioTrace& tr) {
-  std::vector<double> landing;
-  for (size_t k = 0; k + 3 < tr.size(); ++k)
-    if (tr["saccade_onset"][k] > 0.5 && tr["t"][k] > 3.0) landing.push_back(tr["left_gaze_err_deg"][k + 3]);
-  if (landing.empty()) return std::nan("");
-  std::nth_element(landing.begin(), landing.begin() + landing.size() / 2, landing.end());
-  return landing[landing.size() / 2];
 }
 
 // From the learned state (its C and saccade map), targets jumping within 15 deg every 1.5 s.
@@ -212,21 +208,6 @@ double foveated_within(const test::ScenarioTrace& tr, size_t steps) {
   return trials ? static_cast<double>(foveated) / trials : 0.0;
 }
 
-TEST(Babybot, LearnedSaccadesLandNearTheTarget) {
-  const auto tr = test::run_trace("babybot_saccades.yaml", kLearnedJumps);
-  EXPECT_LE(median_landing(tr), 2.0);
-  EXPECT_GE(foveated_within(tr, 3), 0.9);
-}
-
-TEST(Babybot, WithoutTheSaccadeMapTheClosedLoopLandsFarther) {
-  // The twin: the same jumps with the map switched off; the closed loop alone is still on its way (Fig. 7a).
-  auto sets = kLearnedJumps;
-  sets.push_back("controller.saccades=false");
-  const auto tr = test::run_trace("babybot_saccades.yaml", sets);
-  EXPECT_GT(median_landing(tr), 2.0);
-  EXPECT_LT(foveated_within(tr, 3), 0.5);
-}
-
 // 120 s of the learned state's jumps (about 75 trials): best aims each saccade again at every frame of it.
 std::vector<std::string> learned_jumps_for_two_minutes() {
   auto sets = kLearnedJumps;
@@ -248,20 +229,21 @@ TEST(Babybot, SaccadesAimedOnceFromThePeripheryFoveateLessOften) {
   EXPECT_LT(foveated_within(tr, 3), 0.9);
 }
 
-// Share of the frames from t0 on whose gaze error (deg, the dominant eye, ground truth) is below max_deg.
-double gaze_within(const test::ScenarioTrace& tr, double t0, double max_deg) {
+// Share of the frames from t0 on whose gaze error (deg, the eye of that log prefix, ground truth) is below max_deg.
+double gaze_within(const test::ScenarioTrace& tr, double t0, double max_deg, const std::string& eye = "left") {
   int n = 0, close = 0;
   for (size_t k = tr.at(t0); k < tr.size(); ++k) {
     ++n;
-    close += tr["left_gaze_err_deg"][k] < max_deg;
+    close += tr[eye + "_gaze_err_deg"][k] < max_deg;
   }
   return n ? static_cast<double>(close) / n : 0.0;
 }
 
 TEST(Babybot, FromALearnedStateTheHeadFollowsAToyMovingIn3D) {
   // Everything on (best preset): the learned C and maps, saccades, neck, VOR, pursuit.
-  const auto tr = test::run_trace("babybot_track.yaml");
-  EXPECT_GE(gaze_within(tr, 2.0, 2.0), 0.9);
+  const auto tr = test::run_trace("babybot_track_best.yaml");
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0, "left"), 0.9);
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0, "right"), 0.9);  // both eyes fixate: eq. 11's vergence is symmetric
   // The neck took part: it followed the eyes (eq. 11) by several degrees.
   double neck = 0.0;
   for (double q : tr["neck_pan_pos"]) neck = std::max(neck, std::abs(q));
@@ -269,14 +251,101 @@ TEST(Babybot, FromALearnedStateTheHeadFollowsAToyMovingIn3D) {
 }
 
 TEST(Babybot, FromALearnedStateThroughAnEmulatedDynamixelBus) {
-  const auto tr = test::run_trace("babybot_track.yaml", {"duration=15"}, "babybot_emulated.yaml");
-  EXPECT_GE(gaze_within(tr, 2.0, 2.0), 0.9);
+  const auto tr = test::run_trace("babybot_track_best.yaml", {"duration=15"}, "babybot_emulated.yaml");
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0, "left"), 0.9);
+  EXPECT_GE(gaze_within(tr, 2.0, 2.0, "right"), 0.9);
 }
 
 TEST(Babybot, WithoutALearnedStateTheHeadDoesNotFollow) {
   // The twin: the same run with C = 0 and no maps (nothing loaded, nothing learned).
-  const auto tr = test::run_trace("babybot_track.yaml", {"controller.load=''"});
-  EXPECT_LT(gaze_within(tr, 2.0, 2.0), 0.9);
+  const auto tr = test::run_trace("babybot_track_best.yaml", {"controller.load=''"});
+  EXPECT_LT(gaze_within(tr, 2.0, 2.0, "left"), 0.9);
+  EXPECT_LT(gaze_within(tr, 2.0, 2.0, "right"), 0.9);
+}
+
+// Saccade maps learned from nothing (C from 0 in the 14 s the toy holds still, then the maps on its jumps), each eye
+// judged by the gaze error 3 frames after each trial's onset (ground truth), trial after trial.
+struct Landing {
+  std::vector<double> all;  // per trial, in order (onsets after 3 s)
+  std::vector<double> after;  // the trials once the eye's map fires (40 pairs)
+  double median_of(size_t from, size_t n) const {
+    std::vector<double> v(all.begin() + std::min(from, all.size()), all.begin() + std::min(from + n, all.size()));
+    if (v.empty()) return std::nan("");
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  }
+  double first100() const { return median_of(0, 100); }
+  double last100() const { return median_of(all.size() < 100 ? 0 : all.size() - 100, 100); }
+};
+
+// eye: the log prefix; its diagnostics are unprefixed for the dominant eye (left).
+Landing landings(const test::ScenarioTrace& tr, const std::string& eye) {
+  const std::string pre = eye == "left" ? "" : eye + "_";
+  Landing out;
+  for (size_t k = 0; k + 3 < tr.size(); ++k)
+    if (tr[pre + "saccade_onset"][k] > 0.5 && tr["t"][k] > 3.0) {
+      out.all.push_back(tr[eye + "_gaze_err_deg"][k + 3]);
+      if (tr[pre + "map_samples"][k] >= 40) out.after.push_back(tr[eye + "_gaze_err_deg"][k + 3]);
+    }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The landing error falls as trials accumulate: the last 100 trials' median clearly below the first 100's.
+::testing::AssertionResult lands_closer_with_experience(const test::ScenarioTrace& tr) {
+  for (const char* eye : {"left", "right"}) {
+    const Landing l = landings(tr, eye);
+    if (l.all.size() < 200) return ::testing::AssertionFailure() << eye << ": " << l.all.size() << " trials";
+    if (!(l.last100() < 0.8 * l.first100()))
+      return ::testing::AssertionFailure() << eye << ": first 100 " << l.first100() << " deg, last " << l.last100();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+const std::vector<std::string> kFromScratch = {"duration=340"};  // 14 s still, then about 215 jumps
+
+TEST(Babybot, SaccadeMapsLearnedFromScratchLandCloserAsTrialsAccumulate) {
+  EXPECT_TRUE(lands_closer_with_experience(test::run_trace("babybot_saccades.yaml", kFromScratch)));
+}
+
+TEST(Babybot, SaccadeMapsThatDoNotLearnDoNotLandCloser) {
+  // The twin: the same run with the maps' training off (they stay empty and never fire).
+  auto sets = kFromScratch;
+  sets.push_back("controller.learn_saccades=false");
+  EXPECT_FALSE(lands_closer_with_experience(test::run_trace("babybot_saccades.yaml", sets)));
+}
+
+// Best's saccades learned from nothing: each eye lands within 1 deg (median) and foveates within 3 steps on 90% of
+// its trials once its map fires, having learned.
+::testing::AssertionResult best_saccades_land(const test::ScenarioTrace& tr) {
+  for (const char* eye : {"left", "right"}) {
+    const Landing l = landings(tr, eye);
+    int foveated = 0;
+    for (double e : l.after) foveated += e < 1.0;
+    const double share = l.after.empty() ? 0.0 : static_cast<double>(foveated) / l.after.size();
+    if (!(median(l.after) <= 1.0 && share >= 0.9))
+      return ::testing::AssertionFailure() << eye << ": median " << median(l.after) << " deg, " << share << " foveated";
+    if (!(l.last100() < 0.8 * l.first100()))
+      return ::testing::AssertionFailure() << eye << ": first 100 " << l.first100() << " deg, last " << l.last100();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Babybot, BestSaccadeMapsLearnedFromScratchFoveateWithinThreeSteps) {
+  auto sets = kFromScratch;
+  sets.push_back("controller.preset=best");
+  EXPECT_TRUE(best_saccades_land(test::run_trace("babybot_saccades.yaml", sets)));
+}
+
+TEST(Babybot, BestSaccadeMapsThatDoNotLearnDoNotFoveate) {
+  auto sets = kFromScratch;
+  sets.insert(sets.end(), {"controller.preset=best", "controller.learn_saccades=false"});
+  EXPECT_FALSE(best_saccades_land(test::run_trace("babybot_saccades.yaml", sets)));
 }
 
 TEST(Babybot, DemocraticIntegrationTracksOnTheBabybot) {

@@ -106,7 +106,7 @@ TEST(SensingFaultsTwin, WithoutTheGuardOneNanPoisonsTheControllerForGood) {
 
 // The VOR (from 22 s) counter-rotates the eyes from the gyro: one sample 500 deg/s off at 23 s.
 ScenarioTrace vor_spike(bool guard, nlohmann::json& summary) {
-  return test::run_trace("babybot_vor.yaml",
+  return test::run_trace("babybot_vor_best.yaml",
                          {"duration=23.3", "record.video=false", "gyro.spike_at=23.0",
                           std::string("sensing_guard=") + (guard ? "true" : "false")},
                          "", &summary);
@@ -132,7 +132,7 @@ TEST(SensingFaults, AStalledOrSilentGyroIsCounted) {
   // guard says so.
   for (const char* stall : {"freeze", "drop"}) {
     nlohmann::json summary;
-    test::run_trace("babybot_vor.yaml",
+    test::run_trace("babybot_vor_best.yaml",
                     {"duration=23.3", "record.video=false", "record.frames=false", "gyro.stall_at=23.0",
                      std::string("gyro.stall=") + stall},
                     "", &summary);
@@ -147,7 +147,7 @@ TEST(SensingFaults, AStalledOrSilentGyroIsCounted) {
 TEST(SensingFaults, TheGuardFindsNoGlitchInAFullVorRun) {
   // Torso sines of 63 deg/s peak, its steps, the neck's saccades: all real motion, none taken for a spike.
   nlohmann::json summary;
-  test::run_trace("babybot_vor.yaml", {"record.video=false"}, "", &summary);
+  test::run_trace("babybot_vor_best.yaml", {"record.video=false"}, "", &summary);
   EXPECT_EQ(summary["sensing"]["detected"]["gyro_spikes"], 0);
   EXPECT_EQ(summary["sensing"]["held_frames"], 0);
 }

@@ -29,6 +29,11 @@ def strict_json(text):
     return json.loads(text, parse_constant=_refuse)
 
 
+# Run folders of the shipped suite whose learned.json is shipped as the Babybot's learned state.
+LEARNED = {"babybot_development": "models/heads/babybot/learned_paper.json",
+           "babybot_development_best": "models/heads/babybot/learned.json"}
+
+
 class ShippedSuite(unittest.TestCase):
     def test_every_expectation_holds_and_junit_is_valid(self):
         files = sorted(glob.glob(os.path.join(ROOT, "scenarios", "*.yaml")))
@@ -50,6 +55,9 @@ class ShippedSuite(unittest.TestCase):
             for folder in folders:
                 with self.subTest(report=os.path.basename(folder)):
                     self.check_report_fits_the_run(folder)
+            for name, shipped in LEARNED.items():
+                with self.subTest(learned=shipped):
+                    self.check_learned_is_the_runs(os.path.join(runs, name), os.path.join(ROOT, shipped))
             root = ET.parse(junit).getroot()
             cases = list(root.iter("testcase"))
             self.assertEqual(len(cases), len(files))
@@ -66,6 +74,23 @@ class ShippedSuite(unittest.TestCase):
             with self.subTest(expect=os.path.basename(f)):
                 with open(f) as fh:
                     self.assertIn("\nexpect:\n", fh.read())
+
+    def check_learned_is_the_runs(self, folder, shipped):
+        """The Babybot's shipped learned state is what scripts/learn_babybot.sh makes: that run's learned.json, which
+        the shipped suite's run of the same scenario writes again here: the same eyes and maps, the same counts of
+        pairs learned, the same C to a part in a million."""
+        with open(os.path.join(folder, "learned.json")) as f:
+            made = json.load(f)
+        with open(shipped) as f:
+            kept = json.load(f)
+        self.assertEqual(len(made["eyes"]), len(kept["eyes"]))
+        for a, b in zip(made["eyes"], kept["eyes"]):
+            self.assertEqual(a["jacobian"]["samples"], b["jacobian"]["samples"])
+            self.assertEqual(a["map"]["samples"], b["map"]["samples"])
+            for ra, rb in zip(a["jacobian"]["C"], b["jacobian"]["C"]):
+                for x, y in zip(ra, rb):
+                    self.assertAlmostEqual(x, y, delta=1e-6 * max(abs(y), 1e-3))
+        self.assertEqual(made.get("neck_map", {}).get("samples"), kept.get("neck_map", {}).get("samples"))
 
     def check_report_fits_the_run(self, folder):
         """The whole report (pictures and page) of one shipped run: step figures only where the stimulus steps,

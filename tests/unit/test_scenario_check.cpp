@@ -175,7 +175,7 @@ TEST(Rig, UnknownBackendIsNamed) {
 
 TEST(Rig, FaultsAreForAnEmulatedLineAndEachKeyIsChecked) {
   const auto dir = test::scratch_dir("rig-faults");
-  const std::string path = data_dir().string() + "/scenarios/babybot_track.yaml";
+  const std::string path = data_dir().string() + "/scenarios/babybot_track_best.yaml";
   auto check = [&](const std::string& port, const std::string& faults) {
     std::ofstream(dir / "rig.yaml") << "head: babybot\nactuators:\n  type: dynamixel\n  port: " << port
                                     << "\n  baud: 1000000\n  joints: {neck_pan: {id: 1}}\n  faults: " << faults

@@ -59,14 +59,16 @@ struct LoopResult {
   int samples = 0;
 };
 
-// Eq. 9 in closed loop: q̇ = -λ C s + η(0, σ), one RLS pair per 40 ms step.
-LoopResult learn_in_closed_loop(const Plant& plant, double sigma0, int steps, RlsOptions rls_options = {}) {
+// Eq. 9 in closed loop: q̇ = -λ C s + η(0, σ), one RLS pair per 40 ms step; the tracker's noise pixel_sd (px) per
+// coordinate.
+LoopResult learn_in_closed_loop(const Plant& plant, double sigma0, int steps, RlsOptions rls_options = {},
+                                double pixel_sd = 0.1) {
   const Eigen::Matrix2d truth = plant.jacobian_at_target.inverse();
   InverseJacobianRls rls(2, 2, rls_options);
   ExplorationNoise noise(2, {.sigma0 = sigma0, .half_life = 50, .floor = 0.0, .seed = 7});
   Rng pixel_noise(11, "pixels");
   const auto measure = [&](const Eigen::Vector2d& q) -> Eigen::Vector2d {
-    return plant.s(q) + Eigen::Vector2d(pixel_noise.normal(0, 0.1), pixel_noise.normal(0, 0.1));
+    return plant.s(q) + Eigen::Vector2d(pixel_noise.normal(0, pixel_sd), pixel_noise.normal(0, pixel_sd));
   };
   const double lambda = 5.0;  // 1/s
   Eigen::Vector2d q(0.3, 0.1);
@@ -94,6 +96,36 @@ TEST(SensorimotorRls, ClosedLoopWithExplorationConverges) {
   EXPECT_LT(r.error[200], 0.1);       // precise after about 200
   RecordProperty("error_10", std::to_string(r.error[10]));
   RecordProperty("error_200", std::to_string(r.error[200]));
+}
+
+// The paper's direction: J fitted on the encoders' Δq, C = J⁻¹. With the tracker's noise of a log-polar centroid
+// (1 px a coordinate) in Δs and exploration decaying to steps of a few pixels, J stays unbiased: Fig. 8's
+// "precise after about 200 steps".
+TEST(SensorimotorRls, FittedForwardCIsPreciseUnderTrackerNoise) {
+  const LoopResult r = learn_in_closed_loop(linear_plant(), 0.5, 200, {.fit = RlsOptions::Fit::forward}, 1.0);
+  EXPECT_LT(r.error[10], 0.3);
+  EXPECT_LT(r.error[200], 0.1);
+  RecordProperty("error_200", std::to_string(r.error[200]));
+}
+
+// The twin: C regressed directly on the noisy Δs (errors in variables) is shrunk towards 0 by the noise's share of
+// Δs, more as the exploration's steps shrink.
+TEST(SensorimotorRls, FittedInverseCIsShrunkByTrackerNoise) {
+  const LoopResult r = learn_in_closed_loop(linear_plant(), 0.5, 200, {.fit = RlsOptions::Fit::inverse}, 1.0);
+  EXPECT_FALSE(r.error[200] < 0.1);
+  RecordProperty("error_200", std::to_string(r.error[200]));
+}
+
+TEST(SensorimotorRls, TheForwardFitRoundTripsThroughJson) {
+  InverseJacobianRls a(2, 2, {.fit = RlsOptions::Fit::forward});
+  a.update(Eigen::Vector2d(30.0, -10.0), Eigen::Vector2d(0.1, 0.0));
+  a.update(Eigen::Vector2d(5.0, 20.0), Eigen::Vector2d(0.0, 0.1));
+  const InverseJacobianRls b = InverseJacobianRls::from_json(nlohmann::json::parse(a.to_json().dump()));
+  EXPECT_EQ(b.options().fit, RlsOptions::Fit::forward);
+  EXPECT_TRUE(b.J().isApprox(a.J()));
+  EXPECT_TRUE(b.C().isApprox(a.C()));
+  EXPECT_TRUE(b.C().isApprox(a.J().inverse(), 1e-9));  // C = J⁻¹ (eq. 8)
+  EXPECT_NEAR(b.J()(0, 0), 300.0, 0.1);                // Δs / Δq of the first pair (the prior's weight: 1e-4)
 }
 
 TEST(SensorimotorRls, WithoutExplorationTheEstimateNeverMoves) {
@@ -544,6 +576,70 @@ TEST(SensorimotorLatency, AFramesSaccadeStartsOnceItsLatencyHasPassed) {
 TEST(SensorimotorLatency, WithoutALatencyTheSaccadeStartsAtOnce) {
   const auto pan = pan_rates_after_a_jump(0.0);
   EXPECT_LT(pan[0], -1.0);
+}
+
+// A saccade executed as per-frame rates (the paper preset's, not ballistic) under a 20 ms latency, on an eye that
+// integrates the rate it is given: a frame's rate reaches it one latency after the frame and holds until the next
+// frame's arrives. The map and C are exact, so the goal is the target; returns how far the eye went past it (deg).
+double saccade_overshoot_deg(bool lead, double step_gain) {
+  constexpr double f = 220.0, latency = 0.02, target = 10.0 * std::numbers::pi / 180.0;
+  NeuralGas gas(2, 2, NeuralGasOptions{.units = 4, .local_linear = true});
+  InverseJacobianRls rls(2, 2);
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Vector2d s(std::cos(0.7 * k) * 60.0, std::sin(1.3 * k) * 60.0);
+    gas.train(s, -Eigen::Vector2d(std::atan(s.x() / f), std::atan(s.y() / f)));
+    rls.update(s, -s / f);
+  }
+  nlohmann::json j{{"controller", "sensorimotor"},
+                   {"eyes", {{{"pan", "pan"}, {"tilt", "tilt"}, {"jacobian", rls.to_json()}, {"map", gas.to_json()}}}}};
+  const auto file = test::scratch_dir("saccade_lead") / "learned.json";
+  std::ofstream(file) << j.dump();
+  SensorimotorOptions o;
+  o.learn_jacobian = o.learn_saccades = false;
+  o.map_min_samples = 1;
+  o.second_eye = false;
+  o.saccade_lead = lead;
+  o.saccade_step_gain = step_gain;
+  o.load = file.string();
+  o.latency = latency;
+  const SensorimotorController::Joints joints{
+      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
+  SensorimotorController c(o, joints, {0, 0}, {}, {});
+  std::filesystem::remove_all(file.parent_path());
+  // 1 ms steps: frames every 40, each frame's rate applied from 20 ms after it.
+  double q = 0.0, rate = 0.0, worst = 0.0, pending = 0.0, due = -1.0;
+  for (int ms = 0; ms <= 600; ++ms) {
+    const double t = 1e-3 * ms;
+    if (due >= 0.0 && t >= due - 1e-9) {
+      rate = pending;
+      due = -1.0;
+    }
+    if (ms % 40 == 0) {
+      Percept p;
+      p.t = t;
+      p.dt = 0.04;
+      p.cameras = {Intrinsics{.width = 256, .height = 256, .fx = f, .fy = f, .cx = 128.0, .cy = 128.0}};
+      p.targets = {Target{.valid = true, .pixel = {128.0 - f * std::tan(target - q), 128.0}}};
+      p.joints = {{"pan", q, rate}, {"tilt", 0.0, 0.0}};
+      for (const auto& cmd : c.update(p))
+        if (cmd.joint == "pan") pending = cmd.value;
+      due = t + latency;
+    }
+    q += 1e-3 * rate;
+    worst = std::max(worst, q - target);
+  }
+  return worst * 180.0 / std::numbers::pi;
+}
+
+TEST(SensorimotorSaccade, RatesCountedFromWhereTheEyeWillBeDoNotOvershoot) {
+  EXPECT_LT(saccade_overshoot_deg(true, 1.0), 0.2);
+}
+
+// The twin: each frame's rate counted from the encoders' reading, a latency before it acts, carries the eye past the
+// goal (the paper preset's execution before the lead, 0.8 of the motion left a frame, overshoots as well).
+TEST(SensorimotorSaccade, RatesCountedFromTheEncodersOvershootUnderTheLatency) {
+  EXPECT_GT(saccade_overshoot_deg(false, 1.0), 2.0);
+  EXPECT_GT(saccade_overshoot_deg(false, 0.8), 1.0);
 }
 
 }  // namespace

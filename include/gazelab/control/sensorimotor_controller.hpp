@@ -92,11 +92,11 @@ struct SensorimotorOptions {
   bool neck_predicted = false;
   // Eq. 12: the neck's own inverse model, Δq1 = f(pred q4, pred q5), a neural gas from the eyes' predicted pans to
   // the neck pan's whole motion, trained on each gaze shift once the eyes are centred in their orbits (the mean
-  // pan within neck_centred_deg) and fired, once it holds neck_map_min_samples pairs, at each dominant saccade.
+  // pan within neck_centred_deg; the pair's motion adds that mean pan, what eq. 11 has left to turn) and fired, once it holds neck_map_min_samples pairs, at each dominant saccade.
   bool neck_map = false;
   bool learn_neck_map = true;
   int neck_map_min_samples = 20;
-  double neck_centred = 0.5 * 3.141592653589793 / 180.0;  // rad
+  double neck_centred = 1.0 * 3.141592653589793 / 180.0;  // rad
   int neck_max_trial_steps = 75;
   NeuralGasOptions neck_map_options{.units = 12, .anneal_samples = 200};
 
@@ -107,6 +107,7 @@ struct SensorimotorOptions {
 
   bool second_eye = true;  // drive a second camera's pan as well (its own C and map); else only the dominant eye
   std::string load;        // a learned.json to start from (empty: learn from nothing)
+  bool load_neck_map = true;  // false: load the eyes' learned state only, and the neck's map starts empty
 };
 
 class SensorimotorController : public GazeController {
@@ -145,8 +146,12 @@ class SensorimotorController : public GazeController {
     bool in_trial = false;
     int trial_steps = 0;
     Eigen::Vector2d s0 = Eigen::Vector2d::Zero(), q0 = Eigen::Vector2d::Zero();
+    Eigen::Vector2d neck0 = Eigen::Vector2d::Zero();  // the neck's (pan, tilt) at the onset
     int saccade_left = 0;  // frames of saccade still to command
     bool landing = false;  // the saccade's last frame was commanded: the next frame shows where it landed
+    // The saccade's goal for the gaze: the eye's (pan, tilt) plus the neck's. The eye's goal in the head is this less
+    // the neck's pose at each moment, so a neck that turns during the saccade does not carry the gaze past its goal
+    // (without a neck, the eye's own goal).
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();
     Eigen::Vector2d rate = Eigen::Vector2d::Zero();  // rad/s for (pan, tilt), this frame
     std::optional<Eigen::Vector2d> last_direction;   // q + C s at the previous frame (pursuit)
@@ -215,6 +220,7 @@ class SensorimotorController : public GazeController {
   NeuralGas neck_gas_{2, 1};
   NeckTrial neck_trial_;
   bool neck_active_ = false;  // the third phase has begun
+  Eigen::Vector2d neck_q_ = Eigen::Vector2d::Zero();  // the neck's (pan, tilt) this frame (zero without one)
   double neck_onset_ = 0.0;
   Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
   DelayLine<Decision> on_the_way_;                 // decisions sent, each due when it arrives
