@@ -101,10 +101,10 @@ void SensorimotorController::run_eye(Eye& eye, const Percept& p, const Eigen::Ve
     ++eye.trial_steps;
     if (s.norm() < o_.foveated_px) {
       // The whole joint motion (the gaze's: the eye's in the head plus the neck's, which is the eye's alone while
-      // the neck is still, and what the eye would have had to turn had the neck not moved), plus (past the paper, map_residual) the few pixels still left, through C.
-      const Eigen::Vector2d dq =
-          q - eye.q0 + (neck_q_ - eye.neck0) -
-          (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
+      // the neck is still, and what the eye would have had to turn had the neck not moved), plus (past the paper,
+      // map_residual) the few pixels still left, through C.
+      const Eigen::Vector2d dq = q - eye.q0 + (neck_q_ - eye.neck0) -
+                                 (o_.map_residual ? Eigen::Vector2d(eye.rls.C() * s) : Eigen::Vector2d::Zero());
       if (o_.learn_saccades) eye.map.train(eye.s0, dq);
       eye.foveate_steps = eye.trial_steps;
       eye.in_trial = false;
@@ -455,14 +455,19 @@ std::vector<double> SensorimotorController::diagnostics() const {
   const Eye& e = eyes_.front();
   const Vor* vor = vor_.empty() ? nullptr : &vor_.at(joints_.pan);
   const std::vector<double> first = eye(e);
-  std::vector<double> out{sigma_, first[0], first[1], first[2], first[3], first[4], vor ? vor->weight() : std::nan(""),
+  std::vector<double> out{sigma_,
+                          first[0],
+                          first[1],
+                          first[2],
+                          first[3],
+                          first[4],
+                          vor ? vor->weight() : std::nan(""),
                           vor ? vor->gain() : std::nan("")};
   if (eyes_.size() > 1) {
     const std::vector<double> second = eye(eyes_[1]);
     out.insert(out.end(), second.begin(), second.end());
   }
-  if (o_.neck)
-    out.insert(out.end(), {neck_active_ ? 1.0 : 0.0, static_cast<double>(neck_gas_.samples()), neck_onset_});
+  if (o_.neck) out.insert(out.end(), {neck_active_ ? 1.0 : 0.0, static_cast<double>(neck_gas_.samples()), neck_onset_});
   return out;
 }
 

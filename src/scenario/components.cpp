@@ -865,9 +865,10 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
       .flag("neck_predicted", [](auto& c) -> bool& { return c.o.neck_predicted; })
       .doc("", "eq. 13: during a saccade eqs. 11 and 14 read the eyes' predicted positions (q + the map's Δq)")
       .flag("neck_map", [](auto& c) -> bool& { return c.o.neck_map; })
-      .doc("",
-           "eq. 12: the neck's own inverse model Δq1 = f(pred q4, pred q5), a neural gas fired at each dominant saccade "
-           "once it holds neck_map_min_samples pairs")
+      .doc(
+          "",
+          "eq. 12: the neck's own inverse model Δq1 = f(pred q4, pred q5), a neural gas fired at each dominant saccade "
+          "once it holds neck_map_min_samples pairs")
       .flag("learn_neck_map", [](auto& c) -> bool& { return c.o.learn_neck_map; })
       .doc("", "train the neck's map on each gaze shift: the eyes' predicted pans, the neck pan's motion until centred")
       .number(

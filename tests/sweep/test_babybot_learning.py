@@ -6,11 +6,12 @@ shipped suite runs them as shipped; here the same `gazelab test` runs each with 
 and fails on exactly those bounds."""
 
 import os
-import re
 import shutil
 import subprocess
 import tempfile
 import unittest
+
+import suite_table
 
 BINARY = os.environ["GAZELAB_BINARY"]
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -23,16 +24,6 @@ BEST_LANDING = [
 NECK = [("neck_learned.map.centring_time_s.median", "< 0.4")]
 
 
-def verdicts(stdout, scenario):
-    """(figure, bound) -> verdict, from `gazelab test`'s table."""
-    out = {}
-    for line in stdout.splitlines():
-        m = re.match(re.escape(scenario) + r"\s+(\S+)\s+(.+?)\s+(\S+)\s+(pass|FAIL)$", line.strip())
-        if m:
-            out[(m.group(1), m.group(2))] = m.group(4)
-    return out
-
-
 class BabybotLearning(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.mkdtemp(prefix="gazelab-babybot-")
@@ -41,12 +32,14 @@ class BabybotLearning(unittest.TestCase):
         shutil.rmtree(self.tmp)
 
     def run_test(self, name, *sets):
-        args = [BINARY, "test", os.path.join(SCENARIOS, name + ".yaml"), "--out", os.path.join(self.tmp, "runs")]
+        out = tempfile.mkdtemp(dir=self.tmp)
+        args = [BINARY, "test", os.path.join(SCENARIOS, name + ".yaml"), "--out", os.path.join(out, "runs")]
         for s in sets:
             args += ["--set", s]
         p = subprocess.run(args, capture_output=True, text=True)
-        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)  # the twin fails its expectations
-        return verdicts(p.stdout, name), p.stdout
+        # A twin fails its expectations; so does the neck's phase alone (C is not learned in it, by design).
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        return suite_table.verdicts(p.stdout, name), p.stdout
 
     def test_twin_paper_maps_that_do_not_learn_do_not_land_closer(self):
         v, out = self.run_test("babybot_saccades", "controller.learn_saccades=false")

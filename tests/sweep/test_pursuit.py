@@ -5,11 +5,12 @@ eye loop's gain at a quarter of Table 2's. uc9_pendulum_best's predictive pursui
 0.9-1.1, phase within 10 deg, RMS retinal error at most 3 deg) and fails all three with it switched off."""
 
 import os
-import re
 import shutil
 import subprocess
 import tempfile
 import unittest
+
+import suite_table
 
 BINARY = os.environ["GAZELAB_BINARY"]
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -25,13 +26,7 @@ PURSUIT_BEST = (
 
 
 def verdicts(stdout, scenario="uc9_pendulum"):
-    """(figure, bound) -> verdict, from `gazelab test`'s table."""
-    out = {}
-    for line in stdout.splitlines():
-        m = re.match(re.escape(scenario) + r"\s+(\S+)\s+(.+?)\s+(\S+)\s+(pass|FAIL)$", line.strip())
-        if m:
-            out[(m.group(1), m.group(2))] = m.group(4)
-    return out
+    return suite_table.verdicts(stdout, scenario)
 
 
 class Pursuit(unittest.TestCase):

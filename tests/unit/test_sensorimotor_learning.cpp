@@ -521,6 +521,26 @@ TEST(SensorimotorVor, ALearningVorGoesOnFromTheGainItSaved) { EXPECT_DOUBLE_EQ(r
 
 TEST(SensorimotorVor, ASetGainIsKeptWhateverWasSaved) { EXPECT_DOUBLE_EQ(reloaded_vor_gain(false), 0.2); }
 
+// A one-eye controller (joints pan and tilt) that starts from this map and C and learns nothing more; its map fires
+// from the first pair.
+std::unique_ptr<SensorimotorController> learned_eye(const NeuralGas& gas, const InverseJacobianRls& rls,
+                                                    SensorimotorOptions o) {
+  nlohmann::json j{{"controller", "sensorimotor"},
+                   {"eyes", {{{"pan", "pan"}, {"tilt", "tilt"}, {"jacobian", rls.to_json()}, {"map", gas.to_json()}}}}};
+  const auto file = test::scratch_dir("learned_eye") / "learned.json";
+  std::ofstream(file) << j.dump();
+  o.learn_jacobian = o.learn_saccades = false;
+  o.map_min_samples = 1;
+  o.second_eye = false;
+  o.load = file.string();
+  const SensorimotorController::Joints joints{
+      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
+  auto c = std::make_unique<SensorimotorController>(
+      o, joints, std::array<size_t, 2>{0, 0}, std::map<JointName, Eigen::Vector3d>{}, std::map<JointName, double>{});
+  std::filesystem::remove_all(file.parent_path());
+  return c;
+}
+
 // A frame's decision reaches the joints one latency after the frame, and the gyro's renewals between frames act on
 // the decision that has arrived: a saccade decided at a frame does not start before its latency has passed. The
 // twin, the same controller without a latency, starts the saccade at the next gyro sample.
@@ -534,22 +554,11 @@ std::vector<double> pan_rates_after_a_jump(double latency) {
     gas.train(s, -0.004 * s);
     rls.update(s, -0.004 * s);
   }
-  nlohmann::json j{{"controller", "sensorimotor"},
-                   {"eyes", {{{"pan", "pan"}, {"tilt", "tilt"}, {"jacobian", rls.to_json()}, {"map", gas.to_json()}}}}};
-  const auto file = test::scratch_dir("decision_latency") / "learned.json";
-  std::ofstream(file) << j.dump();
   SensorimotorOptions o;
-  o.learn_jacobian = false;
-  o.learn_saccades = false;
   o.ballistic_saccades = true;
-  o.map_min_samples = 1;
-  o.second_eye = false;
-  o.load = file.string();
   o.latency = latency;
-  const SensorimotorController::Joints joints{
-      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
-  SensorimotorController c(o, joints, {0, 0}, {}, {});
-  std::filesystem::remove_all(file.parent_path());
+  const auto controller = learned_eye(gas, rls, o);
+  SensorimotorController& c = *controller;
   const std::vector<JointState> still{{"pan", 0.0, 0.0}, {"tilt", 0.0, 0.0}};
   Percept p;
   p.t = 0.0;
@@ -590,22 +599,11 @@ double saccade_overshoot_deg(bool lead, double step_gain) {
     gas.train(s, -Eigen::Vector2d(std::atan(s.x() / f), std::atan(s.y() / f)));
     rls.update(s, -s / f);
   }
-  nlohmann::json j{{"controller", "sensorimotor"},
-                   {"eyes", {{{"pan", "pan"}, {"tilt", "tilt"}, {"jacobian", rls.to_json()}, {"map", gas.to_json()}}}}};
-  const auto file = test::scratch_dir("saccade_lead") / "learned.json";
-  std::ofstream(file) << j.dump();
   SensorimotorOptions o;
-  o.learn_jacobian = o.learn_saccades = false;
-  o.map_min_samples = 1;
-  o.second_eye = false;
   o.saccade_lead = lead;
   o.saccade_step_gain = step_gain;
-  o.load = file.string();
   o.latency = latency;
-  const SensorimotorController::Joints joints{
-      .pan = "pan", .tilt = "tilt", .second_pan = "", .neck_pan = "", .neck_tilt = ""};
-  SensorimotorController c(o, joints, {0, 0}, {}, {});
-  std::filesystem::remove_all(file.parent_path());
+  const auto c = learned_eye(gas, rls, o);
   // 1 ms steps: frames every 40, each frame's rate applied from 20 ms after it.
   double q = 0.0, rate = 0.0, worst = 0.0, pending = 0.0, due = -1.0;
   for (int ms = 0; ms <= 600; ++ms) {
@@ -621,7 +619,7 @@ double saccade_overshoot_deg(bool lead, double step_gain) {
       p.cameras = {Intrinsics{.width = 256, .height = 256, .fx = f, .fy = f, .cx = 128.0, .cy = 128.0}};
       p.targets = {Target{.valid = true, .pixel = {128.0 - f * std::tan(target - q), 128.0}}};
       p.joints = {{"pan", q, rate}, {"tilt", 0.0, 0.0}};
-      for (const auto& cmd : c.update(p))
+      for (const auto& cmd : c->update(p))
         if (cmd.joint == "pan") pending = cmd.value;
       due = t + latency;
     }

@@ -92,7 +92,8 @@ struct SensorimotorOptions {
   bool neck_predicted = false;
   // Eq. 12: the neck's own inverse model, Δq1 = f(pred q4, pred q5), a neural gas from the eyes' predicted pans to
   // the neck pan's whole motion, trained on each gaze shift once the eyes are centred in their orbits (the mean
-  // pan within neck_centred_deg; the pair's motion adds that mean pan, what eq. 11 has left to turn) and fired, once it holds neck_map_min_samples pairs, at each dominant saccade.
+  // pan within neck_centred_deg; the pair's motion adds that mean pan, what eq. 11 has left to turn) and fired, once it
+  // holds neck_map_min_samples pairs, at each dominant saccade.
   bool neck_map = false;
   bool learn_neck_map = true;
   int neck_map_min_samples = 20;
@@ -105,17 +106,17 @@ struct SensorimotorOptions {
   double vor_from = 0.0;  // s: the VOR acts from then on (a run can show the eyes without it first)
   VorOptions vor_options;
 
-  bool second_eye = true;  // drive a second camera's pan as well (its own C and map); else only the dominant eye
-  std::string load;        // a learned.json to start from (empty: learn from nothing)
+  bool second_eye = true;     // drive a second camera's pan as well (its own C and map); else only the dominant eye
+  std::string load;           // a learned.json to start from (empty: learn from nothing)
   bool load_neck_map = true;  // false: load the eyes' learned state only, and the neck's map starts empty
 };
 
 class SensorimotorController : public GazeController {
  public:
   struct Joints {
-    JointName pan, tilt;            // the dominant camera's
-    JointName second_pan;           // empty: none
-    JointName neck_pan, neck_tilt;  // empty: none
+    JointName pan, tilt;                  // the dominant camera's
+    JointName second_pan;                 // empty: none
+    JointName neck_pan, neck_tilt;        // empty: none
     std::string second_prefix = "right";  // the second camera's log prefix, for its diagnostics' names
   };
   // cameras: the dominant's and (when second_pan) the second camera's index; gyro_axes: each joint's axis in the
@@ -147,7 +148,7 @@ class SensorimotorController : public GazeController {
     int trial_steps = 0;
     Eigen::Vector2d s0 = Eigen::Vector2d::Zero(), q0 = Eigen::Vector2d::Zero();
     Eigen::Vector2d neck0 = Eigen::Vector2d::Zero();  // the neck's (pan, tilt) at the onset
-    int saccade_left = 0;  // frames of saccade still to command
+    int saccade_left = 0;                             // frames of saccade still to command
     bool landing = false;  // the saccade's last frame was commanded: the next frame shows where it landed
     // The saccade's goal for the gaze: the eye's (pan, tilt) plus the neck's. The eye's goal in the head is this less
     // the neck's pose at each moment, so a neck that turns during the saccade does not carry the gaze past its goal
@@ -199,8 +200,8 @@ class SensorimotorController : public GazeController {
   struct Rates {
     double pan = 0.0, tilt = 0.0, second = 0.0;  // the dominant eye's pan, the common tilt, the second eye's pan
   };
-  Rates combined(const Decision& d) const;   // its eye rates as the joints get them
-  void combine(const Decision& d);           // its rates into the joints' rates
+  Rates combined(const Decision& d) const;          // its eye rates as the joints get them
+  void combine(const Decision& d);                  // its rates into the joints' rates
   Eigen::Vector2d in_flight(const Eye& eye) const;  // the (pan, tilt) rates reaching this eye's joints now
   void load(const std::string& file);
 
@@ -219,7 +220,7 @@ class SensorimotorController : public GazeController {
   void run_neck(const Percept& p, const std::vector<Eigen::Vector2d>& predicted);
   NeuralGas neck_gas_{2, 1};
   NeckTrial neck_trial_;
-  bool neck_active_ = false;  // the third phase has begun
+  bool neck_active_ = false;                          // the third phase has begun
   Eigen::Vector2d neck_q_ = Eigen::Vector2d::Zero();  // the neck's (pan, tilt) this frame (zero without one)
   double neck_onset_ = 0.0;
   Eigen::Vector3d eta_ = Eigen::Vector3d::Zero();  // this frame's exploration
