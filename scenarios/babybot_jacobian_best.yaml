@@ -7,7 +7,7 @@ head: babybot
 duration: 10.0
 latency: 0.02
 stimulus: {type: toy, motion: jumps, field_deg: 10, interval: 1000, approach_time: 1.0, distance: 0.8}
-tracker: {type: colour, logpolar: false, width: 128}
+tracker: {type: colour, preset: best, logpolar: false, width: 128}
 controller_start: 1.5
 controller: {type: sensorimotor, preset: best, saccades: false, second_eye: false}
 expect:

@@ -7,7 +7,7 @@ head: babybot
 duration: 340.0
 latency: 0.02
 stimulus: {type: toy, motion: jumps, field_deg: 15, interval: 1.5, approach_time: 1.0, first_hold: 14, distance: 0.8}
-tracker: {type: colour, eyes: both, lost_frames: 0}
+tracker: {type: colour, preset: best, eyes: both, lost_frames: 0}
 controller_start: 1.0
 controller: {type: sensorimotor, preset: best}
 record: {video: false}

@@ -8,7 +8,7 @@ head: babybot
 duration: 30.0
 latency: 0.02
 stimulus: {type: toy, motion: wander, field_deg: 20, speed_deg_s: 10, distance: 0.8, depth_range: 0.2, approach_time: 1.0}
-tracker: {type: colour, eyes: both, lost_frames: 0}
+tracker: {type: colour, preset: best, eyes: both, lost_frames: 0}
 controller_start: 1.0
 controller: {type: sensorimotor, preset: best, learn_jacobian: false, learn_saccades: false, neck: true, vor: true,
              neck_predicted: true, neck_map: true, learn_neck_map: false,

@@ -10,7 +10,7 @@ duration: 38.0
 latency: 0.02
 stimulus: {type: toy, motion: jumps, field_deg: 10, interval: 1000, approach_time: 1.0, distance: 0.8}
 controller_start: 1.5
-tracker: {type: colour}
+tracker: {type: colour, preset: best}
 controller: {type: sensorimotor, preset: best, pursuit: 0, gain: 4, saccades: false, second_eye: true, exploration: {half_life: 50},
              vor: true, vor_from: 22}
 disturbance:

@@ -76,8 +76,22 @@ auto odd_blur_writer(int DemocraticOptions::*size) {
 // The colour tracker's options and on which cameras it runs (a second camera's takes the dominant one's object model
 // once that one tracks).
 struct ColourChoice {
-  ColourTrackerOptions c;
+  ColourTrackerOptions c = preset("paper");
   bool both_eyes = false;
+  std::string preset_name = "paper";
+
+  // paper: the start condition as the paper states it (the histograms differ enough), our thresholds where it gives
+  // none. best: two start rules the paper lacks, each an option.
+  static ColourTrackerOptions preset(const std::string& name) {
+    ColourTrackerOptions c;
+    c.min_still_frames = 0;
+    c.min_contrast = 0.0;
+    if (name == "best") {
+      c.min_still_frames = 10;  // the background has seen what the object uncovers before tracking starts
+      c.min_contrast = 3.0;     // the object's colours 3 times more frequent among moving pixels than in the background
+    }
+    return c;
+  }
 };
 
 // The nose tracker's options and the preset they started from (keys after `preset` adjust it).
@@ -363,6 +377,19 @@ TrackerRegistry build_trackers() {
   r.add<ColourChoice>(
       "colour", "Babybot's colour segmentation: HS histograms on log-polar images, bootstrapped by motion", {},
       Schema<ColourChoice>()
+          .custom(
+              "preset",
+              [](const ReadContext& c, const YAML::Node& n, const std::string& k, ColourChoice& o) {
+                o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
+                if (o.preset_name != "paper" && o.preset_name != "best")
+                  c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
+                o.c = ColourChoice::preset(o.preset_name);
+              },
+              [](YAML::Emitter& out, const ColourChoice& o) { out << o.preset_name; })
+          .type("paper | best")
+          .doc("",
+               "the starting values: the paper's start condition, or best's two start rules the paper lacks "
+               "(min_still_frames 10, min_contrast 3); the keys after it adjust them")
           .choice(
               "eyes", [](auto& o) -> bool& { return o.both_eyes; },
               std::vector<std::pair<std::string, bool>>{{"dominant", false}, {"both", true}})
@@ -445,7 +472,12 @@ TrackerRegistry build_trackers() {
           .doc("", "fewer segmented working pixels than this: no target this frame")
           .number(
               "lost_frames", [](auto& o) -> int& { return o.c.lost_frames; }, 0.0, 1e6)
-          .doc("", "this many frames in a row without a target: forget the object and bootstrap again; 0: never"),
+          .doc("", "this many frames in a row without a target: forget the object and bootstrap again; 0: never")
+          .number(
+              "uninteresting_frames", [](auto& o) -> int& { return o.c.uninteresting_frames; }, 0.0, 1e6)
+          .doc("",
+               "a model forgotten after lost_frames misses is \"temporarily labeled as uninteresting\" (the paper) for "
+               "this many frames: the next bootstrap leaves its colours' moving pixels out; 0: off"),
       [](const ColourChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
         ColourTrackerOptions c = o.c;
         // On a log-polar camera the tracker sees what its sensor gives: the camera's rings and sectors.
@@ -1061,7 +1093,10 @@ ControllerRegistry build_controllers() {
         std::array<size_t, 2> cameras{ctx.head.dominant_index(), ctx.head.dominant_index()};
         if (!j.second_pan.empty())
           for (size_t c = 0; c < ctx.head.cameras.size(); ++c)
-            if (ctx.head.cameras[c].name == ctx.head.joint(j.second_pan)->camera) cameras[1] = c;
+            if (ctx.head.cameras[c].name == ctx.head.joint(j.second_pan)->camera) {
+              cameras[1] = c;
+              j.second_prefix = ctx.head.cameras[c].log_prefix;
+            }
         std::map<JointName, Eigen::Vector3d> axes;
         if (const SensorSpec* gyro = ctx.head.sensor("gyro"))
           for (const auto& [joint, a] : gyro->joint_axes) axes[joint] = {a[0], a[1], a[2]};

@@ -149,9 +149,21 @@ void ColourTracker::bootstrap() {
     float* mv = moving_.ptr<float>(0);
     const uchar* g = grey_.ptr<uchar>(0);
     const uchar* g0 = previous_grey_.ptr<uchar>(0);
+    // An object set aside (a guess that failed) is left out of what moves for a while: its colours' pixels and
+    // what they uncover around them (two working pixels), so the guess looks elsewhere.
+    const uchar* aside = nullptr;
+    if (uninteresting_left_ > 0 && !uninteresting_.empty()) {
+      aside_.create(working_.size(), CV_8U);
+      uchar* a = aside_.ptr<uchar>(0);
+      const uchar* colours = uninteresting_.ptr<uchar>(0);
+      for (int i = 0; i < n; ++i) a[i] = bins_[i] >= 0 && colours[bins_[i]] ? 255 : 0;
+      cv::dilate(aside_, aside_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+      aside = a;
+    }
     for (int i = 0; i < n; ++i) {
       if (bins_[i] < 0) continue;
       if (std::abs(int(g[i]) - int(g0[i])) > options_.motion_threshold) {
+        if (aside && aside[i]) continue;
         mv[bins_[i]] += 1.0f;
         ++moving_seen_;
       } else {
@@ -229,6 +241,7 @@ int ColourTracker::segment() {
 Target ColourTracker::track(const Frame& frame) {
   prepare(frame.image);
   bin_pixels();
+  if (uninteresting_left_ > 0) --uninteresting_left_;
   if (state_ == bootstrapping && head_still_) bootstrap();
   Target target;
   pixels_ = 0;
@@ -253,6 +266,9 @@ Target ColourTracker::track(const Frame& frame) {
       target.confidence = value / area;
       missed_ = 0;
     } else if (options_.lost_frames > 0 && ++missed_ >= options_.lost_frames) {
+      // The guess failed: its colours are uninteresting for a while.
+      region_.copyTo(uninteresting_);
+      uninteresting_left_ = options_.uninteresting_frames;
       reset_object();
     }
   } else {

@@ -271,6 +271,44 @@ TEST(ColourTracker, ForgetsALostObjectAndBootstrapsAgain) {
   EXPECT_EQ(tracker.diagnostics()[2], 0.0);
 }
 
+// "Temporarily labeled as uninteresting": a large green disk near the centre that moves fast and blinks (there for 48
+// frames, gone for 12) and a smaller orange disk that keeps moving. The first guess is the green one, the larger share
+// of what moves; each time it vanishes the guess fails, and it is back before the next bootstrap has decided.
+// Returns the share of frames 150-400 on which the tracker follows the orange disk. (Under the options' default start
+// rules, best's: with the paper preset's none, the bootstrap after a reset starts on the background uncovered around
+// the disks, aside or not.)
+double share_on_the_steady_disk(int uninteresting_frames) {
+  Scene scene(blob_background(kCoolColours, 3));
+  scene.radius = 14.0;
+  scene.path = [](int k) { return Eigen::Vector2d(kCentre + 50.0 * std::sin(2.0 * kPi * k / 50.0), kCentre + 45.0); };
+  ColourTrackerOptions o;
+  o.lost_frames = 10;
+  o.uninteresting_frames = uninteresting_frames;
+  ColourTracker tracker(o);
+  int on = 0, frames = 0;
+  for (int k = 0; k < 400; ++k) {
+    Frame f = scene.render(k);
+    if (k % 60 < 48) {
+      const cv::Point c(cvRound(kCentre + 40.0 * std::cos(2.0 * kPi * k / 20.0)), cvRound(kCentre - 15.0));
+      cv::circle(f.image, c, 26, bgr({40, 200, 60}), cv::FILLED, cv::LINE_AA);
+    }
+    const Target t = tracker.track(f);
+    if (k < 150) continue;
+    ++frames;
+    on += t.valid && (t.pixel - f.truth->pixel).norm() <= 4.0;
+  }
+  return static_cast<double>(on) / frames;
+}
+
+TEST(ColourTracker, AGuessThatFailsIsSetAsideAndTheBootstrapLooksElsewhere) {
+  EXPECT_GE(share_on_the_steady_disk(ColourTrackerOptions{}.uninteresting_frames), 0.8);
+}
+
+TEST(ColourTracker, WithoutSettingAFailedGuessAsideItIsGuessedAgain) {
+  // The twin: every bootstrap after a failure takes the blinking disk again.
+  EXPECT_LT(share_on_the_steady_disk(0), 0.8);
+}
+
 TEST(ColourTracker, CartesianModeTracksToo) {
   Scene scene(blob_background(kCoolColours, 1));
   ColourTrackerOptions o;

@@ -114,10 +114,10 @@ struct SensorimotorOptions {
 class SensorimotorController : public GazeController {
  public:
   struct Joints {
-    JointName pan, tilt;                  // the dominant camera's
-    JointName second_pan;                 // empty: none
-    JointName neck_pan, neck_tilt;        // empty: none
-    std::string second_prefix = "right";  // the second camera's log prefix, for its diagnostics' names
+    JointName pan, tilt;                   // the dominant camera's
+    JointName second_pan;                  // empty: none
+    JointName neck_pan, neck_tilt;         // empty: none
+    std::string second_prefix = "second";  // the second camera's log prefix (head.yaml's), for its diagnostics
   };
   // cameras: the dominant's and (when second_pan) the second camera's index; gyro_axes: each joint's axis in the
   // gyro's frame (head.yaml's sensors), for the VOR.

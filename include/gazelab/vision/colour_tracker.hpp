@@ -54,8 +54,9 @@ struct ColourTrackerOptions {
   // background histogram reaches this (the paper: "differ enough", citing [3]; no threshold given)...
   double start_distance = 0.5;
   // ... and the head has been still for at least this many frames, so that the background histogram has seen what
-  // the object uncovers (not given; 10 frames = 0.4 s at 25 Hz: deciding on the first differences takes the uncovered
-  // background, absent from the first frame's histogram, for the object)...
+  // the object uncovers (not in the paper; 10 frames = 0.4 s at 25 Hz: deciding on the first differences takes the
+  // uncovered background, absent from the first frame's histogram, for the object; a scenario's `preset: paper`
+  // sets it and min_contrast to 0)...
   int min_still_frames = 10;
   // ... and at least this many moving pixels with a defined hue have entered the object histogram (not given).
   int min_moving_pixels = 40;
@@ -72,6 +73,11 @@ struct ColourTrackerOptions {
   // This many consecutive frames without a target while tracking: forget the object and bootstrap again (not given;
   // 25 frames = 1 s at the paper's 25 Hz). 0: never.
   int lost_frames = 25;
+  // The paper: "if the color is guessed well, the color segmentation will succeed; otherwise the object will be
+  // temporarily labeled as uninteresting". A model forgotten after lost_frames misses is set aside for this many
+  // frames: the bootstrap that follows leaves the moving pixels of its colours out, and so looks elsewhere (the
+  // duration is not given; 50 frames = 2 s at 25 Hz). 0: the next bootstrap may guess the same colours again.
+  int uninteresting_frames = 50;
 };
 
 class ColourTracker : public Tracker {
@@ -136,7 +142,10 @@ class ColourTracker : public Tracker {
   State state_ = bootstrapping;
   double distance_ = 0.0;
   int moving_seen_ = 0;
-  int still_frames_ = 0;  // consecutive still frames while bootstrapping
+  int still_frames_ = 0;        // consecutive still frames while bootstrapping
+  cv::Mat uninteresting_;       // CV_8U hue_bins x sat_bins: the colours of the last model that failed
+  int uninteresting_left_ = 0;  // frames it stays set aside
+  cv::Mat aside_;               // CV_8U working image: where the set-aside object's pixels lie, dilated
   int pixels_ = 0;
   int missed_ = 0;
 };
