@@ -19,8 +19,8 @@ add_library(gazelab_sim
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
 add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp
-  vision/opencv_tracker.cpp vision/logpolar.cpp vision/colour_tracker.cpp vision/nose_tracker.cpp vision/stereo.cpp)
-target_link_libraries(gazelab_vision PUBLIC gazelab_core opencv_objdetect PRIVATE opencv_imgproc opencv_video
+  vision/opencv_tracker.cpp vision/logpolar.cpp vision/colour_tracker.cpp vision/nose_tracker.cpp vision/blazeface.cpp vision/stereo.cpp)
+target_link_libraries(gazelab_vision PUBLIC gazelab_core opencv_objdetect opencv_dnn PRIVATE opencv_imgproc opencv_video
   opencv_tracking)
 
 add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp

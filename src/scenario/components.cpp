@@ -152,6 +152,26 @@ Schema<NoseChoice> nose_schema() {
       .doc("",
            "in a run of misses the whole image is searched on every (this + 1)-th frame, the last head's window "
            "between; 0: after a miss, the whole image (the paper)")
+      .choice(
+          "detector", [](auto& o) -> NO::Detector& { return o.o.detector; },
+          std::vector<std::pair<std::string, NO::Detector>>{{"haar", NO::Detector::haar},
+                                                            {"blazeface", NO::Detector::blazeface}})
+      .doc("",
+           "the head detector in a search window: haar (the paper's cascades) or blazeface (MediaPipe's BlazeFace on a "
+           "square crop around the last head; the cascades still search the whole image and where it finds no face)")
+      .text("blazeface_model", [](auto& o) -> std::string& { return o.o.blazeface_model; })
+      .doc("",
+           "BlazeFace's 128x128 ONNX model (scripts/setup.sh fetches it); empty: models/blazeface/ in the data folder")
+      .number(
+          "blazeface_score", [](auto& o) -> double& { return o.o.blazeface_score; }, 0.0, 1.0)
+      .doc("", "the least BlazeFace score taken as a head")
+      .number(
+          "blazeface_crop", [](auto& o) -> double& { return o.o.blazeface_crop; }, 1.0, 10.0)
+      .doc("", "BlazeFace's square crop: this many times the last head box's larger side, centred on it")
+      .flag("region_on_keypoint", [](auto& o) -> bool& { return o.o.region_on_keypoint; })
+      .doc("",
+           "on a BlazeFace head, the nose region is centred on its nose keypoint (false: on the head box's centre); "
+           "without a nose stage the tip is that point")
       .number(
           "nose_region", [](auto& o) -> double& { return o.o.nose_region; }, 0.0, 1.0, true)
       .doc("", "share of the head box's width and height, centred, searched for the nose (the paper's 33%)")
@@ -501,7 +521,11 @@ TrackerRegistry build_trackers() {
                     "the PTZ paper's face and nose pipeline: Viola-Jones heads in a search window, L*a*b* "
                     "segmentation and k-means in the head's centre, the nose tip",
                     {}, nose_schema(), [](const NoseChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
-                      return std::make_unique<NoseTracker>(o.o, ctx.seed + ctx.camera);
+                      NoseTrackerOptions options = o.o;
+                      if (options.blazeface_model.empty())
+                        options.blazeface_model =
+                            (data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx").string();
+                      return std::make_unique<NoseTracker>(options, ctx.seed + ctx.camera);
                     });
   // One per camera: the stereo rig triangulates the nose from both images.
   r.at("nose").traits.every_camera = [](const std::any&) { return true; };

@@ -133,22 +133,39 @@ void save_nose(const NoseTracker& nt, const Frame& frame, const fs::path& folder
   write_text(folder / "info.json", info.dump(1) + "\n");
 }
 
-// Wall time per stage of the loop, so a slow run says where its time went.
+// Wall time per stage of the loop, so a slow run says where its time went: each stage's total, and its 95th
+// percentile over the frames (a real rig keeps its frame rate only if its slow frames fit too).
 class StageClock {
  public:
   void start() { last_ = std::chrono::steady_clock::now(); }
   void lap(const char* stage) {
     const auto now = std::chrono::steady_clock::now();
     auto it = std::find_if(totals_.begin(), totals_.end(), [&](const auto& e) { return e.first == stage; });
-    if (it == totals_.end()) it = totals_.insert(totals_.end(), {stage, 0.0});
-    it->second += std::chrono::duration<double>(now - last_).count();
+    if (it == totals_.end()) {
+      it = totals_.insert(totals_.end(), {stage, 0.0});
+      laps_.emplace_back();
+    }
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    it->second += seconds;
+    laps_[it - totals_.begin()].push_back(static_cast<float>(seconds));
     last_ = now;
   }
   const std::vector<std::pair<std::string, double>>& totals() const { return totals_; }
+  std::vector<std::pair<std::string, double>> p95() const {
+    std::vector<std::pair<std::string, double>> out;
+    for (size_t i = 0; i < totals_.size(); ++i) {
+      std::vector<float> v = laps_[i];
+      const auto k = v.begin() + static_cast<long>(0.95 * double(v.size() - 1));
+      std::nth_element(v.begin(), k, v.end());
+      out.emplace_back(totals_[i].first, *k);
+    }
+    return out;
+  }
 
  private:
   std::chrono::steady_clock::time_point last_;
   std::vector<std::pair<std::string, double>> totals_;
+  std::vector<std::vector<float>> laps_;  // each stage's laps, in totals_' order
 };
 
 // What the loop sees in one frame: a tracker for the dominant camera, one for every other camera in the
@@ -765,6 +782,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
   summary.real_time_factor = summary.wall_seconds > 0 ? summary.sim_seconds / summary.wall_seconds : 0.0;
   summary.renderer = sim ? sim->cameras->context_description() : rig.cameras.type + ": " + rig.cameras.sources[0];
   summary.stage_seconds = clock.totals();
+  summary.stage_p95_seconds = clock.p95();
   summary.sensing = guard.report().dump();
   if (connection.faults) write_text(dir / "line_sent.txt", connection.faults->sent_text());
   if (serial) {
@@ -885,6 +903,7 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     j["physics_steps"] = summary.physics_steps;
     j["rendered_images"] = summary.rendered_images;
     for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
+    for (const auto& [stage, seconds] : summary.stage_p95_seconds) j["stage_p95_seconds"][stage] = seconds;
     j["seed"] = scenario.seed;
     j["cameras"] = {
         {"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};

@@ -46,6 +46,9 @@ NoseTrackerOptions NoseTrackerOptions::preset(const std::string& name) {
   o.scale_band = 1.3;
   o.reacquire_frames = 2;
   o.kmeans_attempts = 3;
+  o.detector = Detector::blazeface;
+  o.blazeface_crop = 3.0;
+  o.blazeface_score = 0.3;
   return o;
 }
 
@@ -59,6 +62,10 @@ NoseTracker::NoseTracker(NoseTrackerOptions options, std::uint64_t seed)
   const std::filesystem::path dir = options_.cascade_dir;
   load_cascade(frontal_, dir / "haarcascade_frontalface_default.xml");
   if (options_.profile != NoseTrackerOptions::Profile::off) load_cascade(profile_, dir / "haarcascade_profileface.xml");
+  if (options_.detector == NoseTrackerOptions::Detector::blazeface) {
+    if (options_.blazeface_crop < 1.0) throw std::invalid_argument("nose tracker: blazeface_crop must be >= 1");
+    blazeface_ = std::make_unique<BlazeFace>(options_.blazeface_model);
+  }
   structuring_ = cv::getStructuringElement(shape_of(options_.gradient_shape),
                                            cv::Size(options_.gradient_kernel, options_.gradient_kernel));
 }
@@ -129,10 +136,25 @@ bool NoseTracker::detect(const cv::Mat& image, const cv::Rect& window, Detection
   return best.cascade != 0;
 }
 
-bool NoseTracker::find_nose(const cv::Mat& image, Eigen::Vector2d& tip) {
+bool NoseTracker::detect_blazeface(const cv::Mat& image, Detection& best) {
+  const cv::Rect& p = previous_;
+  const int side = cvRound(options_.blazeface_crop * std::max(p.width, p.height));
+  const Eigen::Vector2d c = centre_of(p);
+  const cv::Rect crop(cvRound(c.x() - 0.5 * side), cvRound(c.y() - 0.5 * side), side, side);
+  BlazeFaceDetection d;
+  if (!blazeface_->detect(image, crop, options_.blazeface_score, d)) return false;
+  const cv::Rect box = cv::Rect(cvRound(d.box.x), cvRound(d.box.y), cvRound(d.box.width), cvRound(d.box.height)) &
+                       cv::Rect(0, 0, image.cols, image.rows);
+  if (box.area() <= 0) return false;
+  const cv::Point2d nose = d.keypoints[BlazeFaceDetection::nose_tip];
+  best = {box, d.score, 3, true, {nose.x, nose.y}};
+  return true;
+}
+
+bool NoseTracker::find_nose(const cv::Mat& image, const Eigen::Vector2d& centre, Eigen::Vector2d& tip) {
   const double s = options_.nose_region;
-  const cv::Rect central(cvRound(face_.x + 0.5 * (1.0 - s) * face_.width),
-                         cvRound(face_.y + 0.5 * (1.0 - s) * face_.height), std::max(1, cvRound(s * face_.width)),
+  const cv::Rect central(cvRound(centre.x() + 0.5 - 0.5 * s * face_.width),
+                         cvRound(centre.y() + 0.5 - 0.5 * s * face_.height), std::max(1, cvRound(s * face_.width)),
                          std::max(1, cvRound(s * face_.height)));
   region_ = central & cv::Rect(0, 0, image.cols, image.rows);
   if (region_.area() < options_.clusters) return false;
@@ -219,7 +241,10 @@ Target NoseTracker::track(const Frame& frame) {
   last_previous_ = previous_;
   window_ = choose_window(frame.image.size());
   Detection head;
-  face_found_ = detect(frame.image, window_, head);
+  // BlazeFace in a window around the last head; the cascades on the whole image, and where BlazeFace finds none.
+  const bool whole = window_.size() == frame.image.size();
+  face_found_ = (blazeface_ && !whole && !previous_.empty() && detect_blazeface(frame.image, head)) ||
+                detect(frame.image, window_, head);
   nose_found_ = false;
   region_ = cv::Rect();
   a_eq_.release();
@@ -241,8 +266,9 @@ Target NoseTracker::track(const Frame& frame) {
   target.valid = true;
   target.size_px = face_.height;
   Eigen::Vector2d tip;
-  nose_found_ = options_.nose_stage && find_nose(frame.image, tip);
-  tip_ = nose_found_ ? tip : centre_of(face_);
+  const Eigen::Vector2d centre = head.keypoint && options_.region_on_keypoint ? head.nose : centre_of(face_);
+  nose_found_ = options_.nose_stage && find_nose(frame.image, centre, tip);
+  tip_ = nose_found_ ? tip : centre;
   target.pixel = tip_;
   target.confidence = nose_found_ ? 1.0 : 0.5;
   return target;

@@ -160,7 +160,8 @@ RunSummary stack_run(const Scenario& s) {
 // A head's main scenario through the whole stack, as shipped (its trackers, controller, video and log; the report is
 // left out), against that head's floor. Each iteration runs both, and each figure is the best of the iterations:
 // other load on a 2-core machine only ever slows a run. rtf_stack counts the whole run, set-up included; the
-// overhead compares the loop with the floor's loop. ms_<stage>: the loop's wall time per frame in each stage.
+// overhead compares the loop with the floor's loop. ms_<stage>: the loop's wall time per frame in each stage;
+// p95_ms_<stage>: its 95th percentile over the frames.
 // scripts/bench_table.py runs these and writes the README's table.
 void BM_HeadVsFloor(benchmark::State& state, const char* name, std::vector<std::string> overrides) {
   const Scenario s = shipped(name, overrides);
@@ -178,6 +179,7 @@ void BM_HeadVsFloor(benchmark::State& state, const char* name, std::vector<std::
   state.counters["overhead_pct"] = 100.0 * (floor / stack.loop_real_time_factor - 1.0);
   for (const auto& [stage, seconds] : stack.stage_seconds)
     state.counters["ms_" + stage] = 1000.0 * seconds / std::max<long>(1, stack.frames);
+  for (const auto& [stage, seconds] : stack.stage_p95_seconds) state.counters["p95_ms_" + stage] = 1000.0 * seconds;
 }
 // uc9: the README's default (DI, partitioned control, vergence, video), and the truth tracker's watch run.
 BENCHMARK_CAPTURE(BM_HeadVsFloor, uc9_pendulum, "uc9_pendulum.yaml", {})

@@ -109,7 +109,7 @@ double within_2pct(const test::ScenarioTrace& tr, const std::string& key) {
 }
 
 TEST(Ptz, TheBestPipelineFindsAndTriangulatesTheNose) {
-  const auto tr = test::run_trace("ptz_step.yaml", {"tracker.preset=best", "controller.preset=best"});
+  const auto tr = test::run_trace("ptz_step_best.yaml");
   EXPECT_GE(nose_within_4px(tr, "left"), 0.9);
   EXPECT_GE(nose_within_4px(tr, "right"), 0.9);
   EXPECT_GE(within_2pct(tr, "est"), 0.9);

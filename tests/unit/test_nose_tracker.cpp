@@ -3,12 +3,14 @@
 // the head turning through profile), judged on the simulator's nose tip. The best preset puts the tip within 4 px
 // on at least 90% of frontal frames; the paper's preset is reported beside it. Twins: without the nose stage the
 // head box's centre misses that bound; without the search window the result is the same (its speed is
-// tests/bench's); without the profile cascade turned heads are lost. Also: the search window's geometry, the stage
+// tests/bench's); without the profile cascade turned heads are lost; best's BlazeFace in the window keeps the
+// turning heads that best's cascades lose. Also: the search window's geometry, the stage
 // images, a missing cascade, determinism, and the registered tracker in a run on both cameras.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <opencv2/imgproc.hpp>
@@ -97,7 +99,13 @@ void report(const char* what, const Score& s) {
             << 100.0 * s.within << "%, median " << s.median << " px, p90 " << s.p90 << " px\n";
 }
 
-NoseTrackerOptions preset(const std::string& name) { return NoseTrackerOptions::preset(name); }
+const std::string kBlazeFace = (data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx").string();
+
+NoseTrackerOptions preset(const std::string& name) {
+  NoseTrackerOptions o = NoseTrackerOptions::preset(name);
+  o.blazeface_model = kBlazeFace;
+  return o;
+}
 
 TEST(NoseTracker, BestPresetPutsTheTipWithin4PxOnFrontalFrames) {
   const Score best = run(frontal(), preset("best"), is_frontal);
@@ -122,6 +130,7 @@ TEST(NoseTracker, PaperPresetFindsTheHeadsButTheNoseLessOften) {
 
 TEST(NoseTracker, WithoutTheNoseStageTheHeadBoxCentreMissesTheBound) {
   NoseTrackerOptions box = preset("best");
+  box.region_on_keypoint = false;  // the tip is the head box's centre
   box.nose_stage = false;
   const Score s = run(frontal(), box, is_frontal);
   report("best without the nose stage", s);
@@ -129,10 +138,18 @@ TEST(NoseTracker, WithoutTheNoseStageTheHeadBoxCentreMissesTheBound) {
   EXPECT_LT(s.within, 0.9);
 }
 
+// best with the paper's detector, the cascades, in the window too.
+NoseTrackerOptions haar_best() {
+  NoseTrackerOptions o = preset("best");
+  o.detector = NoseTrackerOptions::Detector::haar;
+  return o;
+}
+
 TEST(NoseTracker, WithoutTheSearchWindowTheResultIsTheSame) {
-  NoseTrackerOptions full = preset("best");
+  // The cascades' search window: the whole image gives the same heads.
+  NoseTrackerOptions full = haar_best();
   full.search_window = false;
-  const Score windowed = run(frontal(), preset("best"), is_frontal), whole = run(frontal(), full, is_frontal);
+  const Score windowed = run(frontal(), haar_best(), is_frontal), whole = run(frontal(), full, is_frontal);
   report("best on the full image", whole);
   EXPECT_GE(whole.within, 0.9);
   EXPECT_NEAR(whole.within, windowed.within, 0.05);
@@ -157,16 +174,54 @@ TEST(NoseTracker, WithoutTheSearchWindowTheResultIsTheSame) {
 TEST(NoseTracker, TheProfileCascadeFindsTurnedHeads) {
   const auto shots = render("nose_profile.yaml");
   auto turned = [](const Shot& s) { return head_in_view(s.frame) && std::abs(s.face_angle) >= 60.0; };
-  NoseTrackerOptions frontal_only = preset("best");
+  NoseTrackerOptions frontal_only = haar_best();
   frontal_only.profile = NoseTrackerOptions::Profile::off;
-  const Score best = run(shots, preset("best"), turned), paper = run(shots, preset("paper"), turned);
+  const Score best = run(shots, haar_best(), turned), paper = run(shots, preset("paper"), turned);
   const Score off = run(shots, frontal_only, turned);
-  std::cout << "heads turned 60-90 degrees: " << best.frames << " frames; found by best on " << best.faces << " ("
-            << best.profile << " by the profile cascade), by paper on " << paper.faces << " (" << paper.profile
+  std::cout << "heads turned 60-90 degrees: " << best.frames << " frames; found by best's cascades on " << best.faces
+            << " (" << best.profile << " by the profile cascade), by paper on " << paper.faces << " (" << paper.profile
             << "), without the profile cascade on " << off.faces << "\n";
   ASSERT_GE(best.frames, 50);
   EXPECT_GE(best.faces - off.faces, 0.2 * best.frames);
   EXPECT_GT(paper.profile, 0);
+}
+
+// BlazeFace in the window (best): the heads turning through profile are kept on more frames than the cascades keep
+// them, and the tip is nearer the nose; a head the window holds is BlazeFace's on nearly every frame.
+TEST(NoseTracker, BlazeFaceInTheWindowKeepsTurningHeads) {
+  const auto shots = render("nose_profile.yaml");
+  auto in_view = [](const Shot& s) { return head_in_view(s.frame); };
+  const Score blaze = run(shots, preset("best"), in_view), cascades = run(shots, haar_best(), in_view);
+  report("best (BlazeFace) turning", blaze);
+  report("best's cascades turning", cascades);
+  ASSERT_GE(blaze.frames, 100);
+  EXPECT_GE(blaze.faces, 0.95 * blaze.frames);
+  EXPECT_LE(cascades.faces, 0.8 * cascades.frames);
+  EXPECT_LT(blaze.median, cascades.median);
+}
+
+TEST(NoseTracker, BlazeFaceFindsTheFrontalHeadsInItsWindow) {
+  NoseTracker tracker(preset("best"), 7);
+  int blaze = 0, frames = 0;
+  for (const Shot& shot : frontal()) {
+    tracker.track(shot.frame);
+    if (!is_frontal(shot)) continue;
+    ++frames;
+    blaze += tracker.face_cascade() == 3;
+  }
+  EXPECT_GE(blaze, frames - 1);  // all but the first, which the cascades find on the whole image
+}
+
+TEST(NoseTracker, AMissingBlazeFaceModelIsAClearError) {
+  NoseTrackerOptions o = preset("best");
+  o.blazeface_model = "/nonexistent/blazeface.onnx";
+  try {
+    NoseTracker tracker(o, 1);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/blazeface.onnx"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scripts/setup.sh"), std::string::npos) << e.what();
+  }
 }
 
 // best with the paper's search: the whole image after a miss.

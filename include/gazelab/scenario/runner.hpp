@@ -60,7 +60,8 @@ struct RunSummary {
   long physics_steps = 0;
   long rendered_images = 0;  // camera images rendered (simulation: only those something reads)
   std::string renderer;
-  std::vector<std::pair<std::string, double>> stage_seconds;  // loop wall time by stage, in loop order
+  std::vector<std::pair<std::string, double>> stage_seconds;      // loop wall time by stage, in loop order
+  std::vector<std::pair<std::string, double>> stage_p95_seconds;  // each stage's 95th percentile over its laps
   std::string note;  // "interrupted", or "stopped: <why>" when the loop failed (the head was sent to rest)
   // A serial board's line: the faults injected (with what each hit), what the backend (host) and the emulated board
   // (device) noticed, by name, and whether the rest pose went out at the end ("sent", or "not sent: <why>").

@@ -6,12 +6,14 @@
 // nose cluster, its tip the contour's centroid from image moments (Fig. 3). One tracker per camera.
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "gazelab/vision/blazeface.hpp"
 #include "gazelab/vision/tracker.hpp"
 
 namespace gazelab {
@@ -46,6 +48,18 @@ struct NoseTrackerOptions {
   // costs a window's search instead of the whole image's (the profile cascade on it and on its mirror). 0: the
   // paper, the whole image on every frame after a miss.
   int reacquire_frames = 0;
+  // The head detector in a search window. haar: the paper's cascades. blazeface (a departure): MediaPipe's BlazeFace
+  // on a square crop around the last head (blazeface_crop times the head box's larger side), the head box and the
+  // nose keypoint from its answer when it scores at least blazeface_score; the cascades still search the whole image
+  // (start-up, reacquiring) and a window where BlazeFace finds no face (a head turned past what it knows).
+  enum class Detector { haar, blazeface };
+  Detector detector = Detector::haar;
+  std::string blazeface_model;  // the 128 x 128 ONNX file (the component: models/blazeface/ in the data folder)
+  double blazeface_score = 0.5;
+  double blazeface_crop = 2.0;
+  // Where the nose region is centred on a BlazeFace head: keypoint (its nose keypoint) or box (the head box's centre,
+  // as on a cascade's head). Without a nose stage (nose_stage false) the tip is then that point.
+  bool region_on_keypoint = true;
   // The nose region: this share of the head box's width and height, centred (the paper prints "...3%": 33%).
   double nose_region = 0.33;
   // The morphological gradient on b: kernel size (odd) and shape.
@@ -76,8 +90,10 @@ struct NoseTrackerOptions {
   // make it accurate and fast on the rendered person: chroma features, k-means with 3 attempts, a nose region of
   // 55% (the central third of the head box cuts the nose's lower half off), finer scales (1.05) and a hit number of 2
   // (1.1 and 3 miss small heads and heads turned 12-20 degrees), the profile cascade only on a frontal miss, a scale
-  // band of 1.3 in the window (which pays for the finer scales), and the whole image only on every third frame of a
-  // run of misses (reacquire_frames 2: a profile head costs a window's search, not the whole image's, on the others).
+  // band of 1.3 in the window (which pays for the finer scales), the whole image only on every third frame of a run
+  // of misses (reacquire_frames 2: a profile head costs a window's search, not the whole image's, on the others), and
+  // BlazeFace in the window (a crop 3 times the head, score 0.3: a frame's head in a few milliseconds, and heads
+  // turned towards profile that the cascades lose), the nose region centred on its nose keypoint.
   static NoseTrackerOptions preset(const std::string& name);
 };
 
@@ -89,7 +105,7 @@ class NoseTracker : public Tracker {
   // The nose tip in frame.image pixels; size_px the head box's height; confidence 1 for a segmented nose, 0.5 for
   // the head box's centre (no nose contour, or the nose stage off); invalid without a head.
   Target track(const Frame& frame) override;
-  // face_found (0/1), face_cascade (1 frontal, 2 profile, 0 none), face_x, face_y, face_w, face_h (px),
+  // face_found (0/1), face_cascade (1 frontal, 2 profile, 3 BlazeFace, 0 none), face_x, face_y, face_w, face_h (px),
   // window_share (the searched area over the image's), nose_found (0/1).
   std::vector<std::string> diagnostic_names() const override;
   std::vector<double> diagnostics() const override;
@@ -115,15 +131,19 @@ class NoseTracker : public Tracker {
     cv::Rect box;
     double weight = 0.0;
     int cascade = 0;
+    bool keypoint = false;  // BlazeFace's nose keypoint below
+    Eigen::Vector2d nose = Eigen::Vector2d::Zero();
   };
+  bool detect_blazeface(const cv::Mat& image, Detection& best);
   cv::Rect choose_window(const cv::Size& image) const;
   bool detect(const cv::Mat& image, const cv::Rect& window, Detection& best);
   void detect_with(cv::CascadeClassifier& cascade, const cv::Mat& grey, bool mirrored, int id, const cv::Point& origin,
                    const cv::Size& min_size, const cv::Size& max_size, Detection& best);
-  bool find_nose(const cv::Mat& image, Eigen::Vector2d& tip);
+  bool find_nose(const cv::Mat& image, const Eigen::Vector2d& centre, Eigen::Vector2d& tip);
 
   NoseTrackerOptions options_;
   cv::CascadeClassifier frontal_, profile_;
+  std::unique_ptr<BlazeFace> blazeface_;  // detector blazeface only
   cv::RNG rng_;
   cv::Mat structuring_;
   // The last head box found, for the next window (empty until one is found), and the misses since.
