@@ -66,7 +66,9 @@ bool BlazeFace::detect(const cv::Mat& bgr, const cv::Rect& crop, double min_scor
     const float logit = i < 512 ? scores[0]->ptr<float>(0)[i] : scores[1]->ptr<float>(0)[i - 512];
     return 1.0 / (1.0 + std::exp(-std::clamp(static_cast<double>(logit), -80.0, 80.0)));
   };
-  const auto regression = [&](int i) { return i < 512 ? boxes[0]->ptr<float>(0) + 16 * i : boxes[1]->ptr<float>(0) + 16 * (i - 512); };
+  const auto regression = [&](int i) {
+    return i < 512 ? boxes[0]->ptr<float>(0) + 16 * i : boxes[1]->ptr<float>(0) + 16 * (i - 512);
+  };
   const double side = crop.width;
   const auto decode = [&](int i, BlazeFaceDetection& d) {
     const float* r = regression(i);

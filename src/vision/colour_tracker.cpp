@@ -149,15 +149,17 @@ void ColourTracker::bootstrap() {
     float* mv = moving_.ptr<float>(0);
     const uchar* g = grey_.ptr<uchar>(0);
     const uchar* g0 = previous_grey_.ptr<uchar>(0);
-    // An object set aside (a guess that failed) is left out of what moves for a while: its colours' pixels and
-    // what they uncover around them (two working pixels), so the guess looks elsewhere.
+    // An object set aside (a guess that failed) is left out of what moves for a while: the pixels of its colours in
+    // this frame or the last (what it covers and what it uncovers), and their edges (one working pixel, where its
+    // colour blends with the background's), so the guess looks elsewhere.
     const uchar* aside = nullptr;
     if (uninteresting_left_ > 0 && !uninteresting_.empty()) {
       aside_.create(working_.size(), CV_8U);
       uchar* a = aside_.ptr<uchar>(0);
       const uchar* colours = uninteresting_.ptr<uchar>(0);
-      for (int i = 0; i < n; ++i) a[i] = bins_[i] >= 0 && colours[bins_[i]] ? 255 : 0;
-      cv::dilate(aside_, aside_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+      const auto of_it = [&](int b) { return b >= 0 && colours[b]; };
+      for (int i = 0; i < n; ++i) a[i] = of_it(bins_[i]) || of_it(previous_bins_[i]) ? 255 : 0;
+      cv::dilate(aside_, aside_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
       aside = a;
     }
     for (int i = 0; i < n; ++i) {
@@ -274,10 +276,12 @@ Target ColourTracker::track(const Frame& frame) {
   } else {
     segmented_ = cv::Mat::zeros(working_.size(), CV_8U);
   }
-  if (head_still_)
+  if (head_still_) {
     grey_.copyTo(previous_grey_);
-  else
+    previous_bins_ = bins_;
+  } else {
     previous_grey_.release();
+  }
   return target;
 }
 

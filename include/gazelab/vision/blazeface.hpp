@@ -14,9 +14,9 @@
 namespace gazelab {
 
 struct BlazeFaceDetection {
-  cv::Rect2d box;                      // image pixels
+  cv::Rect2d box;                        // image pixels
   std::array<cv::Point2d, 6> keypoints;  // image pixels: right eye, left eye, nose tip, mouth, right ear, left ear
-  double score = 0.0;                  // the best anchor's, in [0, 1]
+  double score = 0.0;                    // the best anchor's, in [0, 1]
   static constexpr int nose_tip = 2;
 };
 

@@ -133,6 +133,7 @@ class ColourTracker : public Tracker {
   cv::Size frame_size_;
   cv::Mat working_, grey_, previous_grey_;
   std::vector<int> bins_;                  // per working pixel, hue * sat_bins + sat, or -1 (undefined hue)
+  std::vector<int> previous_bins_;         // the previous still frame's (valid while previous_grey_ is)
   std::vector<double> weight_;             // per working pixel, its Cartesian area (cell area; 1 in Cartesian mode)
   std::vector<Eigen::Vector2d> position_;  // per working pixel, its Cartesian position in the frame
   cv::Mat moving_, object_, background_, region_;
@@ -145,7 +146,7 @@ class ColourTracker : public Tracker {
   int still_frames_ = 0;        // consecutive still frames while bootstrapping
   cv::Mat uninteresting_;       // CV_8U hue_bins x sat_bins: the colours of the last model that failed
   int uninteresting_left_ = 0;  // frames it stays set aside
-  cv::Mat aside_;               // CV_8U working image: where the set-aside object's pixels lie, dilated
+  cv::Mat aside_;               // CV_8U working image: where the set-aside object's pixels lie, or lay, dilated
   int pixels_ = 0;
   int missed_ = 0;
 };
