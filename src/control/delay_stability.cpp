@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -309,6 +310,35 @@ double gain_at_root(const DelayPlant& plant, double z) {
   check_plant(plant);
   if (plant.L <= 0) throw std::invalid_argument("gain_at_root: needs a dead time L > 0");
   return -real_part_without_gain(plant, z) / plant.k;
+}
+
+double delay_margin(const DelayPlant& plant, double Kc) {
+  check_plant(plant);
+  if (plant.a0 + plant.k * Kc <= 0) return 0.0;
+  // |Kc G(jw)|^2 - 1 changes sign at the gain crossovers; |G| falls as 1 / w^2 past the resonance, so a scan up to
+  // where |Kc| k / (a2 w^2) < 1/2 sees them all.
+  const auto loop = [&](double w) {
+    const std::complex<double> d(plant.a0 - plant.a2 * w * w, plant.a1 * w);
+    return Kc * plant.k / d;
+  };
+  const auto excess = [&](double w) { return std::norm(loop(w)) - 1.0; };
+  const double top = std::sqrt(2.0 * std::abs(Kc) * plant.k / plant.a2) + 10.0;
+  double margin = kInf;
+  const int steps = 20000;
+  double w0 = 1e-9, f0 = excess(w0);
+  for (int i = 1; i <= steps; ++i) {
+    const double w1 = top * i / steps, f1 = excess(w1);
+    if ((f0 > 0) != (f1 > 0)) {
+      const double w = bisect_root(excess, w0, w1);
+      double phase = std::arg(loop(w)) + kPi;  // the delay's lag that brings the loop to -1
+      phase = std::fmod(phase, 2.0 * kPi);
+      if (phase < 0) phase += 2.0 * kPi;
+      margin = std::min(margin, phase / w);
+    }
+    w0 = w1;
+    f0 = f1;
+  }
+  return margin;
 }
 
 ContinuousInterval continuous_interval(const DelayPlant& plant) {

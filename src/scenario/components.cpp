@@ -1190,6 +1190,19 @@ ControllerRegistry build_controllers() {
                   "= %.4f) and for %.4f < Kc < %.4f as this loop runs (once every %.3f s through a hold)",
                   latency, st.lower, st.upper, st.lower, st.lower_sampled, st.upper_sampled, period);
     out.push_back(line);
+    const IdentifiedOptions& g = plant.options;
+    const double margin = delay_margin({g.k, g.a2, g.a1, g.a0, latency}, o.kc);
+    if (std::isinf(margin))
+      std::snprintf(line, sizeof line,
+                    "delay margin: at Kc = %g the continuous loop is stable with any dead time (|Kc G(jw)| < 1 at "
+                    "every frequency)",
+                    o.kc);
+    else
+      std::snprintf(line, sizeof line,
+                    "delay margin: at Kc = %g the continuous loop is stable with a dead time up to %.3f s (this "
+                    "scenario's L = %.3f s)",
+                    o.kc, margin, latency);
+    out.push_back(line);
     if (!(o.kc > st.lower_sampled && o.kc < st.upper_sampled)) {
       std::snprintf(line, sizeof line, "warning: Kc = %g lies outside the interval: this loop will not settle", o.kc);
       out.push_back(line);

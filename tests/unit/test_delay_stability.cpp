@@ -119,6 +119,21 @@ TEST(DelayStabilityContinuous, PaperPlantInterval) {
   EXPECT_NEAR(2 * kPi / c.crossing_frequency, 3.2, 0.05);
 }
 
+TEST(DelayStabilityContinuous, TheDelayMarginAtTheUpperBoundIsTheDelay) {
+  const DelayPlant p = paper_plant();
+  EXPECT_NEAR(delay_margin(p, 1.0), 0.490, 0.001);  // the paper's tau_max at Kc = 1
+  // Self-consistent with the interval: at the upper bound for a dead time L, the margin is L.
+  for (double L : {0.2, 0.32, 0.48, 0.9}) {
+    DelayPlant q = p;
+    q.L = L;
+    EXPECT_NEAR(delay_margin(p, continuous_interval(q).upper), L, 1e-6) << L;
+  }
+  // Twin: at Kc = 0.5, |Kc G| peaks at 0.91 (the resonance): no crossover, any dead time; below the DC condition
+  // the loop is unstable without one.
+  EXPECT_TRUE(std::isinf(delay_margin(p, 0.5)));
+  EXPECT_EQ(delay_margin(p, -0.8), 0.0);
+}
+
 TEST(DelayStabilityContinuous, RootsAreThoseOfEq10AndEq11GivesTheirGains) {
   const DelayPlant p = paper_plant();
   const std::vector<double> z = imaginary_part_roots(p, 6);

@@ -395,6 +395,11 @@ TEST(PtzScenario, CheckPrintsTheStabilityIntervalAndWarnsOutsideIt) {
   const auto outside = test::run_gazelab("check " + (dir / "s.yaml").string() + " --set controller.kc=1.0");
   EXPECT_EQ(outside.exit_code, 0) << outside.output;
   EXPECT_NE(outside.output.find("warning: Kc = 1 lies outside"), std::string::npos) << outside.output;
+  // The delay margin at the scenario's Kc: at 1, a dead time up to 0.490 s (the paper's tau_max); at 0.5 any.
+  EXPECT_NE(outside.output.find("dead time up to 0.490 s (this scenario's L = 0.480 s)"), std::string::npos)
+      << outside.output;
+  EXPECT_NE(inside.output.find("at Kc = 0.5 the continuous loop is stable with any dead time"), std::string::npos)
+      << inside.output;
 }
 
 }  // namespace

@@ -36,6 +36,13 @@ struct SampledInterval {
 // them. Throws std::invalid_argument for a plant outside the class above.
 ContinuousInterval continuous_interval(const DelayPlant& plant);
 
+// The delay margin of the continuous P loop at Kc: the longest dead time (s) it stays stable with (plant.L is not
+// used). At each frequency where |Kc G(jw)| = 1 (G without its delay) the delay that turns the phase to -180 deg is
+// (pi + arg(Kc G(jw)) mod 2 pi) / w; the margin is the least of them. +infinity where |Kc G(jw)| < 1 at every
+// frequency; 0 where the loop is unstable without delay (Kc <= -a0 / k). At the continuous interval's upper bound
+// for a dead time L it is L (0.490 s at Kc = 1 for the paper's plant).
+double delay_margin(const DelayPlant& plant, double Kc);
+
 // The first `count` positive roots z_1 < z_2 < ... of the imaginary part (z_j lies in ((j-1) pi, j pi)); z_0 = 0 is
 // left out. Needs L > 0.
 std::vector<double> imaginary_part_roots(const DelayPlant& plant, int count);
