@@ -193,7 +193,7 @@ std::vector<JointCommand> PtzController::update(const Percept& in) {
     for (size_t i = 0; i < cameras_.size(); ++i) {
       const Camera& c = cameras_[i];
       if (!c.zoom || c.zoom_ratio <= 1.0) continue;
-      if (std::isnan(zoom_[i])) zoom_[i] = position_of(in.joints, *c.zoom, 0.0);
+      if (std::isnan(zoom_[i]) || options_.zoom_from_position) zoom_[i] = position_of(in.joints, *c.zoom, 0.0);
       if (!sees(c) || in.targets[c.index].size_px <= 0) continue;
       const double ratio = options_.face_fraction * c.image_height / in.targets[c.index].size_px;
       if (std::abs(ratio - 1.0) < options_.zoom_dead_band) continue;

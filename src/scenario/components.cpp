@@ -587,6 +587,7 @@ struct PtzChoice {
       o.triangulation = PtzOptions::Triangulation::general;  // both rays as they are, no rectified reprojection
       o.monocular_fallback = true;                           // one camera that still sees it keeps aiming
       o.predict_s = -1.0;                                    // extrapolate the target over the loop's dead time
+      o.zoom_from_position = true;                           // the zoom's correction from where it is: no windup
     }
     return o;
   }
@@ -657,7 +658,11 @@ Schema<PtzChoice> ptz_schema() {
       .doc("", "share of the face's log size error the zoom closes per frame (an integral law: 0.3 and above ring)")
       .number(
           "zoom_dead_band", [](auto& c) -> double& { return c.o.zoom_dead_band; }, 0.0, 10.0)
-      .doc("", "relative face-size errors below this leave the zoom alone");
+      .doc("", "relative face-size errors below this leave the zoom alone")
+      .flag("zoom_from_position", [](auto& c) -> bool& { return c.o.zoom_from_position; })
+      .doc("",
+           "each frame's zoom correction starts from the zoom the camera reports (false: from the zoom last commanded, "
+           "an integral law that winds up while the zoom drive slews)");
   for (const auto& [key, member, lo, hi, unit, meaning] :
        {range("pan_range_deg", &PtzOptions::pan_range_deg, -180, 180, "deg",
               "the range the pan reference is held in (the paper's experiment: -40 to 60)"),

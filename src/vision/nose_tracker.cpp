@@ -241,10 +241,12 @@ Target NoseTracker::track(const Frame& frame) {
   last_previous_ = previous_;
   window_ = choose_window(frame.image.size());
   Detection head;
-  // BlazeFace in a window around the last head; the cascades on the whole image, and where BlazeFace finds none.
-  const bool whole = window_.size() == frame.image.size();
-  face_found_ = (blazeface_ && !whole && !previous_.empty() && detect_blazeface(frame.image, head)) ||
-                detect(frame.image, window_, head);
+  // BlazeFace on its crop around the last head (a close head or one in a corner too: the crop is its own, black
+  // where it leaves the image); the cascades at start-up, on the whole image's frames of a run of misses, and where
+  // BlazeFace finds none.
+  const bool reacquiring = misses_ > 0 && misses_ % (options_.reacquire_frames + 1) == 0;
+  const bool blaze = blazeface_ && options_.search_window && !previous_.empty() && !reacquiring;
+  face_found_ = (blaze && detect_blazeface(frame.image, head)) || detect(frame.image, window_, head);
   nose_found_ = false;
   region_ = cv::Rect();
   a_eq_.release();

@@ -157,7 +157,9 @@ std::pair<double, double> face_share(const test::ScenarioTrace& tr) {
 }
 
 TEST(Ptz, TheZoomHoldKeepsTheFacesSize) {
-  const auto tr = test::run_trace("ptz_zoom.yaml", {"tracker.preset=best"});
+  // The best presets: BlazeFace sees the face on every frame, and a zoom law integrating its own commands
+  // (zoom_from_position false, the paper preset's) winds up while the zoom drive slews and rings (spread 2.7).
+  const auto tr = test::run_trace("ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best"});
   const auto [median, spread] = face_share(tr);
   EXPECT_NEAR(median, 0.25, 0.05);
   EXPECT_LT(spread, 1.4);
@@ -172,9 +174,17 @@ TEST(Ptz, TheZoomHoldKeepsTheFacesSize) {
   EXPECT_LT(far_fovy, 0.6 * near_fovy) << near_fovy << " " << far_fovy;
 }
 
+TEST(Ptz, AZoomThatIntegratesItsOwnCommandsRingsOnAFaceSeenOnEveryFrame) {
+  // The twin of zoom_from_position: the same best presets with the zoom correcting from its last command.
+  const auto tr = test::run_trace(
+      "ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best", "controller.zoom_from_position=false"});
+  EXPECT_GT(face_share(tr).second, 1.8);
+}
+
 TEST(Ptz, WithoutTheZoomHoldTheFacesSizeFollowsTheDistance) {
   // The twin: zoom left wide, the face's height changes with the distance (1.5 m to 3.4 m: 2.3 times).
-  const auto tr = test::run_trace("ptz_zoom.yaml", {"tracker.preset=best", "controller.zoom_hold=false"});
+  const auto tr =
+      test::run_trace("ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best", "controller.zoom_hold=false"});
   EXPECT_GT(face_share(tr).second, 1.8);
 }
 

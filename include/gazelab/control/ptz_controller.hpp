@@ -39,6 +39,11 @@ struct PtzOptions {
   double zoom_gain = 0.25;      // share of the log size error closed per frame (an integral law behind the
                                 // latency and the zoom drive: 0.3 and more ring)
   double zoom_dead_band = 0.1;  // relative size error left alone
+  // Where each frame's zoom correction starts from: the zoom last commanded (an integral law: while the zoom drive
+  // slews, the commands run ahead of it, and a tracker that sees the face on every frame winds them up into a ring)
+  // or the zoom the camera reports (a move by zoom_gain of the error from where it is, as the increment law does for
+  // pan and tilt).
+  bool zoom_from_position = false;
   std::array<double, 2> zoom_range{0.0, 1.0};
 };
 

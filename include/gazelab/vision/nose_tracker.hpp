@@ -50,8 +50,10 @@ struct NoseTrackerOptions {
   int reacquire_frames = 0;
   // The head detector in a search window. haar: the paper's cascades. blazeface (a departure): MediaPipe's BlazeFace
   // on a square crop around the last head (blazeface_crop times the head box's larger side), the head box and the
-  // nose keypoint from its answer when it scores at least blazeface_score; the cascades still search the whole image
-  // (start-up, reacquiring) and a window where BlazeFace finds no face (a head turned past what it knows).
+  // nose keypoint from its answer when it scores at least blazeface_score, a close head or one in a corner too (the
+  // crop is its own, black where it leaves the image); the cascades still search the whole image (start-up,
+  // reacquiring; every frame without search_window) and the window where BlazeFace finds no face (a head turned past
+  // what it knows).
   enum class Detector { haar, blazeface };
   Detector detector = Detector::haar;
   std::string blazeface_model;  // the 128 x 128 ONNX file (the component: models/blazeface/ in the data folder)
