@@ -462,16 +462,22 @@ def plot_logpolar(run, path):
     return _save(fig, path)
 
 
-def plot_jacobian(runs, path):
-    fig, ax = plt.subplots(figsize=(7, 3.5))
-    for run in runs:
-        ax.plot(run["jacobian_samples"], run["jacobian_error"], label=run.name)
+def jacobian_axes(ax, title):
+    """Fig. 8's axes: C's relative error against learning steps, with the issue's bounds (0.3 after 10 steps, dotted;
+    0.1 after 200, dashed)."""
     ax.axhline(0.1, color="0.6", lw=0.8, ls="--")
     ax.axhline(0.3, color="0.6", lw=0.8, ls=":")
     ax.set_xlabel("learning steps (40 ms)")
     ax.set_ylabel("relative error of C")
     ax.set_ylim(0, 1.05)
-    ax.set_title("The inverse image Jacobian learned from C = 0 (as Fig. 8)")
+    ax.set_title(title)
+
+
+def plot_jacobian(runs, path):
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for run in runs:
+        ax.plot(run["jacobian_samples"], run["jacobian_error"], label=run.name)
+    jacobian_axes(ax, "The inverse image Jacobian learned from C = 0 (as Fig. 8)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return _save(fig, path)
@@ -529,12 +535,7 @@ def plot_development(run, path):
     for k, p in enumerate(learning_eyes(run, "jacobian_samples", "jacobian_error")):
         a.plot(run[eye_column(run, p, "jacobian_samples")], run[eye_column(run, p, "jacobian_error")],
                color=f"C{k}", label=f"{p} eye")
-    a.axhline(0.1, color="0.6", lw=0.8, ls="--")
-    a.axhline(0.3, color="0.6", lw=0.8, ls=":")
-    a.set_xlabel("learning steps (40 ms)")
-    a.set_ylabel("relative error of C")
-    a.set_ylim(0, 1.05)
-    a.set_title("(a) the inverse Jacobian C (as Fig. 8)")
+    jacobian_axes(a, "(a) the inverse Jacobian C (as Fig. 8)")
     for k, p in enumerate(learning_eyes(run, "saccade_onset", "map_samples")):
         if not run.has(f"{p}_gaze_err_deg"):
             continue
