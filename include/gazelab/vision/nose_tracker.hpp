@@ -62,7 +62,9 @@ struct NoseTrackerOptions {
   // Where the nose region is centred on a BlazeFace head: keypoint (its nose keypoint) or box (the head box's centre,
   // as on a cascade's head). Without a nose stage (nose_stage false) the tip is then that point.
   bool region_on_keypoint = true;
-  // The nose region: this share of the head box's width and height, centred (the paper prints "...3%": 33%).
+  // The nose region: this share of the head box's width and height, centred (the paper prints "...3%": 33%). Read
+  // per side, as the paper says the region "is determined according with the head's width and height": 11% of the
+  // box's area. Read as a share of the area it would be 57% a side (the square root of 0.33), near best's 55%.
   double nose_region = 0.33;
   // The morphological gradient on b: kernel size (odd) and shape.
   int gradient_kernel = 3;
