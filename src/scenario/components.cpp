@@ -73,6 +73,22 @@ auto odd_blur_writer(int DemocraticOptions::*size) {
   return odd_size_writer<DemocraticChoice>([size](auto& o) -> auto& { return o.d.*size; });
 }
 
+// The `preset: paper | best` key of a component whose options start from a preset: the name read and checked, the
+// options reset to it (apply), so the keys after it adjust them; written back as the name.
+template <class Choice, class Apply>
+auto preset_reader(Apply apply) {
+  return [apply](const ReadContext& c, const YAML::Node& n, const std::string& k, Choice& o) {
+    o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
+    if (o.preset_name != "paper" && o.preset_name != "best")
+      c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
+    apply(o);
+  };
+}
+template <class Choice>
+auto preset_writer() {
+  return [](YAML::Emitter& out, const Choice& o) { out << o.preset_name; };
+}
+
 // The colour tracker's options and on which cameras it runs (a second camera's takes the dominant one's object model
 // once that one tracks).
 struct ColourChoice {
@@ -103,15 +119,8 @@ struct NoseChoice {
 Schema<NoseChoice> nose_schema() {
   using NO = NoseTrackerOptions;
   return Schema<NoseChoice>()
-      .custom(
-          "preset",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, NoseChoice& o) {
-            o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
-            if (o.preset_name != "paper" && o.preset_name != "best")
-              c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
-            o.o = NO::preset(o.preset_name);
-          },
-          [](YAML::Emitter& out, const NoseChoice& o) { out << o.preset_name; })
+      .custom("preset", preset_reader<NoseChoice>([](NoseChoice& o) { o.o = NO::preset(o.preset_name); }),
+              preset_writer<NoseChoice>())
       .type("paper | best")
       .doc("",
            "the starting values: the stages as the paper prints them, or best's departures; the keys after it adjust "
@@ -397,15 +406,9 @@ TrackerRegistry build_trackers() {
   r.add<ColourChoice>(
       "colour", "Babybot's colour segmentation: HS histograms on log-polar images, bootstrapped by motion", {},
       Schema<ColourChoice>()
-          .custom(
-              "preset",
-              [](const ReadContext& c, const YAML::Node& n, const std::string& k, ColourChoice& o) {
-                o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
-                if (o.preset_name != "paper" && o.preset_name != "best")
-                  c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
-                o.c = ColourChoice::preset(o.preset_name);
-              },
-              [](YAML::Emitter& out, const ColourChoice& o) { out << o.preset_name; })
+          .custom("preset",
+                  preset_reader<ColourChoice>([](ColourChoice& o) { o.c = ColourChoice::preset(o.preset_name); }),
+                  preset_writer<ColourChoice>())
           .type("paper | best")
           .doc("",
                "the starting values: the paper's start condition, or best's two start rules the paper lacks "
@@ -603,15 +606,8 @@ Schema<PtzChoice> ptz_schema() {
     return std::tuple{std::string(key), member, lo, hi, std::string(unit), std::string(meaning)};
   };
   Schema<PtzChoice> s;
-  s.custom(
-       "preset",
-       [](const ReadContext& c, const YAML::Node& n, const std::string& k, PtzChoice& o) {
-         o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
-         if (o.preset_name != "paper" && o.preset_name != "best")
-           c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
-         o.o = PtzChoice::preset(o.preset_name);
-       },
-       [](YAML::Emitter& out, const PtzChoice& o) { out << o.preset_name; })
+  s.custom("preset", preset_reader<PtzChoice>([](PtzChoice& o) { o.o = PtzChoice::preset(o.preset_name); }),
+           preset_writer<PtzChoice>())
       .type("paper | best")
       .doc("",
            "the starting values: eqs. 3-7 as written, or best's departures (absolute law, general triangulation, "
@@ -840,15 +836,10 @@ Schema<SensorimotorChoice> sensorimotor_schema() {
           "fade", [](auto& c) -> double& { return c.o.vor_options.fade; }, 0.0, 60.0, true)
       .doc("s", "time constant of the VOR's fade out once the gyro stalls");
   return Schema<SensorimotorChoice>()
-      .custom(
-          "preset",
-          [](const ReadContext& c, const YAML::Node& n, const std::string& k, SensorimotorChoice& o) {
-            o.preset_name = c.r.scalar<std::string>(n, k, "paper or best");
-            if (o.preset_name != "paper" && o.preset_name != "best")
-              c.r.fail(n, k, "expected paper or best, got '" + o.preset_name + "'");
-            o.o = SensorimotorChoice::preset(o.preset_name);
-          },
-          [](YAML::Emitter& out, const SensorimotorChoice& o) { out << o.preset_name; })
+      .custom("preset", preset_reader<SensorimotorChoice>([](SensorimotorChoice& o) {
+                o.o = SensorimotorChoice::preset(o.preset_name);
+              }),
+              preset_writer<SensorimotorChoice>())
       .type("paper | best")
       .doc(
           "",
