@@ -82,11 +82,13 @@ std::vector<double> NoseTracker::diagnostics() const {
           share, nose_found_ ? 1.0 : 0.0};
 }
 
+bool NoseTracker::reacquiring() const { return misses_ > 0 && misses_ % (options_.reacquire_frames + 1) == 0; }
+
 cv::Rect NoseTracker::choose_window(const cv::Size& size) const {
   const cv::Rect image(0, 0, size.width, size.height);
   if (!options_.search_window || previous_.empty()) return image;
   // In a run of misses, the whole image on every (reacquire_frames + 1)-th frame (the paper: on every one).
-  if (misses_ > 0 && misses_ % (options_.reacquire_frames + 1) == 0) return image;
+  if (reacquiring()) return image;
   const cv::Rect& p = previous_;
   const cv::Rect w(p.x - p.width, p.y - p.height, 3 * p.width, 3 * p.height);
   if (w.area() > options_.close_share * image.area()) return image;  // close: the window would be most of the image
@@ -244,8 +246,7 @@ Target NoseTracker::track(const Frame& frame) {
   // BlazeFace on its crop around the last head (a close head or one in a corner too: the crop is its own, black
   // where it leaves the image); the cascades at start-up, on the whole image's frames of a run of misses, and where
   // BlazeFace finds none.
-  const bool reacquiring = misses_ > 0 && misses_ % (options_.reacquire_frames + 1) == 0;
-  const bool blaze = blazeface_ && options_.search_window && !previous_.empty() && !reacquiring;
+  const bool blaze = blazeface_ && options_.search_window && !previous_.empty() && !reacquiring();
   face_found_ = (blaze && detect_blazeface(frame.image, head)) || detect(frame.image, window_, head);
   nose_found_ = false;
   region_ = cv::Rect();

@@ -139,6 +139,8 @@ class NoseTracker : public Tracker {
     Eigen::Vector2d nose = Eigen::Vector2d::Zero();
   };
   bool detect_blazeface(const cv::Mat& image, Detection& best);
+  // In a run of misses, a frame on which the whole image is searched (every (reacquire_frames + 1)-th).
+  bool reacquiring() const;
   cv::Rect choose_window(const cv::Size& image) const;
   bool detect(const cv::Mat& image, const cv::Rect& window, Detection& best);
   void detect_with(cv::CascadeClassifier& cascade, const cv::Mat& grey, bool mirrored, int id, const cv::Point& origin,
