@@ -527,9 +527,7 @@ TrackerRegistry build_trackers() {
                     "segmentation and k-means in the head's centre, the nose tip",
                     {}, nose_schema(), [](const NoseChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
                       NoseTrackerOptions options = o.o;
-                      if (options.blazeface_model.empty())
-                        options.blazeface_model =
-                            (data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx").string();
+                      if (options.blazeface_model.empty()) options.blazeface_model = blazeface_model_path().string();
                       return std::make_unique<NoseTracker>(options, ctx.seed + ctx.camera);
                     });
   // One per camera: the stereo rig triangulates the nose from both images.

@@ -533,6 +533,8 @@ fs::path data_dir() {
   return GAZELAB_DATA_DIR;
 }
 
+fs::path blazeface_model_path() { return data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx"; }
+
 fs::path working_tree(const fs::path& file) {
   std::error_code ec;
   // No file: the working folder's tree.

@@ -101,7 +101,7 @@ const std::vector<Frame>& person_frames() {
 // frames with a head, and the mean share of the image searched.
 void BM_NoseTrackerFrame(benchmark::State& state) {
   NoseTrackerOptions o = NoseTrackerOptions::preset(state.range(0) ? "best" : "paper");
-  o.blazeface_model = (data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx").string();
+  o.blazeface_model = blazeface_model_path().string();
   o.search_window = state.range(1) != 0;
   o.nose_stage = state.range(2) != 0;
   NoseTracker tracker(o, 1);

@@ -99,7 +99,7 @@ void report(const char* what, const Score& s) {
             << 100.0 * s.within << "%, median " << s.median << " px, p90 " << s.p90 << " px\n";
 }
 
-const std::string kBlazeFace = (data_dir() / "models/blazeface/face_detection_front_128x128_barracuda.onnx").string();
+const std::string kBlazeFace = blazeface_model_path().string();
 
 NoseTrackerOptions preset(const std::string& name) {
   NoseTrackerOptions o = NoseTrackerOptions::preset(name);

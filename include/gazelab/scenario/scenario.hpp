@@ -17,6 +17,8 @@ namespace gazelab {
 
 // Where models/, scenarios/ and rigs/ live: $GAZELAB_DATA_DIR, else the source tree the program was built from.
 std::filesystem::path data_dir();
+// The nose tracker's BlazeFace model where scripts/setup.sh puts it: models/blazeface/ in data_dir().
+std::filesystem::path blazeface_model_path();
 
 // The working tree a file lies in: its nearest enclosing folder that holds models/heads/ (a clone of this
 // repository, or any folder laid out like one); empty when there is none.
