@@ -127,5 +127,8 @@ figures:
   stability.converging: "true when the motion dies away, nothing saturated or lost"
   stability.settled: "converging and within 0.5 deg over the last 10%"
   stability.level_expected: "the type-0 loop's settled level, G(0) Kc / (1 + G(0) Kc)"
+  commands.stopped_frames: "frames on which the safety layer had stopped the drive (no command for the rig's stale_after_ms)"
+  commands.<camera>_held_frames: "frames whose command was that camera's last one, held through a tracker's miss (hold_s)"
+  commands.<camera>_unsent_frames: "frames with no command for that camera (a miss that outlasted hold_s)"
   saccades.count: "saccades found in the gaze joints' traces (above 30 deg/s, accelerating beyond 8000 deg/s^2)"
   real_time_factor: "simulated over wall-clock seconds (machine-dependent: a sweep's table leaves it out)"

@@ -82,6 +82,21 @@ def stereo(run, prefixes):
     return out
 
 
+def commands(run, prefixes):
+    """What reached the drive, frame by frame: the frames on which the safety layer had stopped it (its commands
+    went stale: the rig's stale_after_ms), and per camera the frames whose command was the last one held through a
+    tracker's miss (the controller's hold_s) or none at all (a miss past the hold)."""
+    out = {}
+    if run.has("safety_stopped"):
+        out["stopped_frames"] = int(np.count_nonzero(run["safety_stopped"] > 0.5))
+    for p in prefixes:
+        if run.has(f"{p}_held"):
+            held = run[f"{p}_held"]
+            out[f"{p}_held_frames"] = int(np.count_nonzero(held > 0.5))
+            out[f"{p}_unsent_frames"] = int(np.count_nonzero(np.isnan(held) & (run.t >= run.start())))
+    return out
+
+
 def growth_rate(t, axes, t0, window=4.0):
     """How fast the loop's motion grows (> 0) or dies (< 0), 1/s: the log of the envelope of the axes' speed (its
     running maximum over `window` seconds, longer than the loop's oscillation period) fitted by a line over the

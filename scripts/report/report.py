@@ -273,6 +273,7 @@ def compute_metrics(run):
         step_t = float((run.scenario.get("stimulus") or {}).get("step_time", 0.0))
         joints = [j["name"] for j in run.head.joints if j.get("axis") in ("pan", "tilt")]
         m["stability"] = ptz.stability(run, joints, max(run.start(), step_t))
+        m["commands"] = ptz.commands(run, [c["log_prefix"] for c in run.head.cameras])
     found = []
     for joint in run.head.gaze_joints():
         if run.logs(joint):
@@ -707,7 +708,7 @@ def metric_rows(all_metrics):
     for i, m in enumerate(all_metrics):
         flat = []
         for section in ("step_response", "oscillation", "gaze", "tracking", "learning", "vor", "nose", "stereo",
-                        "stability", "tracking_3d"):
+                        "stability", "commands", "tracking_3d"):
             walk(section, m.get(section, {}), flat)
         flat.append(("saccades", "count", len(m["saccades"])))
         for section, key, value in flat:

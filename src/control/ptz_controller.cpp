@@ -43,7 +43,8 @@ double position_of(const std::vector<JointState>& joints, const JointName& j, do
   return fallback;
 }
 
-constexpr size_t kFixed = 16;  // diagnostics before the per-camera references
+constexpr size_t kFixed = 16;  // diagnostics before the per-camera ones
+constexpr size_t kPerCamera = 3;  // its reference's pan and tilt, and whether its command was held
 
 }  // namespace
 
@@ -56,7 +57,9 @@ PtzController::PtzController(PtzOptions options, std::vector<Camera> cameras, Po
       dc_gain_(options.dc_gain > 0 ? options.dc_gain : dc_gain),
       stability_(stability),
       last_direction_(cameras_.size()),
-      zoom_(cameras_.size(), std::nan("")) {
+      zoom_(cameras_.size(), std::nan("")),
+      last_(cameras_.size()),
+      commanded_at_(cameras_.size(), std::nan("")) {
   diagnostics_.assign(diagnostic_names().size(), std::nan(""));
 }
 
@@ -78,6 +81,7 @@ std::vector<std::string> PtzController::diagnostic_names() const {
   for (const auto& c : cameras_) {
     n.push_back(c.prefix + "_ref_pan_deg");
     n.push_back(c.prefix + "_ref_tilt_deg");
+    n.push_back(c.prefix + "_held");
   }
   return n;
 }
@@ -151,6 +155,12 @@ std::vector<JointCommand> PtzController::update(const Percept& in) {
     }
     if (!e) {
       last_direction_[i].reset();
+      // A miss: the last command again (the hold), until it is hold_s old.
+      const bool hold = !last_[i].empty() && in.t - commanded_at_[i] <= options_.hold_s + 1e-9;
+      if (hold) {
+        diagnostics_[kFixed + kPerCamera * i + 2] = 1.0;  // (nan: nothing sent)
+        out.insert(out.end(), last_[i].begin(), last_[i].end());
+      }
       continue;
     }
     // Where the target is, as this camera's pan and tilt; extrapolated over the horizon; held in the ranges.
@@ -161,8 +171,9 @@ std::vector<JointCommand> PtzController::update(const Percept& in) {
     last_direction_[i] = seen;
     ref[0] = std::clamp(ref[0], pan_lo, pan_hi);
     ref[1] = std::clamp(ref[1], tilt_lo, tilt_hi);
-    diagnostics_[kFixed + 2 * i] = rad2deg(ref[0]);
-    diagnostics_[kFixed + 1 + 2 * i] = rad2deg(ref[1]);
+    diagnostics_[kFixed + kPerCamera * i] = rad2deg(ref[0]);
+    diagnostics_[kFixed + kPerCamera * i + 1] = rad2deg(ref[1]);
+    diagnostics_[kFixed + kPerCamera * i + 2] = 0.0;
     const std::array<double, 2> q{q_pan, q_tilt};
     std::array<double, 2> u{};
     for (int a = 0; a < 2; ++a) {
@@ -183,8 +194,9 @@ std::vector<JointCommand> PtzController::update(const Percept& in) {
     const bool speed = options_.speed_deg_s > 0;
     const CommandMode mode = speed ? CommandMode::position_speed : CommandMode::position;
     const double v = deg2rad(options_.speed_deg_s);
-    out.push_back({c.pan, mode, u[0], speed ? v : 0.0});
-    out.push_back({c.tilt, mode, u[1], speed ? v : 0.0});
+    commanded_at_[i] = in.t;
+    last_[i] = {{c.pan, mode, u[0], speed ? v : 0.0}, {c.tilt, mode, u[1], speed ? v : 0.0}};
+    out.insert(out.end(), last_[i].begin(), last_[i].end());
   }
 
   // The zoom hold: each camera's zoom keeps its face at a fraction of the image height, closing a share of the

@@ -655,6 +655,12 @@ Schema<PtzChoice> ptz_schema() {
       .number(
           "zoom_dead_band", [](auto& c) -> double& { return c.o.zoom_dead_band; }, 0.0, 10.0)
       .doc("", "relative face-size errors below this leave the zoom alone")
+      .number(
+          "hold_s", [](auto& c) -> double& { return c.o.hold_s; }, 0.0, 3600.0)
+      .doc("s",
+           "through a run of tracker misses each camera's last pan and tilt command is sent again until it is this old "
+           "(the paper's hold); after it, or at 0, nothing is sent and the safety layer stops the drive once "
+           "commands are stale (the rig's stale_after_ms)")
       .flag("zoom_from_position", [](auto& c) -> bool& { return c.o.zoom_from_position; })
       .doc("",
            "each frame's zoom correction starts from the zoom the camera reports (false: from the zoom last commanded, "

@@ -165,6 +165,16 @@ Schema<ActuatorRig> serial_schema(const detail::ActuatorBackend& b) {
   return s;
 }
 
+// Every backend's keys: the serial board's (none for the simulated drives), then the safety layer's watchdog.
+Schema<ActuatorRig> actuator_schema(const detail::ActuatorBackend& b) {
+  Schema<ActuatorRig> s = b.simulated ? Schema<ActuatorRig>() : serial_schema(b);
+  s.number(
+       "stale_after_ms", [](auto& a) -> double& { return a.stale_after_ms; }, 1.0, 60000.0)
+      .doc("ms",
+           "the safety layer's watchdog: this long without a command, it holds the joints and stops the backend");
+  return s;
+}
+
 Schema<CameraRig> camera_schema(const detail::CameraSource& src) {
   Schema<CameraRig> s;
   if (src.simulated) return s;
@@ -218,7 +228,7 @@ Rig load_rig(const std::filesystem::path& file) {
       if (!n.IsMap()) r.fail(n, "actuators", "a serial backend needs {type, port, joints}");
       for (const char* key : {"port", "joints"})
         if (!n[key]) r.fail(n, std::string("actuators.") + key, "missing");
-      serial_schema(b).read(ctx, n, "actuators", a, {"type"});
+      actuator_schema(b).read(ctx, n, "actuators", a, {"type"});
       if (const YAML::Node faults = n["faults"]) {
         if (!a.faults.empty() && !a.emulated())
           r.fail(faults, "actuators.faults",
@@ -233,7 +243,7 @@ Rig load_rig(const std::filesystem::path& file) {
         }
       }
     } else if (n.IsMap()) {
-      Schema<ActuatorRig>().read(ctx, n, "actuators", a, {"type"});
+      actuator_schema(b).read(ctx, n, "actuators", a, {"type"});
     }
   }
   if (const YAML::Node n = root["cameras"]) {
@@ -256,7 +266,7 @@ std::string to_yaml(const Rig& rig) {
   out << YAML::Key << "actuators" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
       << rig.actuators.type;
   const auto& b = detail::actuator_backend(rig.actuators.type);
-  if (!b.simulated) serial_schema(b).write_keys(out, rig.actuators);
+  actuator_schema(b).write_keys(out, rig.actuators);
   out << YAML::EndMap;
   out << YAML::Key << "cameras" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
       << rig.cameras.type;

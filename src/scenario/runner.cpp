@@ -400,6 +400,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
                                                    .between_frames = renewals});
   SafetyOptions safety;
   safety.rest = head.rest;
+  safety.stale_after = rig.actuators.stale_after_ms / 1000.0;
   SafeActuators actuators(*backend, read_urdf_limits(head.urdf), head.joint_names(), controller->required_joints(), now,
                           safety, serial ? std::optional(assumed) : std::nullopt);
 
@@ -451,6 +452,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       }
   const std::vector<std::string> controller_columns = controller->diagnostic_names();
   extra.insert(extra.end(), controller_columns.begin(), controller_columns.end());
+  extra.push_back("safety_stopped");  // 1 while the safety layer has stopped the drive (its commands went stale)
   // The gyro, read in simulation at its own rate, faults and all; its samples go to the controller between frames.
   const SensorSpec* gyro_spec = sim ? head.sensor("gyro") : nullptr;
   if (gyro_spec) extra.insert(extra.end(), {"gyro_x", "gyro_y", "gyro_z"});
@@ -678,6 +680,7 @@ RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const 
       const auto diagnostics = controller->diagnostics();
       for (size_t i = 0; i < controller_columns.size(); ++i)
         row.extra.push_back(i < diagnostics.size() ? diagnostics[i] : std::nan(""));
+      row.extra.push_back(actuators.stopped() ? 1.0 : 0.0);
       if (gyro_spec)
         for (int i = 0; i < 3; ++i) row.extra.push_back(gyro_sample ? (*gyro_sample)[i] : std::nan(""));
       if (sim) {

@@ -92,8 +92,7 @@ cv::Rect NoseTracker::choose_window(const cv::Size& size) const {
   const cv::Rect& p = previous_;
   const cv::Rect w(p.x - p.width, p.y - p.height, 3 * p.width, 3 * p.height);
   if (w.area() > options_.close_share * image.area()) return image;  // close: the window would be most of the image
-  const bool past_x = w.x < 0 || w.x + w.width > size.width, past_y = w.y < 0 || w.y + w.height > size.height;
-  if (past_x && past_y) return image;  // in a corner
+  // In a corner (or at an edge) the window is clipped: "the regions inside the image that could contain the head".
   return w & image;
 }
 

@@ -80,6 +80,47 @@ TEST(Ptz, AGainAboveTheSampledBoundDoesNotSettle) {
   EXPECT_GT(late, 1.2 * early) << early << " " << late;
 }
 
+// The paper's loop with the paper's tracker in it (the nose tracker's paper preset on the 640x480 cameras): the right
+// camera's frontal cascade misses about a fifth of its frames, and through each miss the controller holds its last
+// command (hold_s, the paper's hold). The oscillation's swing over 5-11.4 s (two of its periods) against 23.6-30 s.
+struct Swings {
+  double early, late;
+  int held, stopped;
+};
+Swings swings_with_the_papers_tracker(const std::vector<std::string>& overrides) {
+  const auto tr = test::run_trace("ptz_step.yaml", with({"record.video=false"}, overrides));
+  Swings s{span_of(tr["left_pan_pos"], tr.at(5.0), tr.at(11.4)), span_of(tr["left_pan_pos"], tr.at(23.6), tr.size()),
+           0, 0};
+  for (size_t k = 0; k < tr.size(); ++k) {
+    s.held += tr["right_held"][k] == 1.0;
+    s.stopped += tr["safety_stopped"][k] == 1.0;
+  }
+  return s;
+}
+
+TEST(Ptz, WithThePapersTrackerAGainAboveTheSampledBoundDiverges) {
+  // Kc = 1.005: above this loop's bound (0.9845), inside the paper's continuous one (1.0164).
+  const Swings s = swings_with_the_papers_tracker({"controller.kc=1.005"});
+  EXPECT_GT(s.held, 100) << "the paper's tracker misses, and the loop holds through it";
+  EXPECT_GT(s.late, 1.25 * s.early) << s.early << " " << s.late;
+}
+
+TEST(Ptz, WithThePapersTrackerAGainInsideTheSampledBoundDoesNotGrow) {
+  // The twin: Kc = 0.96, inside. Its pole lies so near the unit circle (the motion's envelope would take 90 s to
+  // fall by e) and the tracker's noise and held frames excite it so, that it keeps swinging over 30 s; it never grows.
+  const Swings s = swings_with_the_papers_tracker({"controller.kc=0.96"});
+  EXPECT_LT(s.late, 1.15 * s.early) << s.early << " " << s.late;
+}
+
+TEST(Ptz, StoppingTheDriveThroughEveryMissHidesTheDivergence) {
+  // The other twin: no hold (hold_s 0), so a miss of more than the safety layer's 80 ms stops the drive, which on
+  // the identified plant holds the camera where it is: the loop that runs is no longer the paper's, and the same
+  // gain above the bound dies away.
+  const Swings s = swings_with_the_papers_tracker({"controller.kc=1.005", "controller.hold_s=0"});
+  EXPECT_GT(s.stopped, 50);
+  EXPECT_LT(s.late, s.early) << s.early << " " << s.late;
+}
+
 // Share of frames, frontal to the camera with the nose in its view, whose nose estimate lies within 4 px.
 double nose_within_4px(const test::ScenarioTrace& tr, const std::string& p) {
   int frontal = 0, close = 0;

@@ -250,7 +250,7 @@ TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   tracker.track(shots[3].frame);
   EXPECT_EQ(tracker.search_area(), image);
   // A head in the image's top left corner (the head cut out of a frame): the window would leave the image across
-  // two edges, so the whole image.
+  // two edges, and is clipped to it (the paper: the regions inside the image that could contain the head).
   const cv::Rect box = tracker.face_box();
   const cv::Rect crop =
       cv::Rect(box.x - box.width / 4, box.y - box.height / 4, box.width * 3 / 2, box.height * 3 / 2) & image;
@@ -262,9 +262,13 @@ TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   ASSERT_TRUE(tracker.face_found());
   ASSERT_LT(tracker.face_box().x, tracker.face_box().width);
   ASSERT_LT(tracker.face_box().y, tracker.face_box().height);
+  const cv::Rect last = tracker.face_box();
   tracker.track(corner);
   EXPECT_TRUE(tracker.face_found());
-  EXPECT_EQ(tracker.search_area(), image);
+  EXPECT_EQ(tracker.search_area(), cv::Rect(last.x - last.width, last.y - last.height, 3 * last.width,
+                                            3 * last.height) &
+                                       image);
+  EXPECT_LT(tracker.search_area().area(), image.area() / 4);
   // Close: a window over more than close_share of the image is the whole image.
   NoseTrackerOptions close = papers_search();
   close.close_share = 0.05;  // a 3w x 3h window around a 60 px head covers 11% of the image

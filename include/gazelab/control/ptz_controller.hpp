@@ -45,6 +45,10 @@ struct PtzOptions {
   // pan and tilt).
   bool zoom_from_position = false;
   std::array<double, 2> zoom_range{0.0, 1.0};
+  // Through a run of the tracker's misses each camera's last pan and tilt command is sent again every frame until
+  // it is this old (s): the paper's loop, whose hold keeps u until the next measurement. After it (real loss), or
+  // at 0, nothing is sent, and the safety layer stops the drive once commands are stale (the rig's stale_after_ms).
+  double hold_s = 1.0;
 };
 
 // The stability interval of the loop, as computed for the scenario's plant and latency (nan where not known).
@@ -83,6 +87,8 @@ class PtzController : public GazeController {
   PtzStability stability_;
   std::vector<std::optional<std::array<double, 2>>> last_direction_;  // per camera, the target's (pan, tilt)
   std::vector<double> zoom_;                                          // per camera, the zoom last commanded
+  std::vector<std::vector<JointCommand>> last_;                       // per camera, its last pan and tilt command
+  std::vector<double> commanded_at_;                                  // per camera, s: when it was made
   std::vector<double> diagnostics_;
 };
 

@@ -23,6 +23,8 @@ struct ActuatorRig {
   std::vector<LineFault> faults;  // injected between the backend and an emulated line (tests of what goes wrong)
   int retries = 2;                // a request whose answer was lost or garbled is sent again this often
   double watchdog_ms = 100;       // a bus whose servos stop by themselves when the host falls silent (0: off)
+  double stale_after_ms = 80;     // the safety layer holds the joints and stops the backend after this long without
+                                  // a command (every backend)
   int line = 0;                   // where the file names the backend
   int joints_line = 0;            // where it maps the joints
   bool emulated() const { return port == "emulated"; }

@@ -34,9 +34,9 @@ struct NoseTrackerOptions {
   enum class Profile { always, frontal_miss, off };
   Profile profile = Profile::always;
   // The dynamic search window (Fig. 1): the last head box surrounded by blocks of its size (3w x 3h), clipped to
-  // the image. The full image at start-up and after a miss (but see reacquire_frames), when the head is close (the
-  // window would cover more than close_share of the image) or in a corner (the window would leave the image across a
-  // vertical and a horizontal edge).
+  // the image. The full image at start-up and after a miss (but see reacquire_frames) and when the head is close (the
+  // window would cover more than close_share of the image); a head in a corner keeps its window, clipped to the
+  // image (the paper: "to cover regions inside the image that could contain the head").
   bool search_window = true;
   double close_share = 0.5;
   // A departure: inside a window, heads are searched only between the last head's size / scale_band and its size
