@@ -43,7 +43,7 @@ double position_of(const std::vector<JointState>& joints, const JointName& j, do
   return fallback;
 }
 
-constexpr size_t kFixed = 16;  // diagnostics before the per-camera ones
+constexpr size_t kFixed = 16;     // diagnostics before the per-camera ones
 constexpr size_t kPerCamera = 3;  // its reference's pan and tilt, and whether its command was held
 
 }  // namespace

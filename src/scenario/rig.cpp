@@ -170,8 +170,7 @@ Schema<ActuatorRig> actuator_schema(const detail::ActuatorBackend& b) {
   Schema<ActuatorRig> s = b.simulated ? Schema<ActuatorRig>() : serial_schema(b);
   s.number(
        "stale_after_ms", [](auto& a) -> double& { return a.stale_after_ms; }, 1.0, 60000.0)
-      .doc("ms",
-           "the safety layer's watchdog: this long without a command, it holds the joints and stops the backend");
+      .doc("ms", "the safety layer's watchdog: this long without a command, it holds the joints and stops the backend");
   return s;
 }
 

@@ -89,8 +89,8 @@ struct Swings {
 };
 Swings swings_with_the_papers_tracker(const std::vector<std::string>& overrides) {
   const auto tr = test::run_trace("ptz_step.yaml", with({"record.video=false"}, overrides));
-  Swings s{span_of(tr["left_pan_pos"], tr.at(5.0), tr.at(11.4)), span_of(tr["left_pan_pos"], tr.at(23.6), tr.size()),
-           0, 0};
+  Swings s{span_of(tr["left_pan_pos"], tr.at(5.0), tr.at(11.4)), span_of(tr["left_pan_pos"], tr.at(23.6), tr.size()), 0,
+           0};
   for (size_t k = 0; k < tr.size(); ++k) {
     s.held += tr["right_held"][k] == 1.0;
     s.stopped += tr["safety_stopped"][k] == 1.0;

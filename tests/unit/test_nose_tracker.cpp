@@ -265,9 +265,8 @@ TEST(NoseTracker, TheSearchWindowIsTheLastHeadWithItsBlocks) {
   const cv::Rect last = tracker.face_box();
   tracker.track(corner);
   EXPECT_TRUE(tracker.face_found());
-  EXPECT_EQ(tracker.search_area(), cv::Rect(last.x - last.width, last.y - last.height, 3 * last.width,
-                                            3 * last.height) &
-                                       image);
+  EXPECT_EQ(tracker.search_area(),
+            cv::Rect(last.x - last.width, last.y - last.height, 3 * last.width, 3 * last.height) & image);
   EXPECT_LT(tracker.search_area().area(), image.area() / 4);
   // Close: a window over more than close_share of the image is the whole image.
   NoseTrackerOptions close = papers_search();

@@ -1,7 +1,7 @@
 // The PTZ controller's hold through a tracker's miss (PtzOptions::hold_s): the paper's loop keeps u through a miss
 // (a zero-order hold until the next measurement), so each camera's last pan and tilt command is sent again on every
-// frame of a run of misses until it is hold_s old; past it, or with hold_s 0 (the twin), nothing is sent and the safety layer's
-// watchdog stops the drive.
+// frame of a run of misses until it is hold_s old; past it, or with hold_s 0 (the twin), nothing is sent and the safety
+// layer's watchdog stops the drive.
 
 #include <gtest/gtest.h>
 
