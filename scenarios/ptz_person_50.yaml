@@ -16,9 +16,10 @@ seed: 3
 tracker: {type: nose}
 controller: {type: ptz, preset: paper, kc: 0.4, speed_deg_s: 50}
 record: {video: true, frames: false}
-# Not expected here, the issue's bounds that the paper preset misses (it loses the person for good once its tracker
-# misses a profile head): nose in both views on 95% of frames (here 82.7%), nose within 4 px on 90% of frontal
-# frames (63.8%), triangulated within 2% on 90% (86%); the best presets meet the first and the last (test_ptz.cpp).
+# Not expected here, the issue's bounds that the paper preset misses (its tracker misses profile heads, and the loop
+# holds its last command through each miss for up to hold_s, 1 s, then stops): nose in both views on 95% of frames
+# (here 91.2%), nose within 4 px on 90% of frontal frames (62.7%), triangulated within 2% on 90% (80.7%); the best
+# presets meet the first and the last (test_ptz.cpp).
 expect:
   - that: stability.saturated == false
     why: "the controller holds its reference in the experiment's ranges, pan -40..60 deg and tilt -10..45

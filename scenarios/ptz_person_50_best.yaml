@@ -9,8 +9,6 @@
 # - controller: law absolute (it aims at the target itself, scaled by the plant's DC gain), triangulation general
 #   (from both rays at the cameras' actual poses), one camera's aim kept when the other loses the target, and
 #   extrapolation over the dead time (predict_s).
-# tests/scenario/test_ptz.cpp holds it to the nose in both views on 95% of frames and the triangulated nose within 2%
-# on 90% of the frames frontal to both cameras.
 name: ptz_person_50_best
 head: ptz_stereo
 actuator_override: {axes: [pan, tilt], model: visca, speed_deg_s: 50}
@@ -22,5 +20,12 @@ tracker: {type: nose, preset: best}
 controller: {type: ptz, preset: best, kc: 0.4, speed_deg_s: 50}
 record: {video: true, frames: false}
 expect:
+  - that: tracking_3d.in_view_all >= 0.95
+    why: "the issue: the nose in both cameras' views on 95% of frames (the twin without control, test_ptz.cpp: below
+      90%)"
+  - that: stereo.within_2pct >= 0.9
+    why: "the triangulated nose within 2% of its distance on 90% of the frames frontal to both cameras"
+  - that: stereo.all_within_2pct >= 0.8
+    why: "the issue: within 2% on 80% of all frames with the nose in both views, profile heads included"
   - that: stability.saturated == false
     why: "the controller holds its reference in the experiment's ranges, far from 150 deg"

@@ -13,7 +13,7 @@ tracker: {type: nose}
 controller: {type: ptz, preset: paper, kc: 0.5}
 record: {video: true, frames: false}
 # Not expected here, the issue's bounds that the paper preset's tracker misses: nose within 4 px on 90% of frontal
-# frames (here 73%), triangulated within 2% on 90% (57%); tracker.preset=best with controller.preset=best meets
+# frames (here 74%), triangulated within 2% on 90% (60%); tracker.preset=best with controller.preset=best meets
 # them (99.7%, 100%; test_ptz.cpp).
 expect:
   - that: step_response.eye_deviation_deg.y_final between 6.2 and 6.6

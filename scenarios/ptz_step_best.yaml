@@ -20,7 +20,16 @@ expect:
     why: "both cameras keep the nose to the end (ptz_step, the paper's tracker, loses the right one's)"
   - that: stability.settled == true
     why: "still within half a degree over the last 10%"
-  - that: nose.within_4px >= 0.9
-    why: "the tip within 4 px of the simulator's nose on 90% of the frames frontal to a camera (issue 38)"
+  - that: nose.left.within_4px >= 0.9
+    why: "the tip within 4 px of the simulator's nose on 90% of the frames frontal to the left camera (issue 38)"
+  - that: nose.right.within_4px >= 0.9
+    why: "and on 90% of those frontal to the right one"
   - that: stereo.rel_error_p90 <= 0.02
     why: "the triangulated nose within 2% of its distance on 90% of the frames frontal to both cameras (issue 38)"
+  - that: stereo.within_2pct >= 0.9
+    why: "the same bound read as a share: within 2% on 90% of those frames"
+  - that: stereo.parallel_within_2pct < 0.5
+    why: "the twin: eqs. 3-6 on the raw pixels take the cameras for parallel, which they are not once they turn"
+  - that: step_response.eye_deviation_deg.y_final between 15.3 and 16.3
+    why: "the absolute law aims at the target itself: the left pan settles on the whole 15.8 deg reference (the paper
+      preset's type-0 loop: 0.406 of it, ptz_step), +-3%"

@@ -7,6 +7,18 @@ add_custom_target(gazelab_version
           -DOUT=${GAZELAB_VERSION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${GAZELAB_VERSION_CPP}
   COMMENT "gazelab version and git commit")
+# The heavy headers (src/pch.hpp: Eigen, OpenCV's core and imgproc, json, yaml-cpp) precompiled once and reused by
+# every library target and the program (gazelab_precompiled below): the same flags everywhere, so the compilers accept
+# it (a file whose flags differ, as delay_stability.cpp's -O3 under coverage, parses the headers as text instead).
+add_library(gazelab_pch OBJECT pch.cpp)
+target_link_libraries(gazelab_pch PRIVATE Eigen3::Eigen opencv_core opencv_imgproc nlohmann_json::nlohmann_json yaml-cpp)
+target_precompile_headers(gazelab_pch PRIVATE pch.hpp)
+function(gazelab_precompiled)
+  foreach(t ${ARGN})
+    target_precompile_headers(${t} REUSE_FROM gazelab_pch)
+  endforeach()
+endfunction()
+
 add_library(gazelab_core
   core/joint.cpp core/head.cpp core/camera.cpp core/error.cpp core/rng.cpp core/process.cpp core/worker.cpp ${GAZELAB_VERSION_CPP})
 add_dependencies(gazelab_core gazelab_version)
@@ -64,3 +76,8 @@ add_executable(gazelab app/main.cpp)
 target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 nlohmann_json::nlohmann_json
   $<$<BOOL:${GAZELAB_VIEW}>:gazelab_view>)
 set_target_properties(gazelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+gazelab_precompiled(gazelab_core gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report gazelab_scenario
+  gazelab)
+if(GAZELAB_VIEW)
+  gazelab_precompiled(gazelab_view)
+endif()

@@ -66,3 +66,6 @@ foreach(t suite_cli sweep_cli slurm_sweep shipped_suite run_folders pursuit baby
 endforeach()
 set_tests_properties(sweep.slurm_sweep PROPERTIES RESOURCE_LOCK slurm)
 set_tests_properties(sweep.shipped_suite PROPERTIES TIMEOUT 2700)
+# The longest tests start first (ctest -j runs the others beside them), so that none is left running alone at the end.
+set_tests_properties(sweep.shipped_suite PROPERTIES COST 100000)
+set_tests_properties(sweep.babybot_learning PROPERTIES COST 50000)

@@ -53,8 +53,8 @@ void SensingGuard::cameras(std::vector<Frame>& images, std::vector<bool>& fresh,
     if (f.kind == SensingFault::Kind::nan || c >= images.size() || !fresh[c]) continue;
     if (!active(f, t)) {
       if (t < f.at)
-        last_[c] = Frame{images[c].t, images[c].camera, images[c].image.clone(), images[c].K,
-                         images[c].truth};  // what it will hand over again
+        last_[c] = Frame{images[c].t, images[c].camera, images[c].image.clone(),
+                         images[c].K, images[c].truth,  images[c].pose};  // what it will hand over again
       continue;
     }
     if (!last_[c]) continue;  // a fault from the first frame: nothing to repeat

@@ -1,8 +1,10 @@
 // The PTZ stereo rig (models/heads/ptz_stereo/) through its shipped scenarios, judged on the simulator's ground
-// truth: the paper's P loop around the identified plant settles at the type-0 level, the nose found within 4 px and
-// triangulated within 2% on frontal frames, a walking person kept in both cameras' views, the zoom holding the
-// face's size; and the same step through emulated VISCA cameras (the loop alone, on the truth tracker). Each behaviour
-// has its switched-off twin.
+// truth: the paper's P loop around the identified plant settles at the type-0 level, and above the sampled bound it
+// diverges with the paper's tracker in the loop, the zoom holds the face's size; and the same step through emulated
+// VISCA cameras (the loop alone, on the truth tracker). Each behaviour has its switched-off twin. What the best
+// presets' runs show as shipped (the nose within 4 px and triangulated within 2%, a walking person kept in both
+// views) is in ptz_step_best's and ptz_person_50_best's expect: lists, which the shipped suite checks; their twins
+// are here.
 
 #include <gtest/gtest.h>
 
@@ -121,47 +123,6 @@ TEST(Ptz, StoppingTheDriveThroughEveryMissHidesTheDivergence) {
   EXPECT_LT(s.late, s.early) << s.early << " " << s.late;
 }
 
-// Share of frames, frontal to the camera with the nose in its view, whose nose estimate lies within 4 px.
-double nose_within_4px(const test::ScenarioTrace& tr, const std::string& p) {
-  int frontal = 0, close = 0;
-  for (size_t k = 0; k < tr.size(); ++k) {
-    if (std::isnan(tr[p + "_truth_x"][k]) || tr[p + "_face_angle_deg"][k] > 20.0) continue;
-    ++frontal;
-    const double e =
-        std::hypot(tr[p + "_est_x"][k] - tr[p + "_truth_x"][k], tr[p + "_est_y"][k] - tr[p + "_truth_y"][k]);
-    if (e <= 4.0) ++close;
-  }
-  return frontal ? static_cast<double>(close) / frontal : 0.0;
-}
-
-// Share of frames frontal to both cameras, each with a nose estimate, whose triangulated nose (columns
-// nose_<key>_x/y/z) lies within 2% of its distance.
-double within_2pct(const test::ScenarioTrace& tr, const std::string& key) {
-  int frames = 0, close = 0;
-  for (size_t k = 0; k < tr.size(); ++k) {
-    if (tr["left_face_angle_deg"][k] > 20.0 || tr["right_face_angle_deg"][k] > 20.0) continue;
-    const Eigen::Vector3d truth(tr["nose_truth_x"][k], tr["nose_truth_y"][k], tr["nose_truth_z"][k]);
-    const Eigen::Vector3d p(tr["nose_" + key + "_x"][k], tr["nose_" + key + "_y"][k], tr["nose_" + key + "_z"][k]);
-    if (std::isnan(tr["left_est_x"][k]) || std::isnan(tr["right_est_x"][k])) continue;
-    ++frames;
-    if (!std::isnan(p.x()) && (p - truth).norm() <= 0.02 * truth.norm()) ++close;
-  }
-  return frames ? static_cast<double>(close) / frames : 0.0;
-}
-
-TEST(Ptz, TheBestPipelineFindsAndTriangulatesTheNose) {
-  const auto tr = test::run_trace("ptz_step_best.yaml");
-  EXPECT_GE(nose_within_4px(tr, "left"), 0.9);
-  EXPECT_GE(nose_within_4px(tr, "right"), 0.9);
-  EXPECT_GE(within_2pct(tr, "est"), 0.9);
-  // The twin: eqs. 3-6 on the raw pixels take the cameras for parallel; once they turn to the nose it is wrong.
-  EXPECT_LT(within_2pct(tr, "par"), 0.5);
-  // best's law aims at the target itself: no type-0 shortfall.
-  const size_t from = tr.at(tr["t"].back() - 3.0);
-  EXPECT_NEAR(mean_of(tr["left_pan_pos"], from, tr.size()) / mean_of(tr["left_ref_pan_deg"], from, tr.size()), 1.0,
-              0.03);
-}
-
 // Share of frames with the nose in both cameras' images.
 double in_both_views(const test::ScenarioTrace& tr) {
   int both = 0;
@@ -170,16 +131,10 @@ double in_both_views(const test::ScenarioTrace& tr) {
   return static_cast<double>(both) / tr.size();
 }
 
-TEST(Ptz, BothCamerasKeepAWalkingPersonsNoseInView) {
-  // The best preset (the paper's loses the person for good once its tracker misses a profile head and the loop
-  // stops: 83% of frames; see the README).
-  const auto tr = test::run_trace("ptz_person_50_best.yaml");
-  EXPECT_GE(in_both_views(tr), 0.95);
-  EXPECT_GE(within_2pct(tr, "est"), 0.9);
-}
-
+// ptz_person_50_best keeps the nose in both views on 95% of frames: its expect: list (the shipped suite runs it).
 TEST(Ptz, WithoutControlTheWalkingPersonLeavesTheView) {
-  // The twin: the cameras hold still while the person walks.
+  // The twin of ptz_person_50_best's nose in both views on 95% of frames: the cameras hold still while the person
+  // walks.
   // Whether the nose is in view is the ground truth's to say: no tracker needed, and no image either (loop_only: the
   // truth at 160x120, 40 s instead of 160 s).
   const auto tr = test::run_trace("ptz_person_50.yaml", with(loop_only, {"controller=none"}));

@@ -1,0 +1,1 @@
+// The object file that carries src/pch.hpp precompiled (src/CMakeLists.txt: gazelab_pch).
