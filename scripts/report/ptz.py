@@ -186,6 +186,32 @@ def lag(run, prefixes):
     return out
 
 
+APPROACH_S = 4.0  # the zoom's first approach to the face's size, left out of the zoom figures
+
+
+def zoom(run, height):
+    """The zoom hold's figures: the face's height (the dominant tracker's head box) as a share of the image height
+    on frames with a face found after the first APPROACH_S seconds, its median and its spread (90th over 10th
+    percentile: 1 holds the size exactly); and the dominant camera's field of view at the farthest tenth of the
+    person's distances over that at the nearest tenth (a zoom that follows the distance narrows it far away)."""
+    p = run.head.dominant["log_prefix"]
+    if not run.has("face_h", "face_found", f"{p}_zoom_fovy_deg", "nose_truth_z"):
+        return {}
+    sel = (run.t >= run.start() + APPROACH_S) & (run["face_found"] > 0.5)
+    share = run["face_h"][sel] / float(height)
+    out = {}
+    if len(share) >= 10:
+        lo, hi = np.percentile(share, [10, 90])
+        out.update({"face_share_median": float(np.median(share)), "face_share_spread": float(hi / lo)})
+    late = run.t >= run.start() + APPROACH_S
+    z, fovy = run["nose_truth_z"][late], run[f"{p}_zoom_fovy_deg"][late]
+    ok = ~np.isnan(z) & ~np.isnan(fovy)
+    if np.count_nonzero(ok) >= 20:
+        near, far = np.percentile(z[ok], [10, 90])
+        out["fovy_far_over_near"] = float(np.median(fovy[ok][z[ok] >= far]) / np.median(fovy[ok][z[ok] <= near]))
+    return out
+
+
 def truth_direction(run):
     """The nose's direction from the rig frame's origin (the dominant camera's optical centre, on its pan and tilt
     axes), as that camera's pan and tilt (deg, left and up positive)."""

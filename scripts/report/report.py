@@ -261,6 +261,8 @@ def compute_metrics(run):
         m["nose"] = ptz.nose(run, prefixes)
         m["stereo"] = ptz.stereo(run, prefixes)
         m["tracking_3d"] = ptz.lag(run, prefixes)
+        if ctrl.get("zoom_hold"):
+            m["zoom"] = ptz.zoom(run, run.height)
         person = run.scenario.get("stimulus") or {}
         pan = run.head.camera_joint("pan")
         if person.get("motion") == "sine" and run.closed_loop() and run.logs(pan) and run.has("nose_truth_x"):
@@ -708,7 +710,7 @@ def metric_rows(all_metrics):
     for i, m in enumerate(all_metrics):
         flat = []
         for section in ("step_response", "oscillation", "gaze", "tracking", "learning", "vor", "nose", "stereo",
-                        "stability", "commands", "tracking_3d"):
+                        "stability", "commands", "tracking_3d", "zoom"):
             walk(section, m.get(section, {}), flat)
         flat.append(("saccades", "count", len(m["saccades"])))
         for section, key, value in flat:

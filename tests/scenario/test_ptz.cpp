@@ -152,35 +152,17 @@ std::pair<double, double> face_share(const test::ScenarioTrace& tr) {
   return {h[h.size() / 2], h[h.size() * 9 / 10] / h[h.size() / 10]};
 }
 
-TEST(Ptz, TheZoomHoldKeepsTheFacesSize) {
-  // The best presets: BlazeFace sees the face on every frame, and a zoom law integrating its own commands
-  // (zoom_from_position false, the paper preset's) winds up while the zoom drive slews and rings (spread 2.7).
-  const auto tr = test::run_trace("ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best"});
-  const auto [median, spread] = face_share(tr);
-  EXPECT_NEAR(median, 0.25, 0.05);
-  EXPECT_LT(spread, 1.4);
-  EXPECT_GE(in_both_views(tr), 0.95);
-  // The field of view narrows as the person walks away: at the far end less than half of what it is near.
-  double near_fovy = 0, far_fovy = 0;
-  for (size_t k = tr.at(4.0); k < tr.size(); ++k) {
-    if (tr["nose_truth_z"][k] < 1.8) near_fovy = std::max(near_fovy, tr["left_zoom_fovy_deg"][k]);
-    if (tr["nose_truth_z"][k] > 3.2)
-      far_fovy = far_fovy == 0 ? tr["left_zoom_fovy_deg"][k] : std::min(far_fovy, tr["left_zoom_fovy_deg"][k]);
-  }
-  EXPECT_LT(far_fovy, 0.6 * near_fovy) << near_fovy << " " << far_fovy;
-}
-
+// ptz_zoom_best holds the face's size (spread below 1.4) as shipped: its expect: list. Its twins here.
 TEST(Ptz, AZoomThatIntegratesItsOwnCommandsRingsOnAFaceSeenOnEveryFrame) {
-  // The twin of zoom_from_position: the same best presets with the zoom correcting from its last command.
-  const auto tr = test::run_trace(
-      "ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best", "controller.zoom_from_position=false"});
+  // The twin of ptz_zoom_best's zoom_from_position: the zoom correcting from its last command.
+  const auto tr = test::run_trace("ptz_zoom_best.yaml", {"controller.zoom_from_position=false"});
   EXPECT_GT(face_share(tr).second, 1.8);
 }
 
 TEST(Ptz, WithoutTheZoomHoldTheFacesSizeFollowsTheDistance) {
-  // The twin: zoom left wide, the face's height changes with the distance (1.5 m to 3.4 m: 2.3 times).
-  const auto tr =
-      test::run_trace("ptz_zoom.yaml", {"tracker.preset=best", "controller.preset=best", "controller.zoom_hold=false"});
+  // The twin of ptz_zoom_best's zoom hold: zoom left wide, the face's height changes with the distance (1.5 m to
+  // 3.4 m: 2.3 times).
+  const auto tr = test::run_trace("ptz_zoom_best.yaml", {"controller.zoom_hold=false"});
   EXPECT_GT(face_share(tr).second, 1.8);
 }
 
