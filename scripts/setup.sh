@@ -12,8 +12,10 @@ packages=(
   # gazelab view: a GLFW window (desktop GL), libcsv for a run's log; its tests run under Xvfb and type keys with
   # xdotool.
   libglfw3-dev libcsv-dev xvfb xauth xdotool
-  # The asan preset: clang-14 with ASan, UBSan and libFuzzer (libclang-rt-14-dev holds the fuzzer's runtime).
-  clang-14 libclang-rt-14-dev
+  # The asan preset: clang-14 with ASan, UBSan and libFuzzer (libclang-rt-14-dev holds the fuzzer's runtime). The
+  # asan and coverage presets link with LLVM's lld (Debian's lld: ld.lld): the asan build's 60-odd programs took
+  # 632 CPU-s to link with GNU ld and 131 s with lld.
+  clang-14 libclang-rt-14-dev lld
   # The coverage preset's line and branch figures (gcc's gcov counters, summed by gcovr).
   gcovr
   python3 python3-numpy python3-matplotlib python3-yaml

@@ -1,7 +1,7 @@
 """`gazelab test scenarios/ -j 2 --junit FILE`, as the README and the example CI workflow run it: every shipped
 scenario's expect: list holds on main, and the JUnit XML parses with a strict XML parser, a testcase per scenario
 and no failure; every JSON file of every run folder (summary, metrics, frame index, ...) parses with a strict
-JSON parser. The longest test of the suite: 13.7 minutes in .ci/run on these 2-core machines, beside the other tests
+JSON parser. The longest test of the suite: 13.9 minutes in .ci/run on these 2-core machines, beside the other tests
 (the PTZ person and zoom runs, 30-40 s simulated on two 640x480 cameras, take 5-7 CPU-minutes each)."""
 
 import glob

@@ -22,8 +22,13 @@ PtzController make(double hold_s) {
   o.law = PtzOptions::Law::plant_input;
   o.hold_s = hold_s;
   std::vector<PtzController::Camera> cams(2);
-  cams[0] = {.index = 0, .prefix = "left", .pan = "left_pan", .tilt = "left_tilt"};
-  cams[1] = {.index = 1, .prefix = "right", .pan = "right_pan", .tilt = "right_tilt"};
+  for (size_t i = 0; i < 2; ++i) {
+    const std::string side = i == 0 ? "left" : "right";
+    cams[i].index = i;
+    cams[i].prefix = side;
+    cams[i].pan = side + "_pan";
+    cams[i].tilt = side + "_tilt";
+  }
   CameraPose left, right;
   right.position.x() = 0.3;
   auto poses = [left, right](const std::vector<JointState>&) { return std::vector<CameraPose>{left, right}; };
@@ -34,7 +39,10 @@ PtzController make(double hold_s) {
 Percept frame(double t, bool seen) {
   const Intrinsics K = Intrinsics::from_fovy(640, 480, 0.7);
   const Eigen::Vector3d p(-0.2, 0.0, 2.0);
-  Percept in{.t = t, .dt = 0.04, .cameras = {K, K}};
+  Percept in;
+  in.t = t;
+  in.dt = 0.04;
+  in.cameras = {K, K};
   for (double base : {0.0, 0.3}) {
     const Eigen::Vector3d c = p - Eigen::Vector3d(base, 0, 0);
     in.targets.push_back({.valid = seen, .pixel = {K.cx + K.fx * c.x() / c.z(), K.cy + K.fy * c.y() / c.z()}});
