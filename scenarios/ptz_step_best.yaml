@@ -26,8 +26,6 @@ expect:
     why: "and on 90% of those frontal to the right one"
   - that: stereo.rel_error_p90 <= 0.02
     why: "the triangulated nose within 2% of its distance on 90% of the frames frontal to both cameras (issue 38)"
-  - that: stereo.within_2pct >= 0.9
-    why: "the same bound read as a share: within 2% on 90% of those frames"
   - that: stereo.parallel_within_2pct < 0.5
     why: "the twin: eqs. 3-6 on the raw pixels take the cameras for parallel, which they are not once they turn"
   - that: step_response.eye_deviation_deg.y_final between 15.3 and 16.3

@@ -501,8 +501,7 @@ TrackerRegistry build_trackers() {
           .doc("",
                "a model forgotten after lost_frames misses is \"temporarily labeled as uninteresting\" (the paper) for "
                "this many frames: the next bootstrap leaves out the moving pixels of its colours in this frame or the "
-               "last, and "
-               "their edges; 0: off"),
+               "last, and their edges; 0: off"),
       [](const ColourChoice& o, const TrackerContext& ctx) -> std::unique_ptr<Tracker> {
         ColourTrackerOptions c = o.c;
         // On a log-polar camera the tracker sees what its sensor gives: the camera's rings and sectors.
