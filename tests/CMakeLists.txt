@@ -20,11 +20,18 @@ add_library(gazelab_test_pch OBJECT test_pch.cpp)
 gazelab_test_target(gazelab_test_pch)
 target_precompile_headers(gazelab_test_pch PRIVATE test_pch.hpp)
 
-# One GoogleTest executable per file; label says which suite (unit, scenario) it belongs to.
+# One GoogleTest executable per file; label says which suite (unit, scenario) it belongs to. ONE_PROCESS: the whole
+# program is one ctest test (its tests share what they render once per process) instead of one process per test.
 function(gazelab_test name label)
+  cmake_parse_arguments(T "ONE_PROCESS" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  gazelab_test_target(${name} ${ARGN})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  gazelab_test_target(${name} ${T_UNPARSED_ARGUMENTS})
+  if(T_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  endif()
 endfunction()
 
 add_subdirectory(unit)

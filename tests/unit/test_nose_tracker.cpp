@@ -46,8 +46,14 @@ std::vector<Shot> render(const std::string& name) {
   return shots;
 }
 
+// Each corpus is rendered once per process (ctest runs this program as one test, so once in all).
 const std::vector<Shot>& frontal() {
   static const std::vector<Shot> shots = render("nose_frontal.yaml");
+  return shots;
+}
+
+const std::vector<Shot>& profile() {
+  static const std::vector<Shot> shots = render("nose_profile.yaml");
   return shots;
 }
 
@@ -172,7 +178,7 @@ TEST(NoseTracker, WithoutTheSearchWindowTheResultIsTheSame) {
 }
 
 TEST(NoseTracker, TheProfileCascadeFindsTurnedHeads) {
-  const auto shots = render("nose_profile.yaml");
+  const auto& shots = profile();
   auto turned = [](const Shot& s) { return head_in_view(s.frame) && std::abs(s.face_angle) >= 60.0; };
   NoseTrackerOptions frontal_only = haar_best();
   frontal_only.profile = NoseTrackerOptions::Profile::off;
@@ -189,7 +195,7 @@ TEST(NoseTracker, TheProfileCascadeFindsTurnedHeads) {
 // BlazeFace in the window (best): the heads turning through profile are kept on more frames than the cascades keep
 // them, and the tip is nearer the nose; a head the window holds is BlazeFace's on nearly every frame.
 TEST(NoseTracker, BlazeFaceInTheWindowKeepsTurningHeads) {
-  const auto shots = render("nose_profile.yaml");
+  const auto& shots = profile();
   auto in_view = [](const Shot& s) { return head_in_view(s.frame); };
   const Score blaze = run(shots, preset("best"), in_view), cascades = run(shots, haar_best(), in_view);
   report("best (BlazeFace) turning", blaze);
