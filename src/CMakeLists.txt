@@ -30,10 +30,10 @@ add_library(gazelab_sim
   sim/disturbance.cpp sim/kinematics.cpp sim/view_canvas.cpp)
 target_link_libraries(gazelab_sim PUBLIC gazelab_core mujoco::mujoco PRIVATE OpenGL::EGL opencv_imgproc)
 
-add_library(gazelab_vision vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp
+add_library(gazelab_vision vision/tracker.cpp vision/truth_tracker.cpp vision/democratic_tracker.cpp vision/gabor_vergence.cpp
   vision/opencv_tracker.cpp vision/logpolar.cpp vision/colour_tracker.cpp vision/nose_tracker.cpp vision/blazeface.cpp vision/stereo.cpp)
 target_link_libraries(gazelab_vision PUBLIC gazelab_core opencv_objdetect opencv_dnn PRIVATE opencv_imgproc opencv_video
-  opencv_tracking)
+  opencv_tracking opencv_imgcodecs nlohmann_json::nlohmann_json)
 
 add_library(gazelab_control control/script_controller.cpp control/partitioned_controller.cpp
   control/centring_controller.cpp control/sensorimotor_controller.cpp control/sensorimotor_learning.cpp
@@ -55,7 +55,8 @@ add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/t
   report/report_builder.cpp)
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
-add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp scenario/replay.cpp
+add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp loop/loop.cpp loop/sim_io.cpp
+  loop/hardware_io.cpp loop/perception.cpp loop/columns.cpp scenario/replay.cpp
   scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp
   scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp scenario/catalogue.cpp
   scenario/reference.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -303,6 +304,42 @@ void ColourTracker::reset_object() {
   still_frames_ = 0;
   missed_ = 0;
   distance_ = 0.0;
+}
+
+void ColourTracker::follow_lead(const Tracker& lead) {
+  if (const auto* same = dynamic_cast<const ColourTracker*>(&lead)) share_model_from(*same);
+}
+
+void ColourTracker::write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const {
+  const auto folder = run_folder / "colour";
+  std::filesystem::create_directories(folder);
+  write_png(folder, "frame", frame.image);
+  cv::Mat mask;
+  segmented().convertTo(mask, CV_8U, 255.0);
+  if (const LogPolarSampler* lp = sampler()) {
+    const cv::Mat cortical = last_cortical();
+    write_png(folder, "cortical", cortical);
+    write_png(folder, "retina", lp->to_cartesian(cortical));
+    write_png(folder, "segmented", lp->to_cartesian(mask));
+  } else {
+    write_png(folder, "segmented", mask);
+  }
+  auto rows = [](const cv::Mat& h) {
+    nlohmann::json out = nlohmann::json::array();
+    for (int r = 0; r < h.rows; ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int c = 0; c < h.cols; ++c) row.push_back(h.at<float>(r, c));
+      out.push_back(row);
+    }
+    return out;
+  };
+  nlohmann::ordered_json info;
+  info["t"] = frame.t;
+  info["state"] = state() == tracking ? "tracking" : "bootstrapping";
+  info["distance"] = distance();
+  info["object"] = rows(object_histogram());
+  info["background"] = rows(background_histogram());
+  write_text_file(folder / "info.json", info.dump(1) + "\n");
 }
 
 }  // namespace gazelab

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -457,6 +458,24 @@ Target DemocraticTracker::track(const Frame& frame) {
   previous_grays_.push_back(gray);
   while (previous_grays_.size() > static_cast<size_t>(options_.motion_interval)) previous_grays_.pop_front();
   return target;
+}
+
+void DemocraticTracker::follow_lead(const Tracker& lead) {
+  if (const auto* same = dynamic_cast<const DemocraticTracker*>(&lead)) share_models_from(*same);
+}
+
+void DemocraticTracker::write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const {
+  const auto folder = run_folder / "saliency";
+  std::filesystem::create_directories(folder);
+  cv::Mat small;
+  cv::resize(frame.image, small, result().size(), 0, 0, cv::INTER_AREA);
+  write_png(folder, "frame", small);
+  nlohmann::ordered_json info;
+  info["t"] = frame.t;
+  for (const auto& [name, m8] : maps()) write_png(folder, name, m8);  // the four cues' and the result (1.0 = 255)
+  for (int c = 0; c < 4; ++c) info["reliability"][kCueNames[c]] = reliability(static_cast<Cue>(c));
+  info["result_max"] = result_max();
+  write_text_file(folder / "info.json", info.dump(2) + "\n");
 }
 
 }  // namespace gazelab

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -328,6 +329,19 @@ std::vector<std::pair<std::string, cv::Mat>> NoseTracker::stages() const {
   out.emplace_back("nose_contour", contour);
   out.emplace_back("nose_tip", tip);
   return out;
+}
+
+void NoseTracker::write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const {
+  const auto folder = run_folder / "nose";
+  std::filesystem::create_directories(folder);
+  nlohmann::ordered_json info;
+  info["t"] = frame.t;
+  info["stages"] = nlohmann::json::array();
+  for (const auto& [name, image] : maps()) {
+    write_png(folder, name, image);
+    info["stages"].push_back(name);
+  }
+  write_text_file(folder / "info.json", info.dump(1) + "\n");
 }
 
 }  // namespace gazelab

@@ -112,6 +112,10 @@ class ColourTracker : public Tracker {
   // Both eyes segment one object (Sec. 4.1: "the centroid is estimated in both eyes"): once the lead tracker (the
   // dominant camera's) tracks, this one takes its object model, region and background, and tracks with them.
   void share_model_from(const ColourTracker& lead);
+  void follow_lead(const Tracker& lead) override;
+  // colour/: the image, its log-polar (cortical) counterpart and that mapped back, the segmented region, and the
+  // object and background histograms (the report's Fig. 2 and Fig. 4).
+  void write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const override;
   State state() const { return state_; }
   double distance() const { return distance_; }
   const ColourTrackerOptions& options() const { return options_; }

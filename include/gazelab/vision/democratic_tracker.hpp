@@ -99,6 +99,9 @@ class DemocraticTracker : public Tracker {
   std::vector<std::pair<std::string, cv::Mat>> maps() const override;
   // Sec. 4.2: a second eye's tracker that shares the dominant eye's object models (colour table, template).
   void share_models_from(const DemocraticTracker& other);
+  void follow_lead(const Tracker& lead) override;
+  // saliency/: the cue saliency maps and result map as 8-bit PNGs (1.0 = 255) with the reliabilities (Fig. 9).
+  void write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const override;
 
   // State after the last track(): per-cue saliency (CV_32F, tracking resolution), reliabilities, the result map.
   const cv::Mat& saliency(Cue cue) const { return saliency_[cue]; }

@@ -121,6 +121,8 @@ class NoseTracker : public Tracker {
   std::vector<std::pair<std::string, cv::Mat>> stages() const;
   // The stages the last frame reached.
   std::vector<std::pair<std::string, cv::Mat>> maps() const override;
+  // nose/: the stages of the last frame (search window, segmentation, k-means and tip: the report's Figs. 1-3).
+  void write_report_pictures(const Frame& frame, const std::filesystem::path& run_folder) const override;
 
   // The last frame's results.
   bool face_found() const { return face_found_; }

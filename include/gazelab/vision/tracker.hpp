@@ -1,6 +1,7 @@
 #pragma once
 // The interface every tracker implements: one image in, one target estimate out.
 
+#include <filesystem>
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
@@ -27,6 +28,18 @@ class Tracker {
   // Whether track() looks at the frame's image (false: its truth alone). A simulated camera whose image nothing
   // reads is not rendered.
   virtual bool reads_images() const { return true; }
+  // The two-tracker scheme (a second camera's tracker following the dominant one's, Sec. 4.2 of the 9-DoF head's
+  // paper, Sec. 4.1 of the Babybot's): called before each track() of a non-dominant camera with the dominant
+  // camera's tracker, to take whatever models it shares with one of its own kind. Most trackers share nothing.
+  virtual void follow_lead(const Tracker& /*lead*/) {}
+  // One frame of its inner pictures for the report (its own sub-folder of the run folder, which the report's
+  // scripts read: saliency/, colour/, nose/), written once a run at mid-run by the dominant camera's tracker.
+  virtual void write_report_pictures(const Frame& /*frame*/, const std::filesystem::path& /*run_folder*/) const {}
 };
+
+// Writes an image as folder/NAME.png; throws naming the file when it cannot.
+void write_png(const std::filesystem::path& folder, const std::string& name, const cv::Mat& image);
+// Writes text to a file; throws naming it when it cannot.
+void write_text_file(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace gazelab
