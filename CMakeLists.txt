@@ -15,6 +15,7 @@ option(GAZELAB_SANITIZE "Build with ASan and UBSan" OFF)
 option(GAZELAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang: the asan preset)" OFF)
 option(GAZELAB_BUILD_SCENARIO_TESTS "Build the closed-loop scenario tests (the asan preset leaves them out)" ON)
 option(GAZELAB_COVERAGE "Count executed lines and branches with gcov (gcc: the coverage preset)" OFF)
+option(GAZELAB_PYTHON "Build the Python module (python/gazelab, pybind11) into BUILD/python" ON)
 # The test programs' own code (the test bodies, the fuzz harnesses) is not what the suite measures, and is cold; the
 # coverage and asan presets compile it with less optimisation (these options come after the build type's), which
 # takes a third to a half off each test file's compile. The libraries and the gazelab binary keep the build type's.
@@ -69,6 +70,11 @@ if(glfw3_FOUND AND TARGET OpenGL::GL AND CSV_INCLUDE_DIR AND CSV_LIBRARY)
 else()
   set(GAZELAB_VIEW OFF)
   message(STATUS "gazelab view: off (needs libglfw3-dev, libgl-dev and libcsv-dev)")
+endif()
+
+if(GAZELAB_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
 endif()
 
 # Where models/, scenarios/ and rigs/ live when no GAZELAB_DATA_DIR is set at run time.

@@ -19,6 +19,9 @@ packages=(
   # The coverage preset's line and branch figures (gcc's gcov counters, summed by gcovr).
   gcovr
   python3 python3-numpy python3-matplotlib python3-yaml
+  # The Python module (python/gazelab): pybind11 for its compiled part, pandas for a run's log, OpenCV's bindings
+  # for recorded frames, pytest for its tests.
+  python3-dev pybind11-dev python3-pandas python3-opencv python3-pytest
   # The sweep tests start their own one-node Slurm cluster (munged, slurmctld, slurmd) under a temporary directory.
   slurm-wlm munge
 )

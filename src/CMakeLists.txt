@@ -55,30 +55,73 @@ add_library(gazelab_report report/recorder.cpp report/frame_archive.cpp report/t
   report/report_builder.cpp)
 target_link_libraries(gazelab_report PUBLIC gazelab_core PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio Threads::Threads nlohmann_json::nlohmann_json)
 
-add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/runner.cpp loop/loop.cpp loop/sim_io.cpp
-  loop/hardware_io.cpp loop/perception.cpp loop/columns.cpp scenario/replay.cpp
-  scenario/hardware_tools.cpp scenario/components.cpp scenario/head_file.cpp scenario/backends.cpp
-  scenario/expectations.cpp scenario/suite.cpp scenario/sweep.cpp scenario/sensing_guard.cpp scenario/catalogue.cpp
-  scenario/reference.cpp)
+# Reading and checking scenarios, rigs and heads, and the registries of components and backends.
+add_library(gazelab_scenario scenario/scenario.cpp scenario/rig.cpp scenario/components.cpp scenario/head_file.cpp
+  scenario/backends.cpp scenario/expectations.cpp scenario/catalogue.cpp scenario/reference.cpp)
 target_link_libraries(gazelab_scenario
   PUBLIC gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report yaml-cpp opencv_videoio
   PRIVATE nlohmann_json::nlohmann_json pugixml::pugixml opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(gazelab_scenario PUBLIC GAZELAB_DATA_DIR="${GAZELAB_DATA_DIR}")
 
+# The loop, and the run folder around it.
+add_library(gazelab_loop loop/loop.cpp loop/sim_io.cpp loop/hardware_io.cpp loop/perception.cpp loop/columns.cpp
+  loop/sensing_guard.cpp loop/runner.cpp)
+target_link_libraries(gazelab_loop PUBLIC gazelab_scenario PRIVATE nlohmann_json::nlohmann_json opencv_imgproc)
+
+# gazelab test and gazelab sweep (local and Slurm).
+add_library(gazelab_batch batch/suite.cpp batch/sweep.cpp)
+target_link_libraries(gazelab_batch PUBLIC gazelab_loop PRIVATE nlohmann_json::nlohmann_json)
+
+# replay and the hw tools.
+add_library(gazelab_tools tools/replay.cpp tools/hardware_tools.cpp)
+target_link_libraries(gazelab_tools PUBLIC gazelab_loop PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs
+  opencv_imgproc)
+
 if(GAZELAB_VIEW)
   add_library(gazelab_view view/viewer.cpp view/playback.cpp view/view_parts.cpp view/window.cpp)
   target_include_directories(gazelab_view PRIVATE ${CSV_INCLUDE_DIR})
-  target_link_libraries(gazelab_view PUBLIC gazelab_scenario PRIVATE glfw OpenGL::GL ${CSV_LIBRARY} opencv_imgproc
+  target_link_libraries(gazelab_view PUBLIC gazelab_loop PRIVATE glfw OpenGL::GL ${CSV_LIBRARY} opencv_imgproc
     opencv_imgcodecs opencv_videoio Threads::Threads)
   target_compile_definitions(gazelab_view PUBLIC GAZELAB_VIEW=1)
 endif()
 
 add_executable(gazelab app/main.cpp)
-target_link_libraries(gazelab PRIVATE gazelab_scenario CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(gazelab PRIVATE gazelab_batch gazelab_tools CLI11::CLI11 nlohmann_json::nlohmann_json
   $<$<BOOL:${GAZELAB_VIEW}>:gazelab_view>)
 set_target_properties(gazelab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-gazelab_precompiled(gazelab_core gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report gazelab_scenario
-  gazelab)
+set(GAZELAB_LIBRARIES gazelab_core gazelab_sim gazelab_vision gazelab_control gazelab_hw gazelab_report
+  gazelab_scenario gazelab_loop gazelab_batch gazelab_tools)
+gazelab_precompiled(${GAZELAB_LIBRARIES})
+if(GAZELAB_PYTHON)
+  # The libraries (and their shared precompiled header) go into the Python module, a shared object, too; the
+  # program then compiles its own header (a PIE executable cannot use a -fPIC one).
+  set_target_properties(${GAZELAB_LIBRARIES} gazelab_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_precompile_headers(gazelab PRIVATE pch.hpp)
+else()
+  gazelab_precompiled(gazelab)
+endif()
 if(GAZELAB_VIEW)
   gazelab_precompiled(gazelab_view)
+  if(GAZELAB_PYTHON)
+    set_target_properties(gazelab_view PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endif()
+
+# The Python module: the compiled _gazelab beside the package's Python files, in BUILD/python/gazelab (PYTHONPATH=
+# BUILD/python). The .py files are copied at each build.
+if(GAZELAB_PYTHON)
+  pybind11_add_module(_gazelab NO_EXTRAS python/module.cpp)  # (no LTO: it doubled the link)
+  target_link_libraries(_gazelab PRIVATE gazelab_batch gazelab_tools)
+  set(GAZELAB_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/gazelab)
+  set_target_properties(_gazelab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GAZELAB_PYTHON_DIR})
+  file(GLOB GAZELAB_PY CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/gazelab/*.py)
+  set(copied)
+  foreach(f ${GAZELAB_PY})
+    get_filename_component(n ${f} NAME)
+    add_custom_command(OUTPUT ${GAZELAB_PYTHON_DIR}/${n} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f}
+                       ${GAZELAB_PYTHON_DIR}/${n} DEPENDS ${f})
+    list(APPEND copied ${GAZELAB_PYTHON_DIR}/${n})
+  endforeach()
+  add_custom_target(gazelab_python ALL DEPENDS ${copied})
+  add_dependencies(_gazelab gazelab_python)
 endif()

@@ -3,7 +3,7 @@ include(GoogleTest)
 # What every GoogleTest program is built with: the scenario layer, gtest's main, the tests' helpers, the test code's
 # own optimisation (GAZELAB_TEST_OPTIMIZE) and where the binary and the test data are.
 function(gazelab_test_target name)
-  target_link_libraries(${name} PRIVATE gazelab_scenario GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE gazelab_batch gazelab_tools GTest::gtest_main ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_options(${name} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
   target_compile_definitions(${name} PRIVATE GAZELAB_BINARY="$<TARGET_FILE:gazelab>"
@@ -76,3 +76,9 @@ set_tests_properties(sweep.shipped_suite PROPERTIES TIMEOUT 2700)
 # The longest tests start first (ctest -j runs the others beside them), so that none is left running alone at the end.
 set_tests_properties(sweep.shipped_suite PROPERTIES COST 100000)
 set_tests_properties(sweep.babybot_learning PROPERTIES COST 50000)
+
+# The Python module (python/gazelab), through Debian's /usr/bin/python3 and pytest.
+if(GAZELAB_PYTHON)
+  add_test(NAME python.gazelab COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.gazelab PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

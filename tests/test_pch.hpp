@@ -14,6 +14,6 @@
 #include <string>
 #include <vector>
 
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/scenario/components.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"

@@ -11,20 +11,20 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "gazelab/batch/suite.hpp"
+#include "gazelab/batch/sweep.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/version.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/catalogue.hpp"
 #include "gazelab/scenario/components.hpp"
-#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/head_file.hpp"
 #include "gazelab/scenario/reference.hpp"
-#include "gazelab/scenario/replay.hpp"
 #include "gazelab/scenario/rig.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"
-#include "gazelab/scenario/suite.hpp"
-#include "gazelab/scenario/sweep.hpp"
+#include "gazelab/tools/hardware_tools.hpp"
+#include "gazelab/tools/replay.hpp"
 #ifdef GAZELAB_VIEW
 #include "gazelab/view/viewer.hpp"
 #endif

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <ostream>
 #include <stdexcept>
 
 #include "gazelab/core/units.hpp"
@@ -1030,6 +1031,36 @@ void EmulatorThread::report_state(const JointCalibration& c, double position, do
   auto to_int32 = [](double v) { return static_cast<std::int32_t>(std::clamp(v, -2147483648.0, 2147483647.0)); };
   std::lock_guard lock(mutex_);
   if (dynamixel_.has(c.channel)) dynamixel_.set_present(c.channel, to_int32(ticks), to_int32(units));
+}
+
+void SerialServoBackend::probe(std::ostream& out) {
+  for (const auto& st : read()) out << "  " << st.joint << ": " << rad2deg(st.position) << " deg\n";
+}
+
+void MiniSscBackend::probe(std::ostream& out) {
+  out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
+}
+
+void MaestroBackend::probe(std::ostream& out) {
+  const std::uint16_t bits = errors();
+  out << "errors: 0x" << std::hex << bits << std::dec << (bits ? " (see the Maestro's error bits)" : " (none)") << "\n";
+  SerialServoBackend::probe(out);
+}
+
+void DynamixelBackend::probe(std::ostream& out) {
+  out << "every servo answered (velocity mode, torque on, goal velocity 0)\n";
+  for (const auto& st : read())
+    out << "  " << st.joint << ": " << rad2deg(st.position) << " deg, " << rad2deg(st.velocity)
+        << " deg/s (velocity limit " << velocity_limit(st.joint) << " x 0.229 rpm)\n";
+}
+
+void ViscaBackend::probe(std::ostream& out) {
+  out << "Address Set found " << cameras_on_line() << " camera(s) on the chain; positions read back:\n";
+  for (const auto& st : read()) {
+    const bool zoom = joint(st.joint).cal.axis == Axis::zoom;
+    out << "  " << st.joint << ": " << (zoom ? st.position : rad2deg(st.position) + 0.0)
+        << (zoom ? " (zoom: 0 wide, 1 tele)" : " deg") << "\n";
+  }
 }
 
 }  // namespace gazelab

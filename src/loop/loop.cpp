@@ -146,6 +146,7 @@ struct Loop::Parts {
   bool head_still = true;
   double last_t = -1.0;
   std::vector<Frame> images;
+  std::vector<JointState> last_states;
   LogRow row;
   int printed_decile = -1;
   long next_progress = 0;
@@ -202,6 +203,7 @@ void Loop::Parts::step() {
   last_t = t;
   io->after_control();
   clock.lap("control");
+  last_states = states;
   record(t, states, fresh);
   if (options.on_frame)
     options.on_frame({row, parts.joints, images, targets, columns.names(), io->world(), &perception->dominant()});
@@ -269,7 +271,18 @@ void Loop::step() {
   }
 }
 
+void Loop::command(std::vector<JointCommand> commands) {
+  if (!commands.empty()) p_->parts.delay.push(p_->io->due(p_->last_t), std::move(commands));
+}
+
 long Loop::frames_done() const { return p_->k; }
+double Loop::time() const { return p_->last_t; }
+const std::vector<Frame>& Loop::frames() const { return p_->images; }
+const std::vector<Target>& Loop::targets() const { return p_->perception->targets(); }
+const std::vector<JointState>& Loop::joints() const { return p_->last_states; }
+const std::optional<Eigen::Vector3d>& Loop::gyro() const { return p_->io->gyro(); }
+std::vector<JointCapabilities> Loop::capabilities() const { return p_->parts.backend->capabilities(); }
+const std::string& Loop::note() const { return p_->note; }
 const LogRow& Loop::row() const { return p_->row; }
 const std::vector<std::string>& Loop::column_names() const { return p_->columns.names(); }
 

@@ -13,15 +13,15 @@
 #include <utility>
 #include <vector>
 
-#include "../scenario/sensing_guard.hpp"
 #include "gazelab/control/gaze_controller.hpp"
 #include "gazelab/core/delay_line.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
 #include "gazelab/loop/columns.hpp"
-#include "gazelab/scenario/hardware_tools.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
+#include "gazelab/scenario/connection.hpp"
 #include "gazelab/vision/gabor_vergence.hpp"
 #include "gazelab/vision/tracker.hpp"
+#include "sensing_guard.hpp"
 
 namespace gazelab::detail {
 
@@ -81,13 +81,13 @@ struct LoopParts {
   SerialConnection connection;  // a serial board's (none on the simulated drives)
   Actuators* backend = nullptr;
   double tick_period = 0.0;
-  std::vector<JointName> joints;                // the head's joints the backend drives, in the head's order
-  std::map<JointName, double> assumed;          // the pose it starts from
-  std::map<JointName, double> commanded;        // what the controller last commanded (the pose it starts from)
-  std::vector<Intrinsics> intrinsics;           // each camera's, as its last frame gave them
+  std::vector<JointName> joints;          // the head's joints the backend drives, in the head's order
+  std::map<JointName, double> assumed;    // the pose it starts from
+  std::map<JointName, double> commanded;  // what the controller last commanded (the pose it starts from)
+  std::vector<Intrinsics> intrinsics;     // each camera's, as its last frame gave them
   std::unique_ptr<GazeController> controller;
   std::unique_ptr<SafeActuators> actuators;
-  DelayLine<std::vector<JointCommand>> delay;   // commands reach the actuators one latency after their frame
+  DelayLine<std::vector<JointCommand>> delay;  // commands reach the actuators one latency after their frame
   SensingGuard guard;
   // Every command due by t to the safety layer.
   void deliver(double t);

@@ -91,11 +91,16 @@ struct Simulation {
 class SimIo final : public Io {
  public:
   SimIo(const Scenario& s, const Rig& rig, const RunOptions& options)
-      : s_(s), rig_(rig), options_(options), sim_(s), kinematics_(s.head), gyro_spec_(s.head.sensor("gyro")),
-        gyro_rng_(s.seed, "gyro noise"), frames_(std::lround(std::floor(s.duration * s.cameras.fps + 1e-9))),
+      : s_(s),
+        rig_(rig),
+        options_(options),
+        sim_(s),
+        kinematics_(s.head),
+        gyro_spec_(s.head.sensor("gyro")),
+        gyro_rng_(s.seed, "gyro noise"),
+        frames_(std::lround(std::floor(s.duration * s.cameras.fps + 1e-9))),
         next_frame_(s.head.cameras.size(), 0.0) {
-    if (gyro_spec_)
-      gyro_noise_ = deg2rad(s.gyro.noise_deg_s >= 0 ? s.gyro.noise_deg_s : gyro_spec_->noise_deg_s);
+    if (gyro_spec_) gyro_noise_ = deg2rad(s.gyro.noise_deg_s >= 0 ? s.gyro.noise_deg_s : gyro_spec_->noise_deg_s);
   }
 
   double now() const override { return sim_.world.time(); }
@@ -178,8 +183,8 @@ class SimIo final : public Io {
       for (const auto& c : s_.head.cameras) angles.push_back(c.log_prefix + "_face_angle_deg");
       columns.add(angles, [this](std::vector<double>& out) {
         for (size_t c = 0; c < s_.head.cameras.size(); ++c)
-          out.push_back(rad2deg(
-              sim_.stimuli.facing_angle(sim_.world, sim_.world.camera_pose(sim_.camera_ids[c]).position)));
+          out.push_back(
+              rad2deg(sim_.stimuli.facing_angle(sim_.world, sim_.world.camera_pose(sim_.camera_ids[c]).position)));
       });
     }
   }
@@ -358,8 +363,7 @@ class SimIo final : public Io {
     const Eigen::MatrixXd J = sim_.world.image_jacobian(sim_.camera_ids[learned.camera], K[learned.camera],
                                                         sim_.stimuli.target_position(sim_.world), learned.joints);
     const Eigen::MatrixXd truth = J.completeOrthogonalDecomposition().pseudoInverse();
-    if (truth.rows() != learned.C.rows() || truth.cols() != learned.C.cols() || truth.norm() == 0)
-      return std::nan("");
+    if (truth.rows() != learned.C.rows() || truth.cols() != learned.C.cols() || truth.norm() == 0) return std::nan("");
     return (learned.C - truth).norm() / truth.norm();
   }
 

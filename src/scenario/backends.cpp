@@ -9,6 +9,7 @@
 #include "gazelab/hw/byte_transport.hpp"
 #include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
+#include "gazelab/hw/urdf_limits.hpp"
 
 namespace gazelab::detail {
 namespace {
@@ -152,6 +153,11 @@ std::unique_ptr<EmulatorThread> emulate_board(const Rig& rig, std::unique_ptr<Pt
     return std::make_unique<EmulatorThread>(std::move(device), visca::Chain(cameras), visca_baud);
   }
   return std::make_unique<EmulatorThread>(*kind, std::move(device), rig.actuators.device.value_or(12));
+}
+
+SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, std::uint64_t seed) {
+  if (rig.actuators.simulated()) throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
+  return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)), seed);
 }
 
 }  // namespace gazelab

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/scenario/connection.hpp"
 #include "gazelab/scenario/rig.hpp"
 
 namespace gazelab::detail {

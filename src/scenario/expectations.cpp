@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "gazelab/scenario/scenario.hpp"
-#include "yaml_reader.hpp"
+#include "gazelab/scenario/yaml_reader.hpp"
 
 namespace gazelab {
 namespace {

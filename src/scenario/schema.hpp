@@ -19,7 +19,7 @@
 
 #include "gazelab/core/head.hpp"
 #include "gazelab/core/units.hpp"
-#include "yaml_reader.hpp"
+#include "gazelab/scenario/yaml_reader.hpp"
 
 namespace gazelab::detail {
 

@@ -12,8 +12,8 @@
 #include <thread>
 
 #include "gazelab/core/units.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/report/recorder.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/sim/view_canvas.hpp"
 #include "gazelab/vision/tracker.hpp"
 #include "view_parts.hpp"

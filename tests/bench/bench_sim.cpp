@@ -7,9 +7,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/scenario/components.hpp"
 #include "gazelab/scenario/head_file.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "gazelab/sim/sim_cameras.hpp"
 #include "gazelab/sim/stimuli.hpp"

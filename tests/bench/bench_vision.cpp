@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/vision/colour_tracker.hpp"
 #include "gazelab/vision/logpolar.hpp"
 #include "gazelab/vision/nose_tracker.hpp"

@@ -9,7 +9,7 @@ set(GAZELAB_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz target searches in f
 set(corpus ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
 foreach(t ${GAZELAB_FUZZ_TARGETS})
   add_executable(replay_fuzz_${t} fuzz_${t}.cpp replay_main.cpp)
-  target_link_libraries(replay_fuzz_${t} PRIVATE gazelab_scenario)
+  target_link_libraries(replay_fuzz_${t} PRIVATE gazelab_batch gazelab_tools)
   target_compile_options(replay_fuzz_${t} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
   add_test(NAME fuzz.replay_${t} COMMAND replay_fuzz_${t} ${corpus}/${t})
   # Leaks are looked for here (the asan preset turns LeakSanitizer off for the suites that render: Mesa's driver
@@ -17,7 +17,7 @@ foreach(t ${GAZELAB_FUZZ_TARGETS})
   set_tests_properties(fuzz.replay_${t} PROPERTIES LABELS fuzz ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
   if(GAZELAB_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
-    target_link_libraries(fuzz_${t} PRIVATE gazelab_scenario)
+    target_link_libraries(fuzz_${t} PRIVATE gazelab_batch gazelab_tools)
     target_compile_options(fuzz_${t} PRIVATE ${GAZELAB_TEST_OPTIMIZE})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     add_test(NAME fuzz.search_${t}

@@ -3,8 +3,8 @@
 // many points would spend the budget loading the same scenario again.
 
 #include "fuzz_support.hpp"
+#include "gazelab/batch/sweep.hpp"
 #include "gazelab/scenario/scenario.hpp"
-#include "gazelab/scenario/sweep.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   using namespace gazelab;

@@ -12,9 +12,9 @@
 #include "gazelab/hw/safe_actuators.hpp"
 #include "gazelab/hw/serial_backends.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
-#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/rig.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
+#include "gazelab/tools/hardware_tools.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

@@ -10,7 +10,7 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

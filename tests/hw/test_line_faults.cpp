@@ -15,8 +15,8 @@
 #include "gazelab/hw/line_faults.hpp"
 #include "gazelab/hw/serial_backends.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
-#include "gazelab/scenario/hardware_tools.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
+#include "gazelab/tools/hardware_tools.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

@@ -18,8 +18,8 @@
 #include "gazelab/hw/serial_backends.hpp"
 #include "gazelab/hw/urdf_limits.hpp"
 #include "gazelab/hw/visca.hpp"
-#include "gazelab/scenario/hardware_tools.hpp"
 #include "gazelab/scenario/rig.hpp"
+#include "gazelab/tools/hardware_tools.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

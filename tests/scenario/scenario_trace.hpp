@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "gazelab/core/units.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "test_support.hpp"
 
 namespace gazelab::test {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gazelab/core/error.hpp"
-#include "gazelab/scenario/replay.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
+#include "gazelab/tools/replay.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

@@ -7,7 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "gazelab/core/error.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "test_support.hpp"
 
 namespace gazelab {

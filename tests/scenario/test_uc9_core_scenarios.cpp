@@ -7,7 +7,7 @@
 
 #include "gazelab/control/script_controller.hpp"
 #include "gazelab/core/units.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/sim/sim_actuators.hpp"
 #include "test_support.hpp"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "gazelab/control/script_controller.hpp"
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/vision/truth_tracker.hpp"
 #include "test_support.hpp"
 

@@ -15,8 +15,8 @@
 #include <functional>
 #include <opencv2/imgproc.hpp>
 
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/scenario/components.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/vision/nose_tracker.hpp"
 #include "test_support.hpp"
 

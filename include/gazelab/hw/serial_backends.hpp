@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -66,6 +67,12 @@ class SerialServoBackend : public Actuators {
   virtual std::map<std::string, long> line_errors() const { return line_errors_; }
   // How often a request whose answer was lost or garbled is sent again before the line counts as failed.
   void set_retries(int retries) { retries_ = retries; }
+  // What `gazelab hw probe` prints once the port is open: what the board tells of itself and its joints when asked
+  // over the line (by default each joint's position as read() answers).
+  virtual void probe(std::ostream& out);
+  // Whether the board can be asked where its servos are; one that cannot (one-way) leaves the safety layer to
+  // assume a pose.
+  virtual bool answers() const { return true; }
 
  protected:
   struct Joint {
@@ -97,6 +104,8 @@ class MiniSscBackend : public SerialServoBackend {
   MiniSscBackend(std::unique_ptr<ByteTransport> transport, std::vector<JointCalibration> joints,
                  std::vector<JointCapabilities> limits);
   void write(const std::vector<JointCommand>& commands) override;
+  void probe(std::ostream& out) override;  // nothing can answer, nothing is sent
+  bool answers() const override { return false; }
 };
 
 // Pololu Maestro, compact protocol (or the Pololu form with a device number). Calibration values are in
@@ -109,6 +118,7 @@ class MaestroBackend : public SerialServoBackend {
   std::vector<JointState> read() override;
   void set_speed(const JointName& joint, int speed);  // (0.25 us) / (10 ms), 0 = unlimited
   std::uint16_t errors();                             // Get Errors (reading clears them)
+  void probe(std::ostream& out) override;             // its error bits and each channel's position
 
  private:
   std::optional<int> device_;
@@ -138,6 +148,7 @@ class DynamixelBackend : public SerialServoBackend {
   std::chrono::milliseconds reply_timeout() const { return reply_timeout_; }
   std::int32_t velocity_limit(const JointName& joint);  // raw units, as the servo reported it
   long crc_errors() const { return crc_errors_; }       // bad status packets seen (each one fails its request)
+  void probe(std::ostream& out) override;               // each servo's position, velocity and velocity limit
 
  private:
   void send_goals();
@@ -190,6 +201,7 @@ class ViscaBackend : public SerialServoBackend {
   std::chrono::milliseconds reply_timeout() const { return reply_timeout_; }
   std::map<std::string, long> line_errors() const override;  // with malformed_replies and the decoder's stray_bytes
   int cameras_on_line() const { return cameras_on_line_; }   // what Address Set found
+  void probe(std::ostream& out) override;                    // the cameras Address Set found, and their positions
   int busy_sockets(int camera) const;                        // sockets holding a command, as the replies tell
   bool waiting(int camera) const;                            // a target not sent yet for want of a socket
   long commands_sent() const { return commands_sent_; }      // commands that took a socket

@@ -84,6 +84,28 @@ struct RunSummary {
 // controller needs is mapped, the backend suits the cameras. Throws ConfigError naming the rig file and key.
 void check_rig(const Scenario& scenario, const Rig& rig);
 
+// A run folder being made: OUT.partial with the scenario, the rig and the head as they ran (written at once), renamed
+// to OUT by complete() once the loop has written its data; removed when destroyed incomplete. Throws ConfigError
+// for a rig that cannot drive the scenario, std::invalid_argument for an OUT that exists and is not empty.
+class RunFolder {
+ public:
+  RunFolder(const Scenario& scenario, const Rig& rig, const std::filesystem::path& out);
+  ~RunFolder();
+  RunFolder(const RunFolder&) = delete;
+  RunFolder& operator=(const RunFolder&) = delete;
+  const std::filesystem::path& partial() const { return partial_; }  // where the loop writes
+  const std::filesystem::path& out() const { return out_; }
+  // summary.json, the report when options.report, and the rename. A run that stopped early, or whose report
+  // failed, throws after the rename (the folder is complete).
+  void complete(const RunSummary& summary, const RunOptions& options);
+
+ private:
+  const Scenario& scenario_;
+  const Rig& rig_;
+  std::filesystem::path out_, partial_;
+  bool completed_ = false;
+};
+
 // Runs a scenario to its end. Any error in the loop sends the head to rest, still leaves a complete run folder
 // (summary.json's note says why) and then throws; an interrupt ends the run early with a rest pose. Errors before
 // the loop starts remove the partial folder.

@@ -1,4 +1,4 @@
-#include "gazelab/scenario/hardware_tools.hpp"
+#include "gazelab/tools/hardware_tools.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,6 @@
 #include <ostream>
 #include <thread>
 
-#include "backends.hpp"
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/units.hpp"
 #include "gazelab/hw/safe_actuators.hpp"
@@ -15,10 +14,6 @@
 #include "gazelab/hw/urdf_limits.hpp"
 
 namespace gazelab {
-SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, std::uint64_t seed) {
-  if (rig.actuators.simulated()) throw ConfigError(rig.file.string(), 0, "actuators", "the sim rig has no board");
-  return detail::actuator_backend(rig.actuators.type).connect(rig, capabilities_of(read_urdf_limits(urdf)), seed);
-}
 
 namespace {
 
@@ -53,28 +48,7 @@ void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& 
   SerialConnection c = connect_rig(rig, urdf);
   out << rig.actuators.type << " on " << c.backend->transport().describe() << " at " << rig.actuators.baud
       << " baud: port open\n";
-  if (auto* maestro = dynamic_cast<MaestroBackend*>(c.backend.get())) {
-    const std::uint16_t errors = maestro->errors();
-    out << "errors: 0x" << std::hex << errors << std::dec << (errors ? " (see the Maestro's error bits)" : " (none)")
-        << "\n";
-    for (const auto& s : maestro->read()) out << "  " << s.joint << ": " << rad2deg(s.position) << " deg\n";
-  } else if (auto* dxl = dynamic_cast<DynamixelBackend*>(c.backend.get())) {
-    out << "every servo answered (velocity mode, torque on, goal velocity 0)\n";
-    for (const auto& s : dxl->read())
-      out << "  " << s.joint << ": " << rad2deg(s.position) << " deg, " << rad2deg(s.velocity)
-          << " deg/s (velocity limit " << dxl->velocity_limit(s.joint) << " x 0.229 rpm)\n";
-  } else if (auto* visca = dynamic_cast<ViscaBackend*>(c.backend.get())) {
-    out << "Address Set found " << visca->cameras_on_line() << " camera(s) on the chain; positions read back:\n";
-    for (const auto& s : visca->read()) {
-      const auto cal = std::find_if(rig.actuators.joints.begin(), rig.actuators.joints.end(),
-                                    [&](const JointCalibration& j) { return j.joint == s.joint; });
-      const bool zoom = cal != rig.actuators.joints.end() && cal->axis == Axis::zoom;
-      out << "  " << s.joint << ": " << (zoom ? s.position : rad2deg(s.position) + 0.0)
-          << (zoom ? " (zoom: 0 wide, 1 tele)" : " deg") << "\n";
-    }
-  } else {
-    out << "the Mini SSC II is one-way: nothing can answer, nothing was sent\n";
-  }
+  c.backend->probe(out);
   report_board(c, rig, out);
 }
 
@@ -141,7 +115,7 @@ bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointNam
     throw ConfigError("--joint", 0, joint, "the head's URDF has no such joint (its joints: " + known + ")");
   }
   std::optional<std::map<JointName, double>> assumed;
-  if (dynamic_cast<MiniSscBackend*>(c.backend.get())) assumed.emplace();  // unknown pose: 0 deg
+  if (!c.backend->answers()) assumed.emplace();  // a one-way board: unknown pose, 0 deg
   SafeActuators safe(*c.backend, limits, mapped, {joint}, clock, SafetyOptions{}, assumed);
   const double target = deg2rad(deg);
   const double reachable = std::clamp(target, limits.at(joint).lower, limits.at(joint).upper);

@@ -1,4 +1,4 @@
-#include "gazelab/scenario/sweep.hpp"
+#include "gazelab/batch/sweep.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -15,12 +15,12 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/process.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/report/report_builder.hpp"
 #include "gazelab/scenario/expectations.hpp"
 #include "gazelab/scenario/rig.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"
-#include "yaml_reader.hpp"
+#include "gazelab/scenario/yaml_reader.hpp"
 
 namespace gazelab {
 namespace {

@@ -1,4 +1,4 @@
-#include "gazelab/scenario/replay.hpp"
+#include "gazelab/tools/replay.hpp"
 
 #include <chrono>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "gazelab/scenario/suite.hpp"
+#include "gazelab/batch/suite.hpp"
 
 #include <unistd.h>
 
@@ -16,8 +16,8 @@
 
 #include "gazelab/core/error.hpp"
 #include "gazelab/core/process.hpp"
+#include "gazelab/loop/runner.hpp"
 #include "gazelab/scenario/rig.hpp"
-#include "gazelab/scenario/runner.hpp"
 #include "gazelab/scenario/scenario.hpp"
 
 namespace gazelab {

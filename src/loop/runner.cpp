@@ -1,4 +1,4 @@
-#include "gazelab/scenario/runner.hpp"
+#include "gazelab/loop/runner.hpp"
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -94,17 +94,16 @@ void check_rig(const Scenario& s, const Rig& rig) {
   }
 }
 
-RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
+RunFolder::RunFolder(const Scenario& scenario, const Rig& rig, const std::filesystem::path& out)
+    : scenario_(scenario), rig_(rig), out_(out), partial_(out.string() + ".partial") {
   check_rig(scenario, rig);
-  const fs::path out = options.out_dir;
   // It must be new, or an empty folder reserved for it (gazelab run's default name); the complete OUT.partial is
   // renamed over it.
   if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
     throw std::invalid_argument("run folder already exists: " + out.string());
-  const fs::path partial = out.string() + ".partial";
   std::error_code ec;
-  fs::remove_all(partial, ec);
-  create_output_dir(partial, "--out", out);
+  fs::remove_all(partial_, ec);
+  create_output_dir(partial_, "--out", out);
   try {
     // The run folder holds what ran: the scenario, and beside it the rig it ran on (both reload as they are).
     // When the run folder lies in the working tree its files came from, the scenario names them relative to that
@@ -113,60 +112,75 @@ RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptio
     Scenario as_run = scenario;
     const PortablePaths portable(out);
     if (fs::path(portable_path(scenario.rig)).is_absolute()) as_run.rig = "rig.yaml";
-    write_text_file(partial / "scenario.yaml", to_yaml(as_run));
-    write_text_file(partial / "rig.yaml", to_yaml(rig));
-    write_text_file(partial / "head.json",
+    write_text_file(partial_ / "scenario.yaml", to_yaml(as_run));
+    write_text_file(partial_ / "rig.yaml", to_yaml(rig));
+    write_text_file(partial_ / "head.json",
                     head_json(scenario.head, scenario.cameras.width, scenario.cameras.height, scenario.cameras.fps));
-    RunSummary summary = run_in(scenario, rig, partial, options);
-    nlohmann::ordered_json j;
-    j["scenario"] = scenario.name;
-    j["head"] = scenario.head.name;
-    j["gazelab_version"] = version();
-    j["git_commit"] = git_commit();
-    j["sim_seconds"] = summary.sim_seconds;
-    j["wall_seconds"] = summary.wall_seconds;
-    j["frames"] = summary.frames;
-    j["real_time_factor"] = summary.real_time_factor;
-    j["setup_seconds"] = summary.setup_seconds;
-    j["loop_real_time_factor"] = summary.loop_real_time_factor;
-    j["physics_steps"] = summary.physics_steps;
-    j["rendered_images"] = summary.rendered_images;
-    for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
-    for (const auto& [stage, seconds] : summary.stage_p95_seconds) j["stage_p95_seconds"][stage] = seconds;
-    j["seed"] = scenario.seed;
-    j["cameras"] = {
-        {"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
-    j["renderer"] = summary.renderer;
-    j["rig"] = rig.file.string();
-    j["actuators"] = rig.actuators.type + (rig.actuators.emulated() ? " (emulated)" : "");
-    if (!summary.note.empty()) j["note"] = summary.note;
-    if (!summary.sensing.empty()) j["sensing"] = nlohmann::ordered_json::parse(summary.sensing);
-    if (summary.line) j["line"] = line_json(*summary.line, summary.note);
-    write_text_file(partial / "summary.json", j.dump(2) + "\n");
-    // The data are complete here; a failed report must not cost them, so it is reported after the rename.
-    std::string report_error;
-    if (options.report) {
-      if (options.progress)
-        std::fprintf(stderr, "report: %s in %s ...\n",
-                     options.metrics_only ? "metrics.json" : "metrics.json, the pictures and report.html", out.c_str());
-      try {
-        build_report(data_dir() / "scripts/report/report.py", {partial}, std::nullopt, options.metrics_only);
-      } catch (const std::exception& e) {
-        report_error = e.what();
-      }
-    }
-    fs::rename(partial, out);
-    if (stopped_early(summary.note))
-      throw std::runtime_error("the run stopped early (" + summary.note.substr(stopped_prefix.size()) +
-                               "); what it recorded is in " + out.string());
-    if (!report_error.empty())
-      throw std::runtime_error("the run folder " + out.string() + " is complete, but " + report_error);
-    return summary;
   } catch (...) {
-    std::error_code ec;
-    fs::remove_all(partial, ec);
+    fs::remove_all(partial_, ec);
     throw;
   }
+}
+
+RunFolder::~RunFolder() {
+  if (completed_) return;
+  std::error_code ec;
+  fs::remove_all(partial_, ec);
+}
+
+void RunFolder::complete(const RunSummary& summary, const RunOptions& options) {
+  const Scenario& scenario = scenario_;
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario.name;
+  j["head"] = scenario.head.name;
+  j["gazelab_version"] = version();
+  j["git_commit"] = git_commit();
+  j["sim_seconds"] = summary.sim_seconds;
+  j["wall_seconds"] = summary.wall_seconds;
+  j["frames"] = summary.frames;
+  j["real_time_factor"] = summary.real_time_factor;
+  j["setup_seconds"] = summary.setup_seconds;
+  j["loop_real_time_factor"] = summary.loop_real_time_factor;
+  j["physics_steps"] = summary.physics_steps;
+  j["rendered_images"] = summary.rendered_images;
+  for (const auto& [stage, seconds] : summary.stage_seconds) j["stage_seconds"][stage] = seconds;
+  for (const auto& [stage, seconds] : summary.stage_p95_seconds) j["stage_p95_seconds"][stage] = seconds;
+  j["seed"] = scenario.seed;
+  j["cameras"] = {
+      {"width", scenario.cameras.width}, {"height", scenario.cameras.height}, {"fps", scenario.cameras.fps}};
+  j["renderer"] = summary.renderer;
+  j["rig"] = rig_.file.string();
+  j["actuators"] = rig_.actuators.type + (rig_.actuators.emulated() ? " (emulated)" : "");
+  if (!summary.note.empty()) j["note"] = summary.note;
+  if (!summary.sensing.empty()) j["sensing"] = nlohmann::ordered_json::parse(summary.sensing);
+  if (summary.line) j["line"] = line_json(*summary.line, summary.note);
+  write_text_file(partial_ / "summary.json", j.dump(2) + "\n");
+  // The data are complete here; a failed report must not cost them, so it is reported after the rename.
+  std::string report_error;
+  if (options.report) {
+    if (options.progress)
+      std::fprintf(stderr, "report: %s in %s ...\n",
+                   options.metrics_only ? "metrics.json" : "metrics.json, the pictures and report.html", out_.c_str());
+    try {
+      build_report(data_dir() / "scripts/report/report.py", {partial_}, std::nullopt, options.metrics_only);
+    } catch (const std::exception& e) {
+      report_error = e.what();
+    }
+  }
+  fs::rename(partial_, out_);
+  completed_ = true;
+  if (stopped_early(summary.note))
+    throw std::runtime_error("the run stopped early (" + summary.note.substr(stopped_prefix.size()) +
+                             "); what it recorded is in " + out_.string());
+  if (!report_error.empty())
+    throw std::runtime_error("the run folder " + out_.string() + " is complete, but " + report_error);
+}
+
+RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {
+  RunFolder folder(scenario, rig, options.out_dir);
+  RunSummary summary = run_in(scenario, rig, folder.partial(), options);
+  folder.complete(summary, options);
+  return summary;
 }
 
 }  // namespace gazelab

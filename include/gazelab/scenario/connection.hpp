@@ -1,13 +1,10 @@
 #pragma once
-// gazelab hw: probe a rig's board without moving anything, and jog one joint through the safety layer.
+// A rig's serial board opened through the backends' registry: the backend on its line, its emulator, its faults.
 
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
-#include <iosfwd>
 #include <memory>
 
-#include "gazelab/core/joint.hpp"
 #include "gazelab/scenario/rig.hpp"
 
 namespace gazelab {
@@ -27,15 +24,5 @@ SerialConnection connect_rig(const Rig& rig, const std::filesystem::path& urdf, 
 // of exactly the servos the rig maps, a VISCA chain of as many cameras as the highest address it maps (its replies
 // as a line at visca_baud brings them; 0: at once), a Mini SSC or a Maestro. ConfigError for a backend without one.
 std::unique_ptr<EmulatorThread> emulate_board(const Rig& rig, std::unique_ptr<PtyTransport> device, int visca_baud);
-
-// Opens the rig's port and asks the board what it can tell (Maestro: errors and positions; the Mini SSC II never
-// answers). Writes a report to out; throws TransportError or ConfigError.
-void probe_rig(const Rig& rig, const std::filesystem::path& urdf, std::ostream& out);
-
-// Ramps one joint to deg at its URDF speed through SafeActuators, then holds it. On a one-way board the other
-// mapped joints are held at 0 deg, the pose it must assume. A non-finite or absurd angle is a ConfigError before
-// anything is sent; an interrupt, or a ramp that overruns its time, stops the joint and returns false.
-bool jog_joint(const Rig& rig, const std::filesystem::path& urdf, const JointName& joint, double deg, std::ostream& out,
-               const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace gazelab
