@@ -112,6 +112,14 @@ def run(scenario, set=None, seed=None, rig=None, out=None, report=True):
     return Run(folder)
 
 
+def _command(v):
+    """A joint's action: a number (its position if it takes positions, else its rate) or (mode, number)."""
+    if isinstance(v, (tuple, list)):
+        mode, value = v
+        return str(mode), float(value)
+    return "", float(v)
+
+
 def centring_reward(obs):
     """Minus how far the dominant camera's truth lies from its image centre, in pixels (the image's half diagonal
     when the target is out of view or there is no truth)."""
@@ -128,8 +136,8 @@ class Session:
     """The loop stepped from Python, shaped like Gymnasium's API (without depending on it).
 
     reset(seed=None) -> (obs, info); step(action) -> (obs, reward, terminated, truncated, info); close() -> the
-    episode's run folder. An action is a dict of joint commands in SI units (rad; rad/s for a joint that takes rates
-    only), made at the last frame's time: it goes through the same processing latency and safety layer (URDF limits,
+    episode's run folder. An action is a dict of joint commands in SI units: joint -> rad (rad/s for a joint that
+    takes rates only), or joint -> ("velocity", rad/s) / ("position", rad) to say which; made at the last frame's time: it goes through the same processing latency and safety layer (URDF limits,
     speed limits, watchdog) as any controller's. Put `controller=none` in set to leave the head to you alone.
 
     obs: t (s), images (camera -> numpy array, BGR), K (camera -> 3x3), truth and targets (camera -> (x, y) pixels or
@@ -152,7 +160,7 @@ class Session:
         return self._core.observation(), {"note": self._core.note()}
 
     def step(self, action=None):
-        self._core.step({} if action is None else {k: float(v) for k, v in action.items()})
+        self._core.step({} if action is None else {k: _command(v) for k, v in action.items()})
         obs = self._core.observation()
         truncated = not self._core.running()
         return obs, float(self._reward(obs)), False, truncated, {"note": self._core.note()}

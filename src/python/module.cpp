@@ -111,21 +111,33 @@ class Session {
     step_loop();
   }
 
-  // The action (joint name -> value, SI units: rad, or rad/s for a joint that takes rates only) as if the
-  // controller had made it at the last frame, then one frame.
-  void step(const std::map<std::string, double>& action) {
+  // The action (joint name -> (mode, value)), as if the controller had made it at the last frame, then one frame.
+  // Mode "" is the joint's position if it takes positions, else its rate; "position" or "velocity" say which. SI
+  // units: rad, rad/s.
+  void step(const std::map<std::string, std::pair<std::string, double>>& action) {
     if (!loop_) throw std::runtime_error("Session.step: call reset() first");
     if (!loop_->running()) throw std::runtime_error("Session.step: the episode is over (reset() starts another)");
     std::vector<JointCommand> commands;
     const auto caps = loop_->capabilities();
-    for (const auto& [joint, value] : action) {
+    for (const auto& [joint, command] : action) {
       const auto cap = std::find_if(caps.begin(), caps.end(), [&](const auto& c) { return c.joint == joint; });
       if (cap == caps.end()) {
         std::string known;
         for (const auto& c : caps) known += (known.empty() ? "" : ", ") + c.joint;
         throw ConfigError("action", 0, joint, "no such joint on this head's drives (" + known + ")");
       }
-      commands.push_back({joint, cap->position_mode ? CommandMode::position : CommandMode::velocity, value});
+      const auto& [mode_name, value] = command;
+      CommandMode mode = cap->position_mode ? CommandMode::position : CommandMode::velocity;
+      if (mode_name == "velocity")
+        mode = CommandMode::velocity;
+      else if (mode_name == "position")
+        mode = CommandMode::position;
+      else if (!mode_name.empty())
+        throw ConfigError("action", 0, joint, "mode '" + mode_name + "': position or velocity");
+      if (!cap->accepts(mode))
+        throw ConfigError("action", 0, joint,
+                          std::string("this joint's drive takes no ") + gazelab::mode_name(mode) + " commands");
+      commands.push_back({joint, mode, value});
     }
     loop_->command(std::move(commands));
     step_loop();

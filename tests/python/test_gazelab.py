@@ -103,3 +103,44 @@ def test_an_action_for_a_joint_the_head_lacks_is_refused_by_name(tmp_path):
         with pytest.raises(gazelab.ConfigError) as e:
             s.step({"neck_pan": 0.1})
         assert e.value.key == "neck_pan" and "pan, tilt" in str(e.value)
+        with pytest.raises(gazelab.ConfigError, match="takes no velocity"):
+            s.step({"pan": ("velocity", 0.1)})  # the pan-tilt's servos take positions only
+
+
+def test_a_session_refuses_steps_before_reset_and_after_its_end(tmp_path):
+    s = gazelab.Session(PANTILT, set={"controller": "none", "duration": 0.2}, out=tmp_path / "e")
+    with pytest.raises(RuntimeError, match="reset"):
+        s.step()
+    with pytest.raises(RuntimeError, match="reset"):
+        s.action_space
+    s.reset()
+    truncated = False
+    while not truncated:
+        _, _, _, truncated, _ = s.step()
+    with pytest.raises(RuntimeError, match="episode is over"):
+        s.step()
+    # A second episode: its own run folder beside the first.
+    s.reset(seed=2)
+    first, second = gazelab.load_run(tmp_path / "e"), s.close()
+    assert second.folder == str(tmp_path / "e-2") and second.summary["seed"] == 2 and first.summary["seed"] == 1
+    assert s.close() is None  # nothing left to close
+
+
+def test_a_drive_that_takes_rates_is_stepped_in_rad_per_s(tmp_path):
+    babybot = os.path.join(ROOT, "scenarios", "babybot_track.yaml")
+    with gazelab.Session(babybot, set={"controller": "none", "duration": 1.0}, out=tmp_path / "e") as s:
+        obs, _ = s.reset()
+        assert "velocity" in s.action_space["neck_pan"]["modes"]
+        start = obs["joints"]["neck_pan"]
+        truncated = False
+        while not truncated:
+            obs, _, _, truncated, _ = s.step({"neck_pan": ("velocity", 0.2)})  # rad/s
+        assert obs["joints"]["neck_pan"] - start == pytest.approx(0.2 * obs["t"], abs=0.03)
+        assert obs["gyro"] is not None and len(obs["gyro"]) == 3
+
+
+def test_without_out_a_run_goes_to_runs_name_date_time(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    run = gazelab.run(PANTILT, set=["duration=0.2"], report=False)
+    assert os.path.dirname(run.folder) == str(tmp_path / "runs")
+    assert os.path.basename(run.folder).startswith("pantilt_step-") and run.metrics is None
