@@ -64,7 +64,7 @@ struct Loop::Parts {
     recorder = std::make_unique<Recorder>(dir, parts.joints, log_prefixes(s.head), s.cameras.fps, s.record_video,
                                           columns.names());
     images.resize(s.head.cameras.size());
-    next_progress = 0;
+    last_t = -1.0 / s.cameras.fps;  // one frame period before the first frame
     loop_start = std::chrono::steady_clock::now();
   }
 
@@ -149,7 +149,6 @@ struct Loop::Parts {
   std::vector<JointState> last_states;
   LogRow row;
   int printed_decile = -1;
-  long next_progress = 0;
   bool finished = false;
   const bool progress_in_place = isatty(fileno(stderr)) != 0;
 };
@@ -162,7 +161,6 @@ constexpr std::string_view stopped_prefix = "stopped: ";
 void Loop::Parts::step() {
   const Scenario& s = parts.s;
   const RunOptions& options = parts.options;
-  if (k == 0) last_t = -1.0 / s.cameras.fps;
   clock.start();
   if (io->advance(k)) clock.lap("physics");
   // Sense: every camera whose frame is due (all of them at one rate: one render, one readback).
