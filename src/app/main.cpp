@@ -70,13 +70,8 @@ struct Inputs {
 
 // Loads the scenario and its rig, with --seed and --rig applied.
 std::pair<Scenario, Rig> load(const Inputs& in) {
-  std::vector<std::string> sets = in.sets;
-  if (in.seed >= 0) sets.push_back("seed=" + std::to_string(in.seed));
-  Scenario s = load_scenario(in.scenario, sets);
-  if (!in.rig.empty()) s.rig = fs::absolute(in.rig);
-  Rig rig = load_rig(s.rig);
-  check_rig(s, rig);
-  return {s, rig};
+  ScenarioAndRig l = load_for_run(in.scenario, in.sets, in.rig, in.seed);
+  return {std::move(l.scenario), std::move(l.rig)};
 }
 
 // Prints one row per tracker and writes them to RUN_DIR/replay.json.

@@ -35,11 +35,6 @@ std::vector<std::string> log_prefixes(const HeadSpec& head) {
   return out;
 }
 
-std::optional<Eigen::Vector2d> in_view_pixel(const Frame& f) {
-  if (f.truth && f.truth->in_view) return f.truth->pixel;
-  return std::nullopt;
-}
-
 std::unique_ptr<detail::Io> make_io(const Scenario& s, const Rig& rig, const RunOptions& options,
                                     std::chrono::steady_clock::time_point start) {
   if (rig.cameras.simulated()) return detail::make_sim_io(s, rig, options);
@@ -153,11 +148,6 @@ struct Loop::Parts {
   const bool progress_in_place = isatty(fileno(stderr)) != 0;
 };
 
-namespace {
-// A run that something stopped early says so in its note: "stopped: " and what stopped it.
-constexpr std::string_view stopped_prefix = "stopped: ";
-}  // namespace
-
 void Loop::Parts::step() {
   const Scenario& s = parts.s;
   const RunOptions& options = parts.options;
@@ -220,7 +210,7 @@ void Loop::Parts::record(double t, const std::vector<JointState>& states, const 
     row.position.push_back(io->logged_position(j, states));
   }
   row.truth.assign(parts.s.head.cameras.size(), std::nullopt);
-  for (size_t c = 0; c < images.size() && c < row.truth.size(); ++c) row.truth[c] = in_view_pixel(images[c]);
+  for (size_t c = 0; c < images.size() && c < row.truth.size(); ++c) row.truth[c] = images[c].truth_pixel();
   perception->estimates(row);
   columns.fill(row.extra);
   recorder->write(row);
@@ -288,7 +278,7 @@ RunSummary Loop::finish() {
   Parts& p = *p_;
   if (p.note.empty() && p.parts.options.interrupt && p.parts.options.interrupt->load() && p.io->more(p.k))
     p.note = "interrupted";
-  const bool stopped = p.note.starts_with(stopped_prefix);
+  const bool stopped = stopped_early(p.note);
   std::string rest = "sent";
   try {
     p.parts.actuators->rest();
@@ -304,7 +294,7 @@ RunSummary Loop::finish() {
     try {
       writer.finish();
     } catch (const std::exception& e) {
-      if (!p.note.starts_with(stopped_prefix)) p.note = std::string(stopped_prefix) + e.what();
+      if (!stopped_early(p.note)) p.note = std::string(stopped_prefix) + e.what();
     }
   };
   finish_writer(*p.recorder);

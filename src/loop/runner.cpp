@@ -15,10 +15,6 @@
 namespace gazelab {
 namespace {
 
-// A run that something stopped early says so in its note: "stopped: " and what stopped it.
-constexpr std::string_view stopped_prefix = "stopped: ";
-bool stopped_early(const std::string& note) { return note.starts_with(stopped_prefix); }
-
 namespace fs = std::filesystem;
 
 RunSummary run_in(const Scenario& s, const Rig& rig, const fs::path& dir, const RunOptions& options) {
@@ -174,6 +170,17 @@ void RunFolder::complete(const RunSummary& summary, const RunOptions& options) {
                              "); what it recorded is in " + out_.string());
   if (!report_error.empty())
     throw std::runtime_error("the run folder " + out_.string() + " is complete, but " + report_error);
+}
+
+ScenarioAndRig load_for_run(const std::string& file, const std::vector<std::string>& sets, const std::string& rig,
+                            long long seed) {
+  std::vector<std::string> all = sets;
+  if (seed >= 0) all.push_back("seed=" + std::to_string(seed));
+  ScenarioAndRig l{load_scenario(file, all), {}};
+  if (!rig.empty()) l.scenario.rig = fs::absolute(rig);
+  l.rig = load_rig(l.scenario.rig);
+  check_rig(l.scenario, l.rig);
+  return l;
 }
 
 RunSummary run_scenario(const Scenario& scenario, const Rig& rig, const RunOptions& options) {

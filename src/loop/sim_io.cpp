@@ -39,11 +39,6 @@ fs::path models_folder(const Scenario& s) {
   return (tree.empty() || !fs::is_directory(tree / "models/scenes", ec) ? data_dir() : tree) / "models";
 }
 
-std::optional<Eigen::Vector2d> in_view_pixel(const Frame& f) {
-  if (f.truth && f.truth->in_view) return f.truth->pixel;
-  return std::nullopt;
-}
-
 // The world, its stimuli, rendered cameras and drives.
 struct Simulation {
   explicit Simulation(const Scenario& s)
@@ -142,7 +137,7 @@ class SimIo final : public Io {
                     [this, c, retina](std::vector<double>& out) {
                       std::optional<LogPolarCell> cell;
                       if (c < images_->size())
-                        if (const auto px = in_view_pixel((*images_)[c])) cell = retina->cell_of(*px);
+                        if (const auto px = (*images_)[c].truth_pixel()) cell = retina->cell_of(*px);
                       out.push_back(cell ? cell->ring : std::nan(""));
                       out.push_back(cell ? cell->sector : std::nan(""));
                     });

@@ -28,20 +28,7 @@ namespace fs = std::filesystem;
 namespace gazelab {
 namespace {
 
-// The scenario and its rig as `gazelab run` loads them: the settings, the seed and the rig applied, the rig checked.
-struct Loaded {
-  Scenario scenario;
-  Rig rig;
-};
-Loaded load(const std::string& file, const std::vector<std::string>& sets, const std::string& rig, long long seed) {
-  std::vector<std::string> all = sets;
-  if (seed >= 0) all.push_back("seed=" + std::to_string(seed));
-  Loaded l{load_scenario(file, all), {}};
-  if (!rig.empty()) l.scenario.rig = fs::absolute(rig);
-  l.rig = load_rig(l.scenario.rig);
-  check_rig(l.scenario, l.rig);
-  return l;
-}
+using Loaded = ScenarioAndRig;
 
 // out, or a fresh runs/NAME-DATE-TIME.
 fs::path run_folder(const std::string& out, const std::string& name) {
@@ -66,7 +53,7 @@ struct InterruptWatch {
 
 std::string run(const std::string& scenario, const std::vector<std::string>& sets, const std::string& rig,
                 long long seed, const std::string& out, bool report) {
-  const Loaded l = load(scenario, sets, rig, seed);
+  const Loaded l = load_for_run(scenario, sets, rig, seed);
   const fs::path dir = run_folder(out, l.scenario.name);
   InterruptWatch watch;
   RunOptions options{.out_dir = dir, .report = report, .observer_reads_images = false, .interrupt = &watch.interrupted};
@@ -96,13 +83,14 @@ class Session {
  public:
   Session(std::string scenario, std::vector<std::string> sets, std::string rig, std::string out)
       : file_(std::move(scenario)), sets_(std::move(sets)), rig_(std::move(rig)), out_(std::move(out)) {
-    loaded_ = std::make_unique<Loaded>(load(file_, sets_, rig_, -1));  // bad input raises here, before any reset
+    loaded_ =
+        std::make_unique<Loaded>(load_for_run(file_, sets_, rig_, -1));  // bad input raises here, before any reset
   }
 
   // A new episode (the last one's folder completed first); seed < 0 keeps the scenario's.
   void reset(long long seed, bool report) {
     close(report);
-    loaded_ = std::make_unique<Loaded>(load(file_, sets_, rig_, seed));
+    loaded_ = std::make_unique<Loaded>(load_for_run(file_, sets_, rig_, seed));
     ++episode_;
     const std::string out = out_.empty() || episode_ == 1 ? out_ : out_ + "-" + std::to_string(episode_);
     folder_ = std::make_unique<RunFolder>(loaded_->scenario, loaded_->rig, run_folder(out, loaded_->scenario.name));
@@ -158,7 +146,7 @@ class Session {
       Eigen::Matrix3d k;
       k << f.K.fx, 0, f.K.cx, 0, f.K.fy, f.K.cy, 0, 0, 1;
       K[name.c_str()] = k;
-      truth[name.c_str()] = pixel_or_none(f.truth && f.truth->in_view ? std::optional(f.truth->pixel) : std::nullopt);
+      truth[name.c_str()] = pixel_or_none(f.truth_pixel());
       const auto& t = loop_->targets();
       targets[name.c_str()] = pixel_or_none(c < t.size() && t[c].valid ? std::optional(t[c].pixel) : std::nullopt);
     }

@@ -29,8 +29,7 @@ std::vector<ReplayResult> replay(const std::filesystem::path& run_dir, const std
   if (progress)
     *progress << "replay: " << frames.size() << " frames of " << camera.name << " from " << run_dir.string() << "\n";
   std::vector<std::optional<Eigen::Vector2d>> truth;
-  for (const Frame& f : frames)
-    truth.push_back(f.truth && f.truth->in_view ? std::optional(f.truth->pixel) : std::nullopt);
+  for (const Frame& f : frames) truth.push_back(f.truth_pixel());
 
   std::vector<ReplayResult> results;
   for (const auto& fresh : defaults) {

@@ -56,6 +56,11 @@ struct Frame {
   // sets it in simulation; none on hardware or from a video (the joints are read only after the frame's processing
   // there), and a recorded frame keeps the one it had.
   std::optional<CameraPose> pose;
+  // The truth's pixel when the target is in view (none otherwise, and none without a truth).
+  std::optional<Eigen::Vector2d> truth_pixel() const {
+    if (truth && truth->in_view) return truth->pixel;
+    return std::nullopt;
+  }
 };
 
 // A tracker's answer for one image.

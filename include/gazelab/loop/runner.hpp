@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -79,6 +80,19 @@ struct RunSummary {
   // frames the loop held the head for.
   std::string sensing;
 };
+
+// A run that something stopped early says so in its note: "stopped: " and what stopped it.
+inline constexpr std::string_view stopped_prefix = "stopped: ";
+inline bool stopped_early(const std::string& note) { return note.starts_with(stopped_prefix); }
+
+// A scenario and its rig as `gazelab run` loads them: the settings, then the seed (when >= 0) and the rig file (when
+// not empty) applied, the rig checked against the scenario (check_rig).
+struct ScenarioAndRig {
+  Scenario scenario;
+  Rig rig;
+};
+ScenarioAndRig load_for_run(const std::string& file, const std::vector<std::string>& sets, const std::string& rig,
+                            long long seed);
 
 // Checks that the rig can drive what the scenario asks: every joint it maps is the head's, every joint the
 // controller needs is mapped, the backend suits the cameras. Throws ConfigError naming the rig file and key.
